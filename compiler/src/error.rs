@@ -1,0 +1,176 @@
+//! Source positions and diagnostics, printed the way MTASC prints them:
+//! `<file>:<line>: characters <a>-<b> : <kind> <message>`.
+
+use std::fmt;
+
+/// Index of a file in a [`SourceMap`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FileId(pub u32);
+
+/// A byte range in one source file; `max` is exclusive (MTASC's `pmin`/`pmax`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Pos {
+    pub file: FileId,
+    pub min: u32,
+    pub max: u32,
+}
+
+impl Pos {
+    pub fn new(file: FileId, min: usize, max: usize) -> Pos {
+        Pos { file, min: min as u32, max: max as u32 }
+    }
+
+    /// The smallest range covering both (same file assumed).
+    pub fn union(self, other: Pos) -> Pos {
+        Pos { file: self.file, min: self.min.min(other.min), max: self.max.max(other.max) }
+    }
+}
+
+/// Which phase rejected the input; MTASC prints this word before the message.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Syntax,
+    Parse,
+    Type,
+    /// Messages MTASC prints without a phase word (`Main entry point not found`, ...).
+    Plain,
+}
+
+impl Phase {
+    fn word(self) -> &'static str {
+        match self {
+            Phase::Syntax => "syntax error ",
+            Phase::Parse => "parse error ",
+            Phase::Type => "type error ",
+            Phase::Plain => "",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Diagnostic {
+    pub phase: Phase,
+    pub message: String,
+    pub pos: Option<Pos>,
+    pub warning: bool,
+}
+
+impl Diagnostic {
+    pub fn error(phase: Phase, pos: Pos, message: impl Into<String>) -> Diagnostic {
+        Diagnostic { phase, message: message.into(), pos: Some(pos), warning: false }
+    }
+    pub fn warning(phase: Phase, pos: Pos, message: impl Into<String>) -> Diagnostic {
+        Diagnostic { phase, message: message.into(), pos: Some(pos), warning: true }
+    }
+    /// An error with no position (command line, missing files, ...).
+    pub fn plain(message: impl Into<String>) -> Diagnostic {
+        Diagnostic { phase: Phase::Plain, message: message.into(), pos: None, warning: false }
+    }
+}
+
+/// How positions are printed: MTASC's default `file:line:` or `-msvc`'s `file(line):`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PosStyle {
+    #[default]
+    Java,
+    Msvc,
+}
+
+pub struct SourceFile {
+    /// The path as MTASC would print it (as found on the class path or given on the command line).
+    pub path: String,
+    pub text: String,
+    /// Byte offset of the start of each line.
+    line_starts: Vec<usize>,
+}
+
+impl SourceFile {
+    pub fn new(path: impl Into<String>, text: impl Into<String>) -> SourceFile {
+        let text = text.into();
+        let mut line_starts = vec![0];
+        for (i, b) in text.bytes().enumerate() {
+            if b == b'\n' {
+                line_starts.push(i + 1);
+            }
+        }
+        SourceFile { path: path.into(), text, line_starts }
+    }
+
+    /// 1-based line and 0-based byte column of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let line = match self.line_starts.binary_search(&offset) {
+            Ok(i) => i,
+            Err(i) => i - 1,
+        };
+        (line + 1, offset - self.line_starts[line])
+    }
+}
+
+/// Every source file the compiler has read, so that positions can be printed.
+#[derive(Default)]
+pub struct SourceMap {
+    files: Vec<SourceFile>,
+}
+
+impl SourceMap {
+    pub fn add(&mut self, file: SourceFile) -> FileId {
+        self.files.push(file);
+        FileId(self.files.len() as u32 - 1)
+    }
+
+    pub fn get(&self, id: FileId) -> &SourceFile {
+        &self.files[id.0 as usize]
+    }
+
+    /// MTASC's position text: `file:3: characters 4-9`, `file:3: character 4`, or
+    /// `file:3: lines 3-7` when the range spans lines.
+    pub fn describe(&self, pos: Pos, style: PosStyle) -> String {
+        let file = self.get(pos.file);
+        let (l1, c1) = file.line_col(pos.min as usize);
+        let (l2, c2) = file.line_col(pos.max as usize);
+        let head = match style {
+            PosStyle::Java => format!("{}:{}:", file.path, l1),
+            PosStyle::Msvc => format!("{}({}):", file.path, l1),
+        };
+        if l1 != l2 {
+            format!("{head} lines {l1}-{l2}")
+        } else if c1 == c2 {
+            format!("{head} character {c1}")
+        } else {
+            format!("{head} characters {c1}-{c2}")
+        }
+    }
+
+    /// The whole line MTASC writes to stderr for a diagnostic.
+    pub fn render(&self, d: &Diagnostic, style: PosStyle) -> String {
+        let warn = if d.warning { "Warning " } else { "" };
+        match d.pos {
+            Some(p) => format!("{} : {}{}{}", self.describe(p, style), warn, d.phase.word(), d.message),
+            None => format!("{}{}{}", warn, d.phase.word(), d.message),
+        }
+    }
+}
+
+impl fmt::Display for Phase {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.word().trim_end())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_print_like_mtasc() {
+        let mut map = SourceMap::default();
+        let id = map.add(SourceFile::new("A.as", "class A {\n  var x = ;\n}\n"));
+        let at = |a, b| Pos::new(id, a, b);
+        assert_eq!(map.describe(at(18, 19), PosStyle::Java), "A.as:2: characters 8-9");
+        assert_eq!(map.describe(at(18, 18), PosStyle::Java), "A.as:2: character 8");
+        assert_eq!(map.describe(at(0, 21), PosStyle::Java), "A.as:1: lines 1-2");
+        assert_eq!(map.describe(at(18, 19), PosStyle::Msvc), "A.as(2): characters 8-9");
+        let d = Diagnostic::error(Phase::Parse, at(18, 19), "Unexpected ;");
+        assert_eq!(map.render(&d, PosStyle::Java), "A.as:2: characters 8-9 : parse error Unexpected ;");
+    }
+}

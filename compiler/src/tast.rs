@@ -1,0 +1,64 @@
+//! The typed tree: the syntax tree of each class together with what the typer learned
+//! about it. The code generator reads only this.
+//!
+//! Rather than copy every node, the typer records, for each identifier or dotted name it
+//! resolved, a [`Binding`] keyed by the node's [`NodeId`]. A `Field` node whose whole
+//! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
+
+use std::collections::HashMap;
+
+use crate::ast::{Module, NodeId, TypePath};
+use crate::error::FileId;
+
+/// What a name in an expression refers to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Binding {
+    /// A parameter or `var` of the enclosing function, or of a function enclosing it
+    /// (a closure's captured variable). Flash 8 scopes a `var` to its whole function.
+    Local(String),
+    /// An instance member of the current class or an ancestor, intrinsic ones included
+    /// (`seg0`, `_xmouse`, `onEnterFrame`): compiled as `this.name`.
+    Member(String),
+    /// A static member reached without its class name: compiled as `Class.name`.
+    Static { class: TypePath, name: String },
+    /// A class or interface, by its full path: `Math`, `flash.geom.Point`.
+    Class(TypePath),
+    /// A top-level function or variable (`trace`, `getTimer`, `_root`, `_global`, ...).
+    Global(String),
+}
+
+/// The static type the typer gave an expression. `Dynamic` is MTASC's unknown type,
+/// which accepts everything.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Type {
+    Dynamic,
+    Void,
+    Class(TypePath),
+    /// A function value (MTASC's `Function`, with its signature when known).
+    Function { params: Vec<Type>, ret: Box<Type> },
+}
+
+/// One class, ready for code generation.
+#[derive(Clone, Debug)]
+pub struct TypedClass {
+    pub file: FileId,
+    pub module: Module,
+    /// Full path of the class itself.
+    pub path: TypePath,
+    /// Full path of the superclass (`None` for a root class, `Object` itself, interfaces).
+    pub superclass: Option<TypePath>,
+    /// Full paths of the implemented interfaces (or, for an interface, the extended ones).
+    pub interfaces: Vec<TypePath>,
+    pub bindings: HashMap<NodeId, Binding>,
+    /// Types of the expressions the typer typed, where the code generator may care.
+    pub types: HashMap<NodeId, Type>,
+}
+
+/// Everything to be compiled, in generation order (a class after its superclass and
+/// interfaces). Intrinsic classes are not in `classes`: they generate no code.
+#[derive(Clone, Debug, Default)]
+pub struct TypedProgram {
+    pub classes: Vec<TypedClass>,
+    /// With `-main`: the class whose `static function main` is called from the frame.
+    pub main_class: Option<TypePath>,
+}
