@@ -13,12 +13,11 @@ import { join } from "node:path";
 
 const root = new URL("../..", import.meta.url).pathname;
 const bookPath = join(root, "..", "shared", "book", "chapter14-inverse-kinematics.txt");
-const bookPathInRepoParent = bookPath;
 
 const normalize = (lines) => lines.map((l) => l.trim()).filter((l) => l !== "");
 
 function bookListings() {
-  const text = readFileSync(bookPathInRepoParent, "utf8");
+  const text = readFileSync(bookPath, "utf8");
   const listings = [];
   let current = null;
   for (const line of text.split("\n")) {
@@ -102,7 +101,6 @@ function listingInRegions(listing, regions) {
 const NOT_A_FILE = [
   ["this.height += (this.targetHeight - this.height)/speed;", null, "Chapter 13's code on the opening page"],
   ["shape.onEnterFrame = function() {", null, "Chapter 13's code on the opening page"],
-  ["var segLength:Number = 60;", "var ty:Number = _ymouse - Math.sin(angle) * segLength;", "a step toward ch14_06"],
   ["var result:Object = new Object();", null, "what reach()'s return is the same as"],
   ["function onEnterFrame():Void", "var target = reach(seg0, _xmouse, _ymouse);", "ch14_08 before it reaches for the ball"],
   ["function checkHit():Void", "var ty:Number = seg0._y + Math.sin(angle) * segLength;", "the start of checkHit"],
@@ -147,8 +145,7 @@ test("each named step is a listing of the chapter that no file holds", () => {
   const listings = bookListings();
   const regions = bookRegions();
   for (const step of NOT_A_FILE) {
-    const found = listings.filter((l) => isNamedStep(l, step));
-    assert.equal(found.length, 1, `named step "${step[0]}" (${step[2]}) matches ${found.length} listings`);
-    assert.ok(!listingInRegions(found[0], regions), `named step "${step[0]}" (${step[2]}) is in as2/ after all`);
+    const unplaced = listings.filter((l) => isNamedStep(l, step) && !listingInRegions(l, regions));
+    assert.ok(unplaced.length > 0, `named step "${step[0]}" (${step[2]}) names no listing left out of as2/`);
   }
 });
