@@ -103,7 +103,6 @@ const NOT_A_FILE = [
   ["shape.onEnterFrame = function() {", null, "Chapter 13's code on the opening page"],
   ["var result:Object = new Object();", null, "what reach()'s return is the same as"],
   ["function onEnterFrame():Void", "var target = reach(seg0, _xmouse, _ymouse);", "ch14_08 before it reaches for the ball"],
-  ["function checkHit():Void", "var ty:Number = seg0._y + Math.sin(angle) * segLength;", "the start of checkHit"],
   ["var dx:Number = tx - ball._x;", "// reaction goes here", "the start of checkHit, after the page break"],
   ["B = Math.acos((a * a + c * c - b * b) / (2 * a * c));", null, "the formula in ActionScript"],
   ["A = Math.acos((b * b + c * c - a * a) / (2 * b * c));", null, "the chapter's formula summary"],
