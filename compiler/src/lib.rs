@@ -18,3 +18,119 @@ pub mod tast;
 pub mod codegen;
 pub mod swfgen;
 pub mod options;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use error::{PosStyle, SourceMap};
+use options::Options;
+
+/// What a successful run produced, for `main` to print.
+#[derive(Debug, Default)]
+pub struct CompileOutput {
+    /// Warnings, already rendered in MTASC's format.
+    pub warnings: Vec<String>,
+    /// Lines `-v` prints to stdout.
+    pub verbose: Vec<String>,
+    /// The SWF written, if any (`None` when neither `-swf` nor `-out` was given).
+    pub written: Option<PathBuf>,
+}
+
+/// A failed run: the warnings seen before, and the error, rendered in MTASC's format.
+#[derive(Debug)]
+pub struct CompileError {
+    pub warnings: Vec<String>,
+    pub message: String,
+}
+
+impl CompileError {
+    fn plain(message: impl Into<String>) -> CompileError {
+        CompileError { warnings: Vec::new(), message: message.into() }
+    }
+}
+
+/// Runs the whole pipeline: class path, typer (which parses), code generator, SWF writer.
+/// The output file is written only when everything succeeded.
+pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
+    let started = Instant::now();
+    let style = if opts.msvc { PosStyle::Msvc } else { PosStyle::Java };
+    let output_path = opts.output_path().cloned();
+    let input = read_input_swf(opts)?;
+    let version = swfgen::effective_version(opts.version, input.as_deref()).map_err(|e| CompileError::plain(e.to_string()))?;
+
+    let mut sources = SourceMap::default();
+    let checked = pipeline::typecheck(opts, version, &mut sources);
+    let render = |d: &error::Diagnostic| sources.render(d, style);
+    let (program, warnings) = match checked {
+        Ok((program, warnings)) => (program, warnings.iter().map(render).collect::<Vec<_>>()),
+        Err((error, warnings)) => {
+            return Err(CompileError { warnings: warnings.iter().map(render).collect(), message: render(&error) });
+        }
+    };
+    let mut output = CompileOutput { warnings, ..CompileOutput::default() };
+    if opts.verbose {
+        output.verbose.push(format!("Classpath : {}", opts.class_paths.join(";")));
+    }
+
+    if let Some(path) = output_path {
+        let codegen_options = codegen::CodegenOptions::from_options(opts, version);
+        let generated = codegen::generate(&program, &sources, &codegen_options)
+            .map_err(|e| CompileError { warnings: output.warnings.clone(), message: render(&e) })?;
+        let plan = swfgen::SwfPlan {
+            classes: &generated.classes,
+            main: generated.main.as_deref(),
+            header: opts.header.as_ref(),
+            input: input.as_deref(),
+            version: Some(version),
+            frame: opts.frame,
+            keep: opts.keep,
+        };
+        let bytes = swfgen::build(&plan).map_err(|e| CompileError { warnings: output.warnings.clone(), message: e.to_string() })?;
+        swfgen::write_atomically(&path, &bytes).map_err(|e| CompileError {
+            warnings: output.warnings.clone(),
+            message: format!("Cannot write {}: {e}", path.display()),
+        })?;
+        output.written = Some(path);
+    }
+    if opts.verbose {
+        output.verbose.push(format!("Time spent : {}", started.elapsed().as_secs_f64()));
+    }
+    Ok(output)
+}
+
+/// The `-swf` file's bytes when it is to be updated. With `-header` a missing file means
+/// "make a new SWF" (MTASC never reads it then); an existing one is updated, its size and
+/// frame rate replaced by the header's.
+fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
+    let Some(path) = &opts.swf else {
+        if opts.out.is_some() && opts.header.is_none() {
+            return Err(CompileError::plain("-out needs an input SWF (-swf <file>) or -header to create one"));
+        }
+        return Ok(None);
+    };
+    match std::fs::read(path) {
+        Ok(bytes) => Ok(Some(bytes)),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound && opts.header.is_some() => Ok(None),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(CompileError::plain(format!(
+            "Input SWF not found: {} (give -header w:h:fps to create a new SWF)",
+            path.display()
+        ))),
+        Err(e) => Err(CompileError::plain(format!("Cannot read input SWF {}: {e}", path.display()))),
+    }
+}
+
+/// The front half of the pipeline (class path and typer), kept apart from the back half.
+mod pipeline {
+    use crate::error::{Diagnostic, SourceMap};
+    use crate::options::Options;
+    use crate::tast::TypedProgram;
+
+    pub type Checked = Result<(TypedProgram, Vec<Diagnostic>), (Diagnostic, Vec<Diagnostic>)>;
+
+    pub fn typecheck(opts: &Options, _version: u8, _sources: &mut SourceMap) -> Checked {
+        if opts.files.is_empty() && opts.packs.is_empty() {
+            return Ok((TypedProgram::default(), Vec::new()));
+        }
+        Err((Diagnostic::plain("the typer is not part of this build yet"), Vec::new()))
+    }
+}

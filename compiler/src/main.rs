@@ -1,1 +1,50 @@
-fn main() {}
+//! `as2c`: MTASC's command line. Exit codes: 0 success, 1 compile error, 2 bad usage.
+
+use std::process::ExitCode;
+
+use as2c::options::{usage, Options};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let options = match Options::parse(&args) {
+        Ok(options) => options,
+        Err(e) => {
+            eprintln!("as2c: {e}");
+            eprint!("{}", usage());
+            return ExitCode::from(2);
+        }
+    };
+    if options.help {
+        print!("{}", usage());
+        return ExitCode::SUCCESS;
+    }
+    if options.files.is_empty() && options.packs.is_empty() && options.output_path().is_none() {
+        eprint!("{}", usage());
+        return ExitCode::from(2);
+    }
+    run(&options)
+}
+
+fn run(options: &Options) -> ExitCode {
+    match as2c::compile(options) {
+        Ok(output) => {
+            for warning in &output.warnings {
+                eprintln!("{warning}");
+            }
+            for line in &output.verbose {
+                println!("{line}");
+            }
+            if output.written.is_none() {
+                eprintln!("as2c: no -swf or -out given: classes checked, no SWF written");
+            }
+            ExitCode::SUCCESS
+        }
+        Err(error) => {
+            for warning in &error.warnings {
+                eprintln!("{warning}");
+            }
+            eprintln!("{}", error.message);
+            ExitCode::from(1)
+        }
+    }
+}
