@@ -73,7 +73,7 @@ pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
     }
 
     if let Some(path) = output_path {
-        let codegen_options = codegen::CodegenOptions::from_options(opts, version);
+        let codegen_options = codegen::CodegenOptions::from_options(opts, version, excluded_classes(opts));
         let generated = codegen::generate(&program, &sources, &codegen_options)
             .map_err(|e| CompileError { warnings: output.warnings.clone(), message: render(&e) })?;
         let plan = swfgen::SwfPlan {
@@ -96,6 +96,17 @@ pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
         output.verbose.push(format!("Time spent : {}", started.elapsed().as_secs_f64()));
     }
     Ok(output)
+}
+
+/// `-exclude` entries: each argument is a file listing classes one a line, or (as MTASC
+/// falls back to) the class names themselves, `;`-separated.
+fn excluded_classes(opts: &Options) -> Vec<String> {
+    let mut entries = Vec::new();
+    for arg in &opts.excludes {
+        let text = std::fs::read_to_string(arg).unwrap_or_else(|_| arg.replace(';', "\n"));
+        entries.extend(text.lines().map(str::trim).filter(|l| !l.is_empty()).map(str::to_string));
+    }
+    entries
 }
 
 /// The `-swf` file's bytes when it is to be updated. With `-header` a missing file means

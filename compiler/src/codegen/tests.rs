@@ -1,0 +1,663 @@
+//! Code generation tests on typed programs built by hand: the generated actions are
+//! decoded back with the `swf` crate, listed, and (for control flow) run on a tiny AVM1
+//! subset interpreter.
+
+use std::collections::HashMap;
+
+use swf::avm1::read::Reader;
+use swf::avm1::types::{Action, Value};
+
+use super::*;
+use crate::ast::*;
+use crate::error::{FileId, SourceFile};
+use crate::tast::Binding;
+
+mod vm;
+
+// ----- building typed programs -----
+
+#[derive(Default)]
+struct Build {
+    next: u32,
+    bindings: HashMap<NodeId, Binding>,
+}
+
+fn p() -> Pos {
+    Pos::new(FileId(0), 0, 0)
+}
+
+impl Build {
+    fn e(&mut self, kind: ExprKind) -> Expr {
+        self.next += 1;
+        Expr { id: NodeId(self.next), kind, pos: p() }
+    }
+    fn bound(&mut self, name: &str, binding: Binding) -> Expr {
+        let e = self.e(ExprKind::Ident(name.into()));
+        self.bindings.insert(e.id, binding);
+        e
+    }
+    fn local(&mut self, name: &str) -> Expr {
+        self.bound(name, Binding::Local(name.into()))
+    }
+    fn member(&mut self, name: &str) -> Expr {
+        self.bound(name, Binding::Member(name.into()))
+    }
+    fn global(&mut self, name: &str) -> Expr {
+        self.bound(name, Binding::Global(name.into()))
+    }
+    fn class_ref(&mut self, name: &str) -> Expr {
+        self.bound(name, Binding::Class(TypePath::simple(name)))
+    }
+    fn int(&mut self, n: i32) -> Expr {
+        self.e(ExprKind::Int(n))
+    }
+    fn str(&mut self, s: &str) -> Expr {
+        self.e(ExprKind::String(s.into()))
+    }
+    fn field(&mut self, object: Expr, name: &str) -> Expr {
+        self.e(ExprKind::Field(Box::new(object), name.into()))
+    }
+    fn bin(&mut self, op: BinaryOp, a: Expr, b: Expr) -> Expr {
+        self.e(ExprKind::Binary(op, Box::new(a), Box::new(b)))
+    }
+    fn call(&mut self, callee: Expr, args: Vec<Expr>) -> Expr {
+        self.e(ExprKind::Call(Box::new(callee), args))
+    }
+    fn assign(&mut self, target: Expr, value: Expr) -> Expr {
+        self.e(ExprKind::Assign { op: None, target: Box::new(target), value: Box::new(value) })
+    }
+    fn trace(&mut self, value: Expr) -> Stmt {
+        let t = self.global("trace");
+        let c = self.call(t, vec![value]);
+        expr_stmt(c)
+    }
+}
+
+fn stmt(kind: StmtKind) -> Stmt {
+    Stmt { kind, pos: p() }
+}
+fn expr_stmt(e: Expr) -> Stmt {
+    stmt(StmtKind::Expr(e))
+}
+fn var(name: &str, init: Option<Expr>) -> Stmt {
+    stmt(StmtKind::Var(vec![VarDecl { name: name.into(), ty: None, init, pos: p() }]))
+}
+fn block(stmts: Vec<Stmt>) -> Block {
+    Block { stmts, pos: p() }
+}
+fn function(params: &[&str], body: Vec<Stmt>) -> Function {
+    Function {
+        name: None,
+        params: params.iter().map(|n| Param { name: n.to_string(), ty: None, pos: p() }).collect(),
+        ret: None,
+        body: Some(block(body)),
+        pos: p(),
+    }
+}
+fn method(name: &str, is_static: bool, func: Function) -> Member {
+    Member::Function(FunctionMember { name: name.into(), kind: AccessorKind::Normal, is_static, visibility: Visibility::Public, func, pos: p() })
+}
+fn accessor(name: &str, kind: AccessorKind, func: Function) -> Member {
+    Member::Function(FunctionMember { name: name.into(), kind, is_static: false, visibility: Visibility::Public, func, pos: p() })
+}
+fn field_var(name: &str, is_static: bool, init: Option<Expr>) -> Member {
+    Member::Var(VarMember { name: name.into(), ty: None, init, is_static, visibility: Visibility::Public, pos: p() })
+}
+
+fn path(dotted: &str) -> TypePath {
+    let mut parts: Vec<String> = dotted.split('.').map(str::to_string).collect();
+    let name = parts.pop().unwrap();
+    TypePath { package: parts, name }
+}
+
+fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>) -> TypedClass {
+    let path = path(dotted);
+    TypedClass {
+        file: FileId(0),
+        module: Module {
+            imports: Vec::new(),
+            class: ClassDecl {
+                path: path.clone(),
+                is_interface: false,
+                is_intrinsic: false,
+                is_dynamic: false,
+                extends: Vec::new(),
+                implements: Vec::new(),
+                members,
+                pos: p(),
+                name_pos: p(),
+            },
+        },
+        path,
+        superclass: superclass.map(self::path),
+        interfaces: Vec::new(),
+        bindings: b.bindings,
+        types: HashMap::new(),
+    }
+}
+
+fn options() -> CodegenOptions {
+    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Vec::new() }
+}
+
+fn sources() -> SourceMap {
+    let mut map = SourceMap::default();
+    map.add(SourceFile::new("T.as", "class T {\n}\n"));
+    map
+}
+
+fn compile(classes: Vec<TypedClass>, opts: &CodegenOptions) -> Generated {
+    let program = TypedProgram { classes, main_class: None };
+    generate(&program, &sources(), opts).expect("generates")
+}
+
+// ----- listing the generated actions -----
+
+/// One line per action, constants resolved, function bodies indented under their header.
+fn listing(bytes: &[u8]) -> Vec<String> {
+    let mut lines = Vec::new();
+    list_into(bytes, &[], "", &mut lines);
+    lines
+}
+
+fn list_into(bytes: &[u8], outer_pool: &[String], indent: &str, lines: &mut Vec<String>) {
+    let mut pool: Vec<String> = outer_pool.to_vec();
+    let mut reader = Reader::new(bytes, 8);
+    while !reader.get_ref().is_empty() {
+        let action = reader.read_action().expect("decodable action");
+        let text = match &action {
+            Action::ConstantPool(p) => {
+                pool = p.strings.iter().map(|s| s.to_string_lossy(swf::UTF_8)).collect();
+                format!("pool {}", pool.join(","))
+            }
+            Action::Push(push) => {
+                let values: Vec<String> = push.values.iter().map(|v| value_text(v, &pool)).collect();
+                format!("push {}", values.join(", "))
+            }
+            Action::DefineFunction2(f) => {
+                let params: Vec<String> = f
+                    .params
+                    .iter()
+                    .map(|p| match p.register_index {
+                        Some(r) => format!("{}:r{}", p.name.to_string_lossy(swf::UTF_8), r),
+                        None => p.name.to_string_lossy(swf::UTF_8),
+                    })
+                    .collect();
+                lines.push(format!("{indent}function({}) regs={} flags={:?}", params.join(","), f.register_count, f.flags));
+                list_into(f.actions, &pool, &format!("{indent}  "), lines);
+                continue;
+            }
+            Action::StoreRegister(s) => format!("store r{}", s.register),
+            Action::Jump(j) => format!("jump {}", j.offset),
+            Action::If(i) => format!("if {}", i.offset),
+            Action::End => "end".into(),
+            other => format!("{other:?}"),
+        };
+        lines.push(format!("{indent}{text}"));
+    }
+}
+
+fn value_text(value: &Value, pool: &[String]) -> String {
+    match value {
+        Value::ConstantPool(i) => format!("'{}'", pool[*i as usize]),
+        Value::Str(s) => format!("\"{}\"", s.to_string_lossy(swf::UTF_8)),
+        Value::Register(r) => format!("r{r}"),
+        Value::Int(i) => i.to_string(),
+        Value::Double(d) => format!("{d}d"),
+        Value::Bool(b) => b.to_string(),
+        Value::Null => "null".into(),
+        Value::Undefined => "undefined".into(),
+        Value::Float(f) => format!("{f}f"),
+    }
+}
+
+/// The listing of the one method `name` of the first class (its body lines, unindented).
+fn method_listing(generated: &Generated, name: &str) -> Vec<String> {
+    let lines = listing(&generated.classes[0].actions);
+    let start = lines.iter().position(|l| l.starts_with(&format!("push r2, '{name}'")) || l.ends_with(&format!("'{name}'"))).expect("method stored");
+    let header = lines[start + 1..].iter().position(|l| l.starts_with("function(")).expect("function") + start + 1;
+    let mut body = vec![lines[header].clone()];
+    body.extend(lines[header + 1..].iter().take_while(|l| l.starts_with("  ")).map(|l| l[2..].to_string()));
+    body
+}
+
+// ----- class layout -----
+
+#[test]
+fn class_layout_follows_mtasc() {
+    let mut b = Build::default();
+    let one = b.int(1);
+    let members = vec![
+        field_var("x", false, Some(one)),
+        method("C", false, function(&[], vec![])),
+        method("m", false, function(&[], vec![])),
+        method("s", true, function(&[], vec![])),
+    ];
+    let generated = compile(vec![class(b, "a.b.C", Some("Base"), members)], &options());
+    assert_eq!(generated.classes.len(), 1);
+    assert_eq!(generated.classes[0].export_name, "__Packages.a.b.C");
+    let lines = listing(&generated.classes[0].actions);
+    let expected_start = [
+        "pool a,b,C,_global,Object,Base,prototype,m,s,ASSetPropFlags,x",
+        // if (!a.b.C) { ...
+        "push 'a'", "GetVariable", "push 'b'", "GetMember", "push 'C'", "GetMember", "Not", "Not",
+    ];
+    assert_eq!(&lines[..expected_start.len()], expected_start);
+    let text = lines.join("\n");
+    // Packages a and a.b created under _global when missing.
+    assert!(text.contains("push 'a'\nGetVariable\nNot\nNot\nif 20\npush '_global'\nGetVariable\npush 'a', 0, 'Object'\nNewObject\nSetMember"), "{text}");
+    assert!(text.contains("push '_global'\nGetVariable\npush 'a'\nGetMember\npush 'b', 0, 'Object'\nNewObject\nSetMember"), "{text}");
+    // _global.a.b.C = constructor, kept in register 1, calling super() itself.
+    assert!(text.contains("push '_global'\nGetVariable\npush 'a'\nGetMember\npush 'b'\nGetMember\npush 'C'\nfunction() regs=2"), "{text}");
+    assert!(text.contains("  push 0, r1, undefined\n  CallMethod\n  Pop\nstore r1\nSetMember"), "{text}");
+    // C extends Base, prototype in register 2.
+    assert!(text.contains("push r1, 'Base'\nGetVariable\nExtends\npush r1, 'prototype'\nGetMember\nstore r2\nPop"), "{text}");
+    // methods: instance on the prototype, static on the class.
+    assert!(text.contains("push r2, 'm'\nfunction()"), "{text}");
+    assert!(text.contains("push r1, 's'\nfunction()"), "{text}");
+    // ASSetPropFlags(prototype, null, 1), then the initialiser on the prototype.
+    assert!(text.contains("push 1, null, r2, 3, 'ASSetPropFlags'\nCallFunction\nPop\npush r2, 'x', 1\nSetMember\nend"), "{text}");
+}
+
+#[test]
+fn the_definition_is_skipped_when_the_class_exists() {
+    let generated = compile(vec![class(Build::default(), "C", None, vec![])], &options());
+    let bytes = &generated.classes[0].actions;
+    let lines = listing(bytes);
+    // push 'C' GetVariable Not Not If: the If jumps to the final End.
+    let if_line = lines.iter().position(|l| l.starts_with("if ")).unwrap();
+    let offset: usize = lines[if_line][3..].parse().unwrap();
+    let mut reader = Reader::new(bytes, 8);
+    for _ in 0..=if_line {
+        reader.read_action().unwrap();
+    }
+    assert_eq!(reader.get_ref().len(), offset + 1, "jump lands on End");
+}
+
+#[test]
+fn swf6_wires_the_prototype_chain_by_hand() {
+    let mut opts = options();
+    opts.version = 6;
+    let generated = compile(vec![class(Build::default(), "C", Some("B"), vec![])], &opts);
+    let text = listing(&generated.classes[0].actions).join("\n");
+    assert!(!text.contains("Extends"));
+    assert!(text.contains("push r1, 'prototype'\nGetMember\npush '__proto__', 'B'\nGetVariable\npush 'prototype'\nGetMember\nSetMember"), "{text}");
+    assert!(text.contains("push '__constructor__', 'B'\nGetVariable\nSetMember"), "{text}");
+}
+
+#[test]
+fn accessors_become_add_property() {
+    let mut b = Build::default();
+    let v = b.member("v");
+    let ret = stmt(StmtKind::Return(Some(v)));
+    let members = vec![
+        accessor("size", AccessorKind::Getter, function(&[], vec![ret])),
+        accessor("size", AccessorKind::Setter, function(&["n"], vec![])),
+        accessor("only", AccessorKind::Getter, function(&[], vec![])),
+    ];
+    let generated = compile(vec![class(b, "C", None, members)], &options());
+    let text = listing(&generated.classes[0].actions).join("\n");
+    assert!(text.contains("push r2, '__get__size'\nfunction()"), "{text}");
+    assert!(text.contains("push r2, '__set__size'\nfunction(n:r2)"), "{text}");
+    // The setter returns the getter's value.
+    assert!(text.contains("  push 0, r1, '__get__size'\n  CallMethod\n  Return"), "{text}");
+    assert!(text.contains("push r2, '__set__size'\nGetMember\npush r2, '__get__size'\nGetMember\npush 'size', 3, r2, 'addProperty'\nCallMethod\nPop"), "{text}");
+    // A getter alone gets an empty function as setter.
+    assert!(text.contains("DefineFunction(DefineFunction { name: \"\", params: [], actions: [] })\npush r2, '__get__only'\nGetMember\npush 'only', 3"), "{text}");
+}
+
+#[test]
+fn interfaces_use_implements_op() {
+    let mut c = class(Build::default(), "C", None, vec![]);
+    c.interfaces = vec![path("I"), path("p.J")];
+    let text = listing(&compile(vec![c], &options()).classes[0].actions).join("\n");
+    assert!(text.contains("push 'I'\nGetVariable\npush 'p'\nGetVariable\npush 'J'\nGetMember\npush 2, r1\nImplementsOp"), "{text}");
+}
+
+#[test]
+fn group_puts_every_class_in_one_block() {
+    let mut opts = options();
+    opts.group = true;
+    let generated = compile(vec![class(Build::default(), "p.A", None, vec![]), class(Build::default(), "p.B", None, vec![])], &opts);
+    assert_eq!(generated.classes.len(), 1);
+    assert_eq!(generated.classes[0].export_name, "__Packages.MTASC");
+    let text = listing(&generated.classes[0].actions).join("\n");
+    assert_eq!(text.matches("pool ").count(), 1);
+    assert_eq!(text.matches("'Object'").count(), 1, "package p registered once: {text}");
+}
+
+#[test]
+fn excluded_and_intrinsic_classes_generate_nothing() {
+    let mut opts = options();
+    opts.excluded = vec!["x.*".into(), "Skip".into()];
+    let mut intrinsic = class(Build::default(), "Native", None, vec![]);
+    intrinsic.module.class.is_intrinsic = true;
+    let generated = compile(
+        vec![class(Build::default(), "x.y.A", None, vec![]), class(Build::default(), "Skip", None, vec![]), intrinsic, class(Build::default(), "Kept", None, vec![])],
+        &opts,
+    );
+    let names: Vec<&str> = generated.classes.iter().map(|c| c.export_name.as_str()).collect();
+    assert_eq!(names, ["__Packages.Kept"]);
+}
+
+#[test]
+fn main_call_passes_the_timeline() {
+    let mut opts = options();
+    opts.main = true;
+    let members = vec![method("main", true, function(&["mc"], vec![]))];
+    let generated = compile(vec![class(Build::default(), "app.Main", None, members)], &opts);
+    let lines = listing(generated.main.as_ref().unwrap());
+    assert_eq!(
+        lines,
+        [
+            "pool MTASC_MAIN,this,app,Main,main",
+            "push 'MTASC_MAIN'", "store r0", "Pop",
+            "push 'this'", "GetVariable",
+            "push 1, 'app'", "GetVariable", "push 'Main'", "GetMember", "push 'main'", "CallMethod", "Pop", "end",
+        ]
+    );
+}
+
+#[test]
+fn main_without_entry_point_is_an_error() {
+    let mut opts = options();
+    opts.main = true;
+    let program = TypedProgram { classes: vec![class(Build::default(), "C", None, vec![])], main_class: None };
+    let error = generate(&program, &sources(), &opts).unwrap_err();
+    assert_eq!(error.message, "Main entry point not found");
+}
+
+// ----- method bodies -----
+
+/// The book's first example: dx/dy from the mouse, atan2, rotation in degrees.
+#[test]
+fn book_example_compiles_to_registers_and_member_accesses() {
+    let mut b = Build::default();
+    let xm = b.member("_xmouse");
+    let seg0 = b.member("seg0");
+    let seg0x = b.field(seg0, "_x");
+    let dx_init = b.bin(BinaryOp::Sub, xm, seg0x);
+    let math = b.class_ref("Math");
+    let atan2 = b.field(math, "atan2");
+    let (dy, dx) = (b.local("dy"), b.local("dx"));
+    let angle_init = b.call(atan2, vec![dy, dx]);
+    let seg0 = b.member("seg0");
+    let rot = b.field(seg0, "_rotation");
+    let angle = b.local("angle");
+    let math = b.class_ref("Math");
+    let pi = b.field(math, "PI");
+    let c180 = b.int(180);
+    let times = b.bin(BinaryOp::Mul, angle, c180);
+    let degrees = b.bin(BinaryOp::Div, times, pi);
+    let set_rot = b.assign(rot, degrees);
+    let body = vec![var("dx", Some(dx_init)), var("angle", Some(angle_init)), expr_stmt(set_rot)];
+    let members = vec![method("onEnterFrame", false, function(&[], body))];
+    let generated = compile(vec![class(b, "Ch", Some("MovieClip"), members)], &options());
+    assert_eq!(
+        method_listing(&generated, "onEnterFrame"),
+        [
+            "function() regs=4 flags=FunctionFlags(PRELOAD_THIS | SUPPRESS_ARGUMENTS | SUPPRESS_SUPER)",
+            "push r1, '_xmouse'", "GetMember", "push r1, 'seg0'", "GetMember", "push '_x'", "GetMember", "Subtract", "store r2", "Pop",
+            "push r2, 'dy'", "GetVariable", "push 2, 'Math'", "GetVariable", "push 'atan2'", "CallMethod", "store r3", "Pop",
+            "push r1, 'seg0'", "GetMember", "push '_rotation', r3, 180", "Multiply", "push 'Math'", "GetVariable", "push 'PI'", "GetMember", "Divide", "SetMember",
+        ]
+    );
+}
+
+#[test]
+fn a_local_captured_by_a_closure_lives_in_a_variable() {
+    let mut b = Build::default();
+    let zero = b.int(0);
+    let n_inner = b.local("n");
+    let bump = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(n_inner) });
+    let closure = b.e(ExprKind::Function(Box::new(function(&[], vec![expr_stmt(bump)]))));
+    let body = vec![var("n", Some(zero)), var("k", None), var("g", Some(closure))];
+    let members = vec![method("f", false, function(&["p"], body))];
+    let generated = compile(vec![class(b, "C", None, members)], &options());
+    let lines = method_listing(&generated, "f");
+    assert_eq!(lines[0], "function(p:r1) regs=4 flags=FunctionFlags(SUPPRESS_THIS | SUPPRESS_ARGUMENTS | SUPPRESS_SUPER)");
+    assert_eq!(&lines[1..3], ["push 'n', 0", "DefineLocal"]);
+    // k: register 2, no code. g: register 3 holding the closure.
+    assert!(lines.iter().any(|l| l == "store r3"));
+    assert!(!lines.iter().any(|l| l == "store r2"));
+    // Inside the closure n is reached by name.
+    assert!(lines.iter().any(|l| l == "  push 'n', 'n'"), "{lines:#?}");
+}
+
+#[test]
+fn this_arguments_super_are_preloaded_only_when_used() {
+    let mut b = Build::default();
+    let args = b.global("arguments");
+    let len = b.field(args, "length");
+    let ret = stmt(StmtKind::Return(Some(len)));
+    let sup = b.e(ExprKind::Super);
+    let sup_m = b.field(sup, "m");
+    let call = b.call(sup_m, vec![]);
+    let members = vec![method("f", false, function(&[], vec![ret])), method("g", false, function(&[], vec![expr_stmt(call)]))];
+    let generated = compile(vec![class(b, "C", Some("B"), members)], &options());
+    let f = method_listing(&generated, "f");
+    assert_eq!(f[0], "function() regs=2 flags=FunctionFlags(SUPPRESS_THIS | PRELOAD_ARGUMENTS | SUPPRESS_SUPER)");
+    assert_eq!(&f[1..], ["push r1, 'length'", "GetMember", "Return"]);
+    let g = method_listing(&generated, "g");
+    assert_eq!(g[0], "function() regs=2 flags=FunctionFlags(SUPPRESS_THIS | SUPPRESS_ARGUMENTS | PRELOAD_SUPER)");
+    assert_eq!(&g[1..], ["push 0, r1, 'm'", "CallMethod", "Pop"]);
+}
+
+#[test]
+fn this_index_with_a_computed_name() {
+    let mut b = Build::default();
+    let this = b.e(ExprKind::This);
+    let seg = b.str("seg");
+    let i = b.local("i");
+    let name = b.bin(BinaryOp::Add, seg, i);
+    let index = b.e(ExprKind::Index(Box::new(this), Box::new(name)));
+    let ret = stmt(StmtKind::Return(Some(index)));
+    let members = vec![method("f", false, function(&["i"], vec![ret]))];
+    let generated = compile(vec![class(b, "C", None, members)], &options());
+    assert_eq!(&method_listing(&generated, "f")[1..], ["push r1, 'seg', r2", "Add2", "GetMember", "Return"]);
+}
+
+#[test]
+fn object_literal_and_casts() {
+    let mut b = Build::default();
+    let (tx, ty) = (b.local("tx"), b.local("ty"));
+    let obj = b.e(ExprKind::Object(vec![("tx".into(), tx), ("ty".into(), ty)]));
+    let ret = stmt(StmtKind::Return(Some(obj)));
+    let string = b.class_ref("String");
+    let x = b.local("tx");
+    let to_string = b.call(string, vec![x]);
+    let clip = b.class_ref("MovieClip");
+    let y = b.local("ty");
+    let to_clip = b.call(clip, vec![y]);
+    let members = vec![
+        method("f", false, function(&["tx", "ty"], vec![ret])),
+        method("g", false, function(&["tx", "ty"], vec![expr_stmt(to_string), expr_stmt(to_clip)])),
+    ];
+    let generated = compile(vec![class(b, "C", None, members)], &options());
+    assert_eq!(&method_listing(&generated, "f")[1..], ["push 'tx', r1, 'ty', r2, 2", "InitObject", "Return"]);
+    assert_eq!(&method_listing(&generated, "g")[1..], ["push r1", "ToString", "Pop", "push 'MovieClip'", "GetVariable", "push r2", "CastOp", "Pop"]);
+}
+
+// ----- running generated code -----
+
+/// Compiles `static function run()` of a class made of `body` and runs it; returns the traces.
+fn run(b: Build, params: &[&str], body: Vec<Stmt>, args: Vec<vm::V>) -> Vec<String> {
+    run_with(b, params, body, args, &options())
+}
+
+fn run_with(b: Build, params: &[&str], body: Vec<Stmt>, args: Vec<vm::V>, opts: &CodegenOptions) -> Vec<String> {
+    let generated = compile(vec![class(b, "T", None, vec![method("run", true, function(params, body))])], opts);
+    let mut machine = vm::Vm::default();
+    machine.run_block(&generated.classes[0].actions).expect("class defined");
+    machine.call_static("T", "run", args).expect("run");
+    machine.traces
+}
+
+fn num(n: f64) -> vm::V {
+    vm::V::Num(n)
+}
+
+#[test]
+fn for_loop_counts() {
+    let mut b = Build::default();
+    let zero = b.int(0);
+    let (i1, n) = (b.local("i"), b.local("n"));
+    let cond = b.bin(BinaryOp::Lt, i1, n);
+    let i2 = b.local("i");
+    let inc = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(i2) });
+    let i3 = b.local("i");
+    let body = b.trace(i3);
+    let for_stmt = stmt(StmtKind::For {
+        init: Some(ForInit::Var(vec![VarDecl { name: "i".into(), ty: None, init: Some(zero), pos: p() }])),
+        cond: Some(cond),
+        update: vec![inc],
+        body: Box::new(body),
+    });
+    assert_eq!(run(b, &["n"], vec![for_stmt], vec![num(3.0)]), ["0", "1", "2"]);
+}
+
+#[test]
+fn while_with_break_and_continue() {
+    // var i = 0; while (true) { i++; if (i == 2) continue; if (i > 4) break; trace(i); }
+    let mut b = Build::default();
+    let zero = b.int(0);
+    let t = b.e(ExprKind::Bool(true));
+    let i1 = b.local("i");
+    let inc = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(i1) });
+    let (i2, two) = (b.local("i"), b.int(2));
+    let is_two = b.bin(BinaryOp::Eq, i2, two);
+    let (i3, four) = (b.local("i"), b.int(4));
+    let past = b.bin(BinaryOp::Gt, i3, four);
+    let i4 = b.local("i");
+    let tr = b.trace(i4);
+    let body = stmt(StmtKind::Block(block(vec![
+        expr_stmt(inc),
+        stmt(StmtKind::If { cond: is_two, then: Box::new(stmt(StmtKind::Continue)), otherwise: None }),
+        stmt(StmtKind::If { cond: past, then: Box::new(stmt(StmtKind::Break)), otherwise: None }),
+        tr,
+    ])));
+    let w = stmt(StmtKind::While { cond: t, body: Box::new(body) });
+    assert_eq!(run(b, &[], vec![var("i", Some(zero)), w], vec![]), ["1", "3", "4"]);
+}
+
+#[test]
+fn switch_falls_through_and_uses_strict_equality() {
+    // switch (x) { case 1: trace("one"); case "2": trace("two"); break; default: trace("other"); }
+    let make = |x: vm::V| {
+        let mut b = Build::default();
+        let subject = b.local("x");
+        let (one, two) = (b.int(1), b.str("2"));
+        let (s1, s2, s3) = (b.str("one"), b.str("two"), b.str("other"));
+        let (t1, t2, t3) = (b.trace(s1), b.trace(s2), b.trace(s3));
+        let cases = vec![
+            SwitchCase { test: Some(one), body: vec![t1], pos: p() },
+            SwitchCase { test: Some(two), body: vec![t2, stmt(StmtKind::Break)], pos: p() },
+            SwitchCase { test: None, body: vec![t3], pos: p() },
+        ];
+        run(b, &["x"], vec![stmt(StmtKind::Switch { subject, cases })], vec![x])
+    };
+    assert_eq!(make(num(1.0)), ["one", "two"]);
+    assert_eq!(make(vm::V::Str("2".into())), ["two"]);
+    assert_eq!(make(num(2.0)), ["other"], "2 !== \"2\"");
+}
+
+#[test]
+fn logical_operators_short_circuit_with_values() {
+    // trace(a || "fallback"); trace(a && f());  where f would trace "called"
+    let mut b = Build::default();
+    let (a1, fb) = (b.local("a"), b.str("fallback"));
+    let or = b.bin(BinaryOp::Or, a1, fb);
+    let t1 = b.trace(or);
+    let a2 = b.local("a");
+    let callee = b.global("sideEffect");
+    let call = b.call(callee, vec![]);
+    let and = b.bin(BinaryOp::And, a2, call);
+    let t2 = b.trace(and);
+    assert_eq!(run(b, &["a"], vec![t1, t2], vec![num(0.0)]), ["fallback", "0"]);
+}
+
+#[test]
+fn compound_assignment_evaluates_its_object_once() {
+    // o = {n: 1}; get().n += 5 where get() traces and returns o; trace(o.n)
+    let mut b = Build::default();
+    let one = b.int(1);
+    let obj = b.e(ExprKind::Object(vec![("n".into(), one)]));
+    let get = b.global("getObject");
+    let call = b.call(get, vec![]);
+    let target = b.field(call, "n");
+    let five = b.int(5);
+    let add = b.e(ExprKind::Assign { op: Some(BinaryOp::Add), target: Box::new(target), value: Box::new(five) });
+    let o = b.global("o");
+    let on = b.field(o, "n");
+    let tr = b.trace(on);
+    let glob_o = b.global("o");
+    let set_o = b.assign(glob_o, obj);
+    let generated = compile(vec![class(b, "T", None, vec![method("run", true, function(&[], vec![expr_stmt(set_o), expr_stmt(add), tr]))])], &options());
+    let mut machine = vm::Vm::default();
+    machine.native("getObject", |vm| {
+        vm.traces.push("get".into());
+        vm.globals.get("o").cloned().unwrap_or(vm::V::Undefined)
+    });
+    machine.run_block(&generated.classes[0].actions).unwrap();
+    machine.call_static("T", "run", vec![]).unwrap();
+    assert_eq!(machine.traces, ["get", "6"]);
+}
+
+#[test]
+fn prefix_and_postfix_values() {
+    // var i = 5; trace(i++); trace(++i); trace(i);
+    let mut b = Build::default();
+    let five = b.int(5);
+    let i1 = b.local("i");
+    let post = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(i1) });
+    let i2 = b.local("i");
+    let pre = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: true, target: Box::new(i2) });
+    let i3 = b.local("i");
+    let (t1, t2, t3) = (b.trace(post), b.trace(pre), b.trace(i3));
+    assert_eq!(run(b, &[], vec![var("i", Some(five)), t1, t2, t3], vec![]), ["5", "7", "7"]);
+}
+
+#[test]
+fn for_in_visits_keys_and_break_pops_the_rest() {
+    // for (var k in o) { trace(k); break; } trace("after"); return "done"  (stack must be clean)
+    let mut b = Build::default();
+    let one = b.int(1);
+    let two = b.int(2);
+    let obj = b.e(ExprKind::Object(vec![("a".into(), one), ("b".into(), two)]));
+    let k = b.local("k");
+    let tr = b.trace(k);
+    let after = b.str("after");
+    let t_after = b.trace(after);
+    let body = stmt(StmtKind::Block(block(vec![tr, stmt(StmtKind::Break)])));
+    let loop_stmt = stmt(StmtKind::ForIn {
+        target: ForInTarget::Var(VarDecl { name: "k".into(), ty: None, init: None, pos: p() }),
+        object: obj,
+        body: Box::new(body),
+    });
+    let generated = compile(vec![class(b, "T", None, vec![method("run", true, function(&[], vec![loop_stmt, t_after]))])], &options());
+    let mut machine = vm::Vm::default();
+    machine.run_block(&generated.classes[0].actions).unwrap();
+    let depth = machine.stack.len();
+    machine.call_static("T", "run", vec![]).unwrap();
+    assert_eq!(machine.traces.len(), 2);
+    assert_eq!(machine.traces[1], "after");
+    assert_eq!(machine.stack.len(), depth + 1, "only the call's result is left");
+}
+
+#[test]
+fn trace_modes() {
+    let make = |trace: TraceMode| {
+        let mut b = Build::default();
+        let s = b.str("hi");
+        let t = b.trace(s);
+        let mut opts = options();
+        opts.trace = trace;
+        compile(vec![class(b, "T", None, vec![method("run", true, function(&[], vec![t]))])], &opts)
+    };
+    assert_eq!(&method_listing(&make(TraceMode::Action), "run")[1..], ["push 'hi'", "Trace"]);
+    assert_eq!(&method_listing(&make(TraceMode::Removed), "run")[1..], Vec::<String>::new());
+    assert_eq!(
+        &method_listing(&make(TraceMode::Function("log.Log.write".into())), "run")[1..],
+        ["push 1, 'T.as', 'T::run', 'hi', 4, 'log'", "GetVariable", "push 'Log'", "GetMember", "push 'write'", "CallMethod", "Pop"]
+    );
+}

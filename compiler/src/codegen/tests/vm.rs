@@ -1,0 +1,452 @@
+//! A tiny interpreter for the AVM1 subset the code generator emits, enough to run test
+//! programs: values, objects, registers, scopes with closures, calls, jumps, for-in.
+//! It checks control flow and stack discipline, not Flash's every coercion rule.
+
+use std::collections::HashMap;
+
+use swf::avm1::read::Reader;
+use swf::avm1::types::{Action, FunctionFlags, Value};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum V {
+    Undefined,
+    Null,
+    Bool(bool),
+    Num(f64),
+    Str(String),
+    Obj(usize),
+}
+
+type Native = fn(&mut Vm) -> V;
+
+#[derive(Clone)]
+enum Func {
+    Code { body: Vec<u8>, params: Vec<(String, u8)>, registers: u8, flags: FunctionFlags, pool: Vec<String>, scope: Vec<usize> },
+    Native(Native),
+}
+
+#[derive(Clone, Default)]
+struct Object {
+    props: Vec<(String, V)>,
+    func: Option<Func>,
+}
+
+pub struct Vm {
+    heap: Vec<Object>,
+    pub stack: Vec<V>,
+    pub traces: Vec<String>,
+    pub globals: HashMap<String, V>,
+}
+
+impl Default for Vm {
+    fn default() -> Vm {
+        let mut vm = Vm { heap: vec![Object::default()], stack: Vec::new(), traces: Vec::new(), globals: HashMap::new() };
+        vm.native("ASSetPropFlags", |_| V::Undefined);
+        vm
+    }
+}
+
+struct Frame {
+    registers: Vec<V>,
+    /// Activation objects, innermost last; the global object is searched after them.
+    scope: Vec<usize>,
+    this: V,
+}
+
+const GLOBAL: usize = 0;
+
+impl Vm {
+    pub fn native(&mut self, name: &str, f: Native) {
+        let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(f)) });
+        self.set_prop(GLOBAL, name, V::Obj(id));
+    }
+
+    fn alloc(&mut self, object: Object) -> usize {
+        self.heap.push(object);
+        self.heap.len() - 1
+    }
+
+    fn get_prop(&self, id: usize, name: &str) -> V {
+        if id == GLOBAL {
+            if let Some(v) = self.globals.get(name) {
+                return v.clone();
+            }
+        }
+        self.heap[id].props.iter().find(|(k, _)| k == name).map(|(_, v)| v.clone()).unwrap_or(V::Undefined)
+    }
+
+    fn has_prop(&self, id: usize, name: &str) -> bool {
+        (id == GLOBAL && self.globals.contains_key(name)) || self.heap[id].props.iter().any(|(k, _)| k == name)
+    }
+
+    fn set_prop(&mut self, id: usize, name: &str, value: V) {
+        if id == GLOBAL {
+            self.globals.insert(name.to_string(), value);
+            return;
+        }
+        let props = &mut self.heap[id].props;
+        match props.iter_mut().find(|(k, _)| k == name) {
+            Some(slot) => slot.1 = value,
+            None => props.push((name.to_string(), value)),
+        }
+    }
+
+    /// Runs a top-level action block (a DoInitAction body).
+    pub fn run_block(&mut self, code: &[u8]) -> Result<(), String> {
+        let mut frame = Frame { registers: vec![V::Undefined; 4], scope: Vec::new(), this: V::Undefined };
+        self.exec(code, &mut Vec::new(), &mut frame).map(|_| ())
+    }
+
+    /// Calls `_global.<class>.<method>(args)`, leaving its result on the stack.
+    pub fn call_static(&mut self, class: &str, method: &str, args: Vec<V>) -> Result<(), String> {
+        let V::Obj(c) = self.get_prop(GLOBAL, class) else { return Err(format!("no class {class}")) };
+        let f = self.get_prop(c, method);
+        let result = self.call(&f, V::Obj(c), args)?;
+        self.stack.push(result);
+        Ok(())
+    }
+
+    fn call(&mut self, f: &V, this: V, args: Vec<V>) -> Result<V, String> {
+        let V::Obj(id) = f else { return Err(format!("not a function: {f:?}")) };
+        match self.heap[*id].func.clone() {
+            Some(Func::Native(native)) => Ok(native(self)),
+            Some(Func::Code { body, params, registers, flags, mut pool, scope }) => {
+                let activation = self.alloc(Object::default());
+                let mut scope = scope;
+                scope.push(activation);
+                let mut frame = Frame { registers: vec![V::Undefined; registers.max(1) as usize], scope, this: this.clone() };
+                let mut next = 1;
+                if flags.contains(FunctionFlags::PRELOAD_THIS) {
+                    frame.registers[next] = this;
+                    next += 1;
+                }
+                if flags.contains(FunctionFlags::PRELOAD_ARGUMENTS) {
+                    let array = self.array(args.clone());
+                    frame.registers[next] = array;
+                }
+                for (i, (name, register)) in params.iter().enumerate() {
+                    let value = args.get(i).cloned().unwrap_or(V::Undefined);
+                    if *register == 0 {
+                        self.set_prop(activation, name, value);
+                    } else {
+                        frame.registers[*register as usize] = value;
+                    }
+                }
+                Ok(self.exec(&body, &mut pool, &mut frame)?.unwrap_or(V::Undefined))
+            }
+            None => Err("object is not callable".into()),
+        }
+    }
+
+    fn array(&mut self, items: Vec<V>) -> V {
+        let mut props: Vec<(String, V)> = items.iter().enumerate().map(|(i, v)| (i.to_string(), v.clone())).collect();
+        props.push(("length".into(), V::Num(items.len() as f64)));
+        V::Obj(self.alloc(Object { props, func: None }))
+    }
+
+    fn pop(&mut self) -> V {
+        self.stack.pop().unwrap_or(V::Undefined)
+    }
+
+    fn pop_args(&mut self) -> Vec<V> {
+        let n = to_num(&self.pop()) as usize;
+        (0..n).map(|_| self.pop()).collect()
+    }
+
+    fn lookup(&self, frame: &Frame, name: &str) -> V {
+        match name {
+            "this" => return frame.this.clone(),
+            "_global" => return V::Obj(GLOBAL),
+            _ => {}
+        }
+        for &scope in frame.scope.iter().rev() {
+            if self.has_prop(scope, name) {
+                return self.get_prop(scope, name);
+            }
+        }
+        self.get_prop(GLOBAL, name)
+    }
+
+    fn assign_variable(&mut self, frame: &Frame, name: &str, value: V) {
+        let holder = frame.scope.iter().rev().copied().find(|&s| self.has_prop(s, name));
+        // A name declared nowhere is set where the code runs from (here: the globals).
+        let holder = holder.unwrap_or(GLOBAL);
+        self.set_prop(holder, name, value);
+    }
+
+    fn member_of(&self, object: &V, name: &str) -> V {
+        match object {
+            V::Obj(id) => self.get_prop(*id, name),
+            V::Str(s) if name == "length" => V::Num(s.chars().count() as f64),
+            _ => V::Undefined,
+        }
+    }
+
+    fn exec(&mut self, code: &[u8], pool: &mut Vec<String>, frame: &mut Frame) -> Result<Option<V>, String> {
+        let mut reader = Reader::new(code, 8);
+        let mut steps = 0;
+        while !reader.get_ref().is_empty() {
+            steps += 1;
+            if steps > 100_000 {
+                return Err("too many steps".into());
+            }
+            let action = reader.read_action().map_err(|e| e.to_string())?;
+            let mut jump = None;
+            match action {
+                Action::End => break,
+                Action::ConstantPool(p) => *pool = p.strings.iter().map(|s| s.to_string_lossy(swf::UTF_8)).collect(),
+                Action::Push(push) => {
+                    for value in push.values {
+                        let v = match value {
+                            Value::Undefined => V::Undefined,
+                            Value::Null => V::Null,
+                            Value::Bool(b) => V::Bool(b),
+                            Value::Int(i) => V::Num(i as f64),
+                            Value::Float(f) => V::Num(f as f64),
+                            Value::Double(d) => V::Num(d),
+                            Value::Str(s) => V::Str(s.to_string_lossy(swf::UTF_8)),
+                            Value::Register(r) => frame.registers.get(r as usize).cloned().unwrap_or(V::Undefined),
+                            Value::ConstantPool(i) => V::Str(pool[i as usize].clone()),
+                        };
+                        self.stack.push(v);
+                    }
+                }
+                Action::Pop => {
+                    self.pop();
+                }
+                Action::PushDuplicate => {
+                    let v = self.stack.last().cloned().unwrap_or(V::Undefined);
+                    self.stack.push(v);
+                }
+                Action::StackSwap => {
+                    let (a, b) = (self.pop(), self.pop());
+                    self.stack.push(a);
+                    self.stack.push(b);
+                }
+                Action::StoreRegister(s) => {
+                    let v = self.stack.last().cloned().unwrap_or(V::Undefined);
+                    frame.registers[s.register as usize] = v;
+                }
+                Action::GetVariable => {
+                    let name = to_str(&self.pop());
+                    let v = self.lookup(frame, &name);
+                    self.stack.push(v);
+                }
+                Action::SetVariable => {
+                    let value = self.pop();
+                    let name = to_str(&self.pop());
+                    self.assign_variable(frame, &name, value);
+                }
+                Action::DefineLocal => {
+                    let value = self.pop();
+                    let name = to_str(&self.pop());
+                    let holder = frame.scope.last().copied().unwrap_or(GLOBAL);
+                    self.set_prop(holder, &name, value);
+                }
+                Action::DefineLocal2 => {
+                    let name = to_str(&self.pop());
+                    let holder = frame.scope.last().copied().unwrap_or(GLOBAL);
+                    if !self.has_prop(holder, &name) {
+                        self.set_prop(holder, &name, V::Undefined);
+                    }
+                }
+                Action::GetMember => {
+                    let name = to_str(&self.pop());
+                    let object = self.pop();
+                    let v = self.member_of(&object, &name);
+                    self.stack.push(v);
+                }
+                Action::SetMember => {
+                    let value = self.pop();
+                    let name = to_str(&self.pop());
+                    if let V::Obj(id) = self.pop() {
+                        self.set_prop(id, &name, value);
+                    }
+                }
+                Action::Add2 => {
+                    let (b, a) = (self.pop(), self.pop());
+                    let v = if matches!(a, V::Str(_)) || matches!(b, V::Str(_)) { V::Str(to_str(&a) + &to_str(&b)) } else { V::Num(to_num(&a) + to_num(&b)) };
+                    self.stack.push(v);
+                }
+                Action::Subtract => self.arith(|a, b| a - b),
+                Action::Multiply => self.arith(|a, b| a * b),
+                Action::Divide => self.arith(|a, b| a / b),
+                Action::Modulo => self.arith(|a, b| a % b),
+                Action::Less2 => self.compare(|a, b| a < b),
+                Action::Greater => self.compare(|a, b| a > b),
+                Action::Equals2 => {
+                    let (b, a) = (self.pop(), self.pop());
+                    self.stack.push(V::Bool(loose_equals(&a, &b)));
+                }
+                Action::StrictEquals => {
+                    let (b, a) = (self.pop(), self.pop());
+                    self.stack.push(V::Bool(a == b));
+                }
+                Action::Not => {
+                    let v = self.pop();
+                    self.stack.push(V::Bool(!truthy(&v)));
+                }
+                Action::Increment => {
+                    let v = to_num(&self.pop());
+                    self.stack.push(V::Num(v + 1.0));
+                }
+                Action::Decrement => {
+                    let v = to_num(&self.pop());
+                    self.stack.push(V::Num(v - 1.0));
+                }
+                Action::ToNumber => {
+                    let v = to_num(&self.pop());
+                    self.stack.push(V::Num(v));
+                }
+                Action::ToString => {
+                    let v = to_str(&self.pop());
+                    self.stack.push(V::Str(v));
+                }
+                Action::Trace => {
+                    let v = self.pop();
+                    self.traces.push(to_str(&v));
+                }
+                Action::Jump(j) => jump = Some(j.offset),
+                Action::If(i) => {
+                    if truthy(&self.pop()) {
+                        jump = Some(i.offset);
+                    }
+                }
+                Action::InitObject => {
+                    let n = to_num(&self.pop()) as usize;
+                    let mut props = Vec::new();
+                    for _ in 0..n {
+                        let value = self.pop();
+                        let name = to_str(&self.pop());
+                        props.push((name, value));
+                    }
+                    props.reverse();
+                    let id = self.alloc(Object { props, func: None });
+                    self.stack.push(V::Obj(id));
+                }
+                Action::InitArray => {
+                    let items = self.pop_args();
+                    let array = self.array(items);
+                    self.stack.push(array);
+                }
+                Action::NewObject => {
+                    let name = to_str(&self.pop());
+                    let _args = self.pop_args();
+                    if name != "Object" {
+                        return Err(format!("new {name} unsupported"));
+                    }
+                    let id = self.alloc(Object::default());
+                    self.stack.push(V::Obj(id));
+                }
+                Action::DefineFunction2(f) => {
+                    let params = f.params.iter().map(|p| (p.name.to_string_lossy(swf::UTF_8), p.register_index.map_or(0, |r| r.get()))).collect();
+                    let func = Func::Code { body: f.actions.to_vec(), params, registers: f.register_count, flags: f.flags, pool: pool.clone(), scope: frame.scope.clone() };
+                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Undefined)], func: Some(func) });
+                    let prototype = self.alloc(Object::default());
+                    self.heap[id].props[0].1 = V::Obj(prototype);
+                    self.stack.push(V::Obj(id));
+                }
+                Action::DefineFunction(_) => {
+                    let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(|_| V::Undefined)) });
+                    self.stack.push(V::Obj(id));
+                }
+                Action::CallFunction => {
+                    let name = to_str(&self.pop());
+                    let args = self.pop_args();
+                    let f = self.lookup(frame, &name);
+                    let result = self.call(&f, V::Undefined, args)?;
+                    self.stack.push(result);
+                }
+                Action::CallMethod => {
+                    let name = self.pop();
+                    let object = self.pop();
+                    let args = self.pop_args();
+                    let (f, this) = match &name {
+                        V::Undefined => (object.clone(), V::Undefined),
+                        V::Str(s) if s.is_empty() => (object.clone(), V::Undefined),
+                        other => (self.member_of(&object, &to_str(other)), object.clone()),
+                    };
+                    let result = self.call(&f, this, args)?;
+                    self.stack.push(result);
+                }
+                Action::Return => return Ok(Some(self.pop())),
+                Action::Enumerate2 => {
+                    let object = self.pop();
+                    self.stack.push(V::Null);
+                    if let V::Obj(id) = object {
+                        let keys: Vec<String> = self.heap[id].props.iter().map(|(k, _)| k.clone()).collect();
+                        for key in keys.into_iter().rev() {
+                            self.stack.push(V::Str(key));
+                        }
+                    }
+                }
+                Action::Extends => {
+                    self.pop();
+                    self.pop();
+                }
+                other => return Err(format!("unsupported action {other:?}")),
+            }
+            if let Some(offset) = jump {
+                let pos = code.len() - reader.get_ref().len();
+                let target = pos as isize + offset as isize;
+                if target < 0 || target as usize > code.len() {
+                    return Err(format!("jump out of the block to {target}"));
+                }
+                reader = Reader::new(&code[target as usize..], 8);
+            }
+        }
+        Ok(None)
+    }
+
+    fn arith(&mut self, f: fn(f64, f64) -> f64) {
+        let (b, a) = (to_num(&self.pop()), to_num(&self.pop()));
+        self.stack.push(V::Num(f(a, b)));
+    }
+
+    fn compare(&mut self, f: fn(f64, f64) -> bool) {
+        let (b, a) = (to_num(&self.pop()), to_num(&self.pop()));
+        self.stack.push(V::Bool(f(a, b)));
+    }
+}
+
+fn truthy(v: &V) -> bool {
+    match v {
+        V::Undefined | V::Null => false,
+        V::Bool(b) => *b,
+        V::Num(n) => *n != 0.0 && !n.is_nan(),
+        V::Str(s) => !s.is_empty(),
+        V::Obj(_) => true,
+    }
+}
+
+fn to_num(v: &V) -> f64 {
+    match v {
+        V::Num(n) => *n,
+        V::Bool(b) => *b as u8 as f64,
+        V::Str(s) => s.trim().parse().unwrap_or(f64::NAN),
+        _ => f64::NAN,
+    }
+}
+
+fn to_str(v: &V) -> String {
+    match v {
+        V::Undefined => "undefined".into(),
+        V::Null => "null".into(),
+        V::Bool(b) => b.to_string(),
+        V::Num(n) if n.fract() == 0.0 && n.abs() < 1e15 => format!("{}", *n as i64),
+        V::Num(n) => n.to_string(),
+        V::Str(s) => s.clone(),
+        V::Obj(_) => "[object Object]".into(),
+    }
+}
+
+fn loose_equals(a: &V, b: &V) -> bool {
+    match (a, b) {
+        (V::Undefined | V::Null, V::Undefined | V::Null) => true,
+        (V::Str(x), V::Str(y)) => x == y,
+        (V::Obj(x), V::Obj(y)) => x == y,
+        (V::Obj(_), _) | (_, V::Obj(_)) => false,
+        (V::Undefined | V::Null, _) | (_, V::Undefined | V::Null) => false,
+        _ => to_num(a) == to_num(b),
+    }
+}
