@@ -141,12 +141,15 @@ impl SourceMap {
         }
     }
 
-    /// The whole line MTASC writes to stderr for a diagnostic.
+    /// The whole line MTASC writes to stderr for a diagnostic. Warnings carry no phase
+    /// word: MTASC prints `file:1: characters 0-5 : Warning import not used`, and
+    /// `Warning : package a/b not found` when there is no position.
     pub fn render(&self, d: &Diagnostic, style: PosStyle) -> String {
-        let warn = if d.warning { "Warning " } else { "" };
-        match d.pos {
-            Some(p) => format!("{} : {}{}{}", self.describe(p, style), warn, d.phase.word(), d.message),
-            None => format!("{}{}{}", warn, d.phase.word(), d.message),
+        match (d.pos, d.warning) {
+            (Some(p), true) => format!("{} : Warning {}", self.describe(p, style), d.message),
+            (None, true) => format!("Warning : {}", d.message),
+            (Some(p), false) => format!("{} : {}{}", self.describe(p, style), d.phase.word(), d.message),
+            (None, false) => format!("{}{}", d.phase.word(), d.message),
         }
     }
 }
@@ -172,5 +175,9 @@ mod tests {
         assert_eq!(map.describe(at(18, 19), PosStyle::Msvc), "A.as(2): characters 8-9");
         let d = Diagnostic::error(Phase::Parse, at(18, 19), "Unexpected ;");
         assert_eq!(map.render(&d, PosStyle::Java), "A.as:2: characters 8-9 : parse error Unexpected ;");
+        let w = Diagnostic::warning(Phase::Type, at(18, 19), "import not used");
+        assert_eq!(map.render(&w, PosStyle::Java), "A.as:2: characters 8-9 : Warning import not used");
+        let w = Diagnostic { warning: true, ..Diagnostic::plain("package a/b not found") };
+        assert_eq!(map.render(&w, PosStyle::Java), "Warning : package a/b not found");
     }
 }

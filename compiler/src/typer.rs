@@ -1,1 +1,297 @@
-//! (being written)
+//! The typer: loads the classes a program needs from the class path, checks them the way
+//! MTASC 1.14 does (same rules, same messages), and records what every name refers to.
+//!
+//! Where Flash 8's own compiler is more lenient than MTASC and the book relies on it, the
+//! typer follows Flash 8 with a warning: a `var` may be declared again in the same
+//! function (an error only when the two declared types conflict), and a `var` declared in
+//! an inner block (typically `for (var i ...)`) stays visible for the rest of the function.
+//!
+//! Work is done in MTASC's order: loading a class parses it, resolves its superclass,
+//! interfaces and member signatures (loading the classes they name), and queues its
+//! method bodies and member initializers; queued work runs once every root is loaded,
+//! loading further classes as bodies name them; interfaces are checked last.
+
+mod expr;
+mod loader;
+mod scope;
+mod stmt;
+mod types;
+
+use std::collections::BTreeSet;
+
+use crate::ast::{Member, TypePath};
+use crate::classpath::ClassPath;
+use crate::error::{Diagnostic, Phase, Pos, SourceMap};
+use crate::tast::{Binding, TypedClass, TypedProgram};
+
+use scope::FnScope;
+use types::{ClassId, Classes, Ty};
+
+#[derive(Clone, Debug, Default)]
+pub struct TyperOptions {
+    /// `-strict`: every variable, parameter and returning function needs a type.
+    pub strict: bool,
+    /// `-infer`: an untyped local with an initializer takes the initializer's type.
+    pub infer: bool,
+    /// `-main`: find the class whose `static function main` starts the program.
+    pub main: bool,
+    /// `-wimp`: warn about imports that are never used.
+    pub wimp: bool,
+    /// Target SWF version.
+    pub version: u8,
+    /// `-exclude`: full dotted names of classes to check but not generate.
+    pub excluded: BTreeSet<String>,
+}
+
+/// A program that passed the typer, with the warnings met on the way.
+#[derive(Debug)]
+pub struct Typed {
+    pub program: TypedProgram,
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// The first error, and the warnings met before it.
+#[derive(Debug)]
+pub struct Failure {
+    pub error: Diagnostic,
+    pub warnings: Vec<Diagnostic>,
+}
+
+type R<T> = Result<T, Diagnostic>;
+
+/// Loads and checks `roots` (the classes named on the command line, see
+/// [`ClassPath::class_of_file`]) and every class they need.
+pub fn type_program(
+    cp: &ClassPath,
+    roots: &[TypePath],
+    opts: &TyperOptions,
+    sources: &mut SourceMap,
+) -> Result<Typed, Failure> {
+    let mut typer = Typer::new(cp, opts, sources);
+    match typer.run(roots) {
+        Ok(program) => Ok(Typed { program, warnings: typer.warnings }),
+        Err(error) => Err(Failure { error, warnings: typer.warnings }),
+    }
+}
+
+/// Queued work, run after the roots are loaded.
+enum Pending {
+    /// Type the body of member `member` of the class.
+    Method { class: ClassId, member: usize },
+    /// Type the initializer of member variable `member` of the class.
+    VarInit { class: ClassId, member: usize },
+    /// `-wimp`: report the class's unused imports.
+    ImportCheck { class: ClassId },
+}
+
+/// Classes every typing needs.
+#[derive(Clone, Copy)]
+struct WellKnown {
+    object: ClassId,
+    number: ClassId,
+    boolean: ClassId,
+    string: ClassId,
+}
+
+struct Typer<'a> {
+    cp: &'a ClassPath,
+    opts: &'a TyperOptions,
+    sources: &'a mut SourceMap,
+    classes: Classes,
+    warnings: Vec<Diagnostic>,
+    pending: Vec<Pending>,
+    known: Option<WellKnown>,
+    /// The class whose code is being typed; bindings are recorded into it.
+    current: ClassId,
+    /// The functions being typed, innermost last.
+    scopes: Vec<FnScope>,
+}
+
+impl<'a> Typer<'a> {
+    fn new(cp: &'a ClassPath, opts: &'a TyperOptions, sources: &'a mut SourceMap) -> Typer<'a> {
+        Typer {
+            cp,
+            opts,
+            sources,
+            classes: Classes::default(),
+            warnings: Vec::new(),
+            pending: Vec::new(),
+            known: None,
+            current: 0,
+            scopes: Vec::new(),
+        }
+    }
+
+    fn run(&mut self, roots: &[TypePath]) -> R<TypedProgram> {
+        self.load_well_known()?;
+        for root in roots {
+            self.load_root(root)?;
+        }
+        self.run_pending()?;
+        self.check_interfaces()?;
+        self.build_program()
+    }
+
+    /// MTASC needs these before anything else; without them there is no std at all.
+    fn load_well_known(&mut self) -> R<()> {
+        let missing = || {
+            Diagnostic::plain(
+                "Directory 'std' containing MTASC class headers cannot be found :\n\
+                 Please install it or set classpath using '-cp' so it can be found.",
+            )
+        };
+        let load = |t: &mut Self, name: &str| -> R<ClassId> {
+            t.try_load(&TypePath::simple(name))?.ok_or_else(missing)
+        };
+        let number = load(self, "Number")?;
+        let boolean = load(self, "Boolean")?;
+        let string = load(self, "String")?;
+        let object = load(self, "Object")?;
+        self.known = Some(WellKnown { object, number, boolean, string });
+        Ok(())
+    }
+
+    fn known(&self) -> WellKnown {
+        self.known.expect("well-known classes are loaded first")
+    }
+
+    fn run_pending(&mut self) -> R<()> {
+        while !self.pending.is_empty() {
+            let batch = std::mem::take(&mut self.pending);
+            for work in batch {
+                match work {
+                    Pending::Method { class, member } => self.type_method(class, member)?,
+                    Pending::VarInit { class, member } => self.type_var_init(class, member)?,
+                    Pending::ImportCheck { class } => self.warn_unused_imports(class),
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Classes to generate, superclass and interfaces before each class.
+    fn generation_order(&self) -> Vec<ClassId> {
+        let mut order = Vec::new();
+        let mut visited = vec![false; self.classes.list.len()];
+        for id in 0..self.classes.list.len() {
+            self.visit_for_order(id, &mut visited, &mut order);
+        }
+        order.retain(|&id| {
+            let c = self.classes.get(id);
+            !c.intrinsic && !self.opts.excluded.contains(&c.path.dotted())
+        });
+        order
+    }
+
+    fn visit_for_order(&self, id: ClassId, visited: &mut Vec<bool>, order: &mut Vec<ClassId>) {
+        if visited[id] {
+            return;
+        }
+        visited[id] = true;
+        let c = self.classes.get(id);
+        if let Some(s) = c.superclass {
+            self.visit_for_order(s, visited, order);
+        }
+        for &i in &c.interfaces {
+            self.visit_for_order(i, visited, order);
+        }
+        order.push(id);
+    }
+
+    fn build_program(&mut self) -> R<TypedProgram> {
+        let order = self.generation_order();
+        let main_class = if self.opts.main { Some(self.find_main(&order)?) } else { None };
+        let mut classes = Vec::with_capacity(order.len());
+        for id in order {
+            let superclass = self.classes.get(id).superclass.map(|s| self.classes.path(s).clone());
+            let interfaces = self.classes.get(id).interfaces.iter().map(|&i| self.classes.path(i).clone()).collect();
+            let c = self.classes.get_mut(id);
+            classes.push(TypedClass {
+                file: c.file,
+                module: (*c.module).clone(),
+                path: c.path.clone(),
+                superclass,
+                interfaces,
+                bindings: std::mem::take(&mut c.bindings),
+                types: std::mem::take(&mut c.types),
+            });
+        }
+        Ok(TypedProgram { classes, main_class })
+    }
+
+    /// The generated class with a `static function main` (MTASC's rule: the first one
+    /// in generation order; a second one is an error).
+    fn find_main(&self, order: &[ClassId]) -> R<TypePath> {
+        let mut found: Option<&TypePath> = None;
+        for &id in order {
+            let c = self.classes.get(id);
+            let has_main = c.module.class.members.iter().any(|m| match m {
+                Member::Function(f) => {
+                    f.name == "main" && f.is_static && f.kind == crate::ast::AccessorKind::Normal && f.func.body.is_some()
+                }
+                Member::Var(_) => false,
+            });
+            if !has_main {
+                continue;
+            }
+            if let Some(first) = found {
+                return Err(Diagnostic::plain(format!(
+                    "Duplicate main entry point : {} and {}",
+                    first.dotted(),
+                    c.path.dotted()
+                )));
+            }
+            found = Some(&c.path);
+        }
+        found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
+    }
+
+    // ---- small helpers shared by the submodules ----
+
+    fn error(&self, pos: Pos, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::error(Phase::Type, pos, message)
+    }
+
+    fn warn(&mut self, pos: Pos, message: impl Into<String>) {
+        self.warnings.push(Diagnostic::warning(Phase::Type, pos, message));
+    }
+
+    fn bind(&mut self, id: crate::ast::NodeId, binding: Binding) {
+        self.classes.get_mut(self.current).bindings.insert(id, binding);
+    }
+
+    fn note_type(&mut self, id: crate::ast::NodeId, t: &Ty) {
+        if let Some(t) = self.classes.to_tast(t) {
+            self.classes.get_mut(self.current).types.insert(id, t);
+        }
+    }
+
+    /// `ta` may be used where `tb` is expected, else MTASC's `ta should be tb` at `pos`.
+    fn unify(&self, ta: &Ty, tb: &Ty, pos: Pos) -> R<()> {
+        self.classes.unify(ta, tb).map_err(|m| self.error(pos, m))
+    }
+
+    fn number(&self) -> Ty {
+        Ty::Class(self.known().number)
+    }
+
+    fn boolean(&self) -> Ty {
+        Ty::Class(self.known().boolean)
+    }
+
+    fn string(&self) -> Ty {
+        Ty::Class(self.known().string)
+    }
+
+    fn object(&self) -> Ty {
+        Ty::Class(self.known().object)
+    }
+
+    /// A std class by simple name, if the class path has it (`MovieClip`, `Array`, ...).
+    fn std_class(&mut self, name: &str) -> R<Option<ClassId>> {
+        self.try_load(&TypePath::simple(name))
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,294 @@
+//! Typing function bodies and statements (MTASC's `type_expr` and `type_function`).
+
+use super::scope::FnScope;
+use super::types::{ClassId, Ty};
+use super::{Typer, R};
+use crate::ast::{Block, ForInTarget, ForInit, Function, Member, Stmt, StmtKind, VarDecl};
+use crate::error::Pos;
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum FunctionKind {
+    Method { is_static: bool, is_constructor: bool },
+    Lambda,
+}
+
+/// MTASC's `has_return`: whether a statement returns a value somewhere (not counting
+/// nested functions). `any`: a bare `return;` counts too.
+pub(super) fn has_return(s: &Stmt, any: bool) -> bool {
+    let block = |b: &Block| b.stmts.iter().any(|s| has_return(s, any));
+    match &s.kind {
+        StmtKind::Empty
+        | StmtKind::Var(_)
+        | StmtKind::Expr(_)
+        | StmtKind::Function(_)
+        | StmtKind::Break
+        | StmtKind::Continue
+        | StmtKind::Throw(_) => false,
+        StmtKind::Return(None) => any,
+        StmtKind::Return(Some(_)) => true,
+        StmtKind::Block(b) => block(b),
+        StmtKind::If { then, otherwise, .. } => {
+            has_return(then, any) || otherwise.as_ref().is_some_and(|o| has_return(o, any))
+        }
+        StmtKind::While { body, .. }
+        | StmtKind::DoWhile { body, .. }
+        | StmtKind::For { body, .. }
+        | StmtKind::ForIn { body, .. }
+        | StmtKind::With { body, .. } => has_return(body, any),
+        StmtKind::Switch { cases, .. } => cases.iter().any(|c| c.body.iter().any(|s| has_return(s, any))),
+        StmtKind::Try { body, catches, finally } => {
+            block(body) || catches.iter().any(|c| block(&c.body)) || finally.as_ref().is_some_and(block)
+        }
+    }
+}
+
+impl<'a> Typer<'a> {
+    /// The body of member function `member` of `class`.
+    pub(super) fn type_method(&mut self, class: ClassId, member: usize) -> R<()> {
+        let module = self.classes.get(class).module.clone();
+        let Member::Function(f) = &module.class.members[member] else { return Ok(()) };
+        let saved = std::mem::replace(&mut self.current, class);
+        let is_constructor = !f.is_static && f.name == module.class.path.name;
+        let kind = FunctionKind::Method { is_static: f.is_static, is_constructor };
+        let result = self.type_function(&f.func, f.pos, kind);
+        self.current = saved;
+        result.map(|_| ())
+    }
+
+    /// The initializer of member variable `member` of `class`, typed as in a static
+    /// function (as MTASC does: no unqualified instance members, no `this`).
+    pub(super) fn type_var_init(&mut self, class: ClassId, member: usize) -> R<()> {
+        let module = self.classes.get(class).module.clone();
+        let Member::Var(v) = &module.class.members[member] else { return Ok(()) };
+        let Some(init) = &v.init else { return Ok(()) };
+        let saved = std::mem::replace(&mut self.current, class);
+        self.scopes.push(FnScope::new(true, false, false));
+        let result = self.check_var_init(class, &v.name, v.is_static, init, v.pos);
+        self.scopes.pop();
+        self.current = saved;
+        result
+    }
+
+    fn check_var_init(&mut self, class: ClassId, name: &str, is_static: bool, init: &crate::ast::Expr, pos: Pos) -> R<()> {
+        let c = self.classes.get(class);
+        let declared = if is_static { c.statics.get(name) } else { c.fields.get(name) };
+        let declared = declared.map_or(Ty::Dyn, |f| f.ty.clone());
+        let t = self.type_val(init)?;
+        self.unify(&t, &declared, pos)
+    }
+
+    /// Types a function (method, local function or function expression); its type.
+    pub(super) fn type_function(&mut self, f: &Function, pos: Pos, kind: FunctionKind) -> R<Ty> {
+        let scope = match kind {
+            FunctionKind::Method { is_static, is_constructor } => FnScope::new(is_static, false, is_constructor),
+            FunctionKind::Lambda => FnScope::new(true, true, false),
+        };
+        self.scopes.push(scope);
+        let result = self.type_function_in_scope(f, pos);
+        self.scopes.pop();
+        result
+    }
+
+    fn type_function_in_scope(&mut self, f: &Function, pos: Pos) -> R<Ty> {
+        let returns = self.return_type(f, pos)?;
+        self.scope_mut().returns = returns.clone();
+        let mut params = Vec::with_capacity(f.params.len());
+        for p in &f.params {
+            let t = self.type_opt(p.ty.as_ref(), pos)?;
+            self.define_local(&p.name, t.clone(), pos)?;
+            params.push(t);
+        }
+        if let Some(body) = &f.body {
+            self.type_block(body)?;
+        }
+        Ok(Ty::Function(params, Box::new(returns)))
+    }
+
+    fn type_block(&mut self, b: &Block) -> R<()> {
+        self.begin_block();
+        let result = self.type_stmts(&b.stmts);
+        self.end_block();
+        result
+    }
+
+    fn type_stmts(&mut self, stmts: &[Stmt]) -> R<()> {
+        for s in stmts {
+            self.type_stmt(s)?;
+        }
+        Ok(())
+    }
+
+    fn type_stmt(&mut self, s: &Stmt) -> R<()> {
+        match &s.kind {
+            StmtKind::Empty | StmtKind::Break | StmtKind::Continue => Ok(()),
+            StmtKind::Var(decls) => self.type_var_decls(decls, s.pos),
+            StmtKind::Expr(e) | StmtKind::Throw(e) => self.type_val(e).map(|_| ()),
+            StmtKind::Block(b) => self.type_block(b),
+            StmtKind::Function(f) => self.type_local_function(f, s.pos),
+            StmtKind::If { cond, then, otherwise } => {
+                self.type_condition(cond)?;
+                self.type_stmt(then)?;
+                match otherwise {
+                    Some(o) => self.type_stmt(o),
+                    None => Ok(()),
+                }
+            }
+            StmtKind::While { cond, body } | StmtKind::DoWhile { body, cond } => {
+                self.type_condition(cond)?;
+                self.type_stmt(body)
+            }
+            StmtKind::For { init, cond, update, body } => {
+                self.begin_block();
+                let result = self.type_for(init.as_ref(), cond.as_ref(), update, body, s.pos);
+                self.end_block();
+                result
+            }
+            StmtKind::ForIn { target, object, body } => {
+                self.begin_block();
+                let result = self.type_for_in(target, object, body, s.pos);
+                self.end_block();
+                result
+            }
+            StmtKind::Switch { subject, cases } => {
+                let t = self.type_val(subject)?;
+                for case in cases {
+                    if let Some(test) = &case.test {
+                        let tc = self.type_val(test)?;
+                        self.unify(&tc, &t, test.pos)?;
+                    }
+                    self.begin_block();
+                    let result = self.type_stmts(&case.body);
+                    self.end_block();
+                    result?;
+                }
+                Ok(())
+            }
+            StmtKind::Return(None) => {
+                let returns = &self.scope().returns;
+                if *returns != Ty::Void && *returns != Ty::Dyn {
+                    return Err(self.error(s.pos, "Return type cannot be Void"));
+                }
+                Ok(())
+            }
+            StmtKind::Return(Some(v)) => {
+                let t = self.type_val(v)?;
+                let returns = self.scope().returns.clone();
+                self.unify(&t, &returns, v.pos)
+            }
+            StmtKind::Try { body, catches, finally } => {
+                self.type_block(body)?;
+                let mut untyped_seen = false;
+                for c in catches {
+                    if untyped_seen {
+                        return Err(self.error(c.body.pos, "Misplaced catch will fail to catch any exception"));
+                    }
+                    untyped_seen = c.ty.is_none();
+                    let t = self.type_opt(c.ty.as_ref(), c.pos)?;
+                    self.begin_block();
+                    let result = self.define_local(&c.name, t, c.pos).and_then(|()| self.type_block(&c.body));
+                    self.end_block();
+                    result?;
+                }
+                match finally {
+                    Some(f) => self.type_block(f),
+                    None => Ok(()),
+                }
+            }
+            StmtKind::With { object, body } => {
+                let t = self.type_val(object)?;
+                if matches!(t, Ty::Void | Ty::Static(_)) {
+                    return Err(self.error(s.pos, "Invalid type for 'with' argument"));
+                }
+                self.scope_mut().withs.push(t);
+                let result = self.type_stmt(body);
+                self.scope_mut().withs.pop();
+                result
+            }
+        }
+    }
+
+    fn type_condition(&mut self, cond: &crate::ast::Expr) -> R<()> {
+        let t = self.type_val(cond)?;
+        self.no_void(&t, cond.pos)
+    }
+
+    /// `var a:T = v, b;` — MTASC reports errors at the whole statement.
+    fn type_var_decls(&mut self, decls: &[VarDecl], pos: Pos) -> R<()> {
+        for d in decls {
+            let inferred = self.opts.infer && d.init.is_some() && d.ty.is_none();
+            let mut t = if inferred { Ty::Dyn } else { self.type_opt(d.ty.as_ref(), pos)? };
+            if let Some(init) = &d.init {
+                let tv = self.type_val(init)?;
+                self.unify(&tv, &t, init.pos)?;
+                if inferred {
+                    t = tv;
+                }
+            }
+            self.define_local(&d.name, t, pos)?;
+        }
+        Ok(())
+    }
+
+    /// `function name(...) {...}` in a body: a local holding a function expression.
+    fn type_local_function(&mut self, f: &Function, pos: Pos) -> R<()> {
+        let signature = self.signature(f, f.pos)?;
+        if let Some(name) = &f.name {
+            self.define_local(name, signature, pos)?;
+        }
+        self.type_function(f, f.pos, FunctionKind::Lambda).map(|_| ())
+    }
+
+    fn type_for(
+        &mut self,
+        init: Option<&ForInit>,
+        cond: Option<&crate::ast::Expr>,
+        update: &[crate::ast::Expr],
+        body: &Stmt,
+        pos: Pos,
+    ) -> R<()> {
+        match init {
+            Some(ForInit::Var(decls)) => self.type_var_decls(decls, var_decls_pos(decls, pos))?,
+            Some(ForInit::Exprs(exprs)) => {
+                for e in exprs {
+                    self.type_val(e)?;
+                }
+            }
+            None => {}
+        }
+        if let Some(c) = cond {
+            self.type_condition(c)?;
+        }
+        for u in update {
+            self.type_val(u)?;
+        }
+        self.type_stmt(body)
+    }
+
+    fn type_for_in(&mut self, target: &ForInTarget, object: &crate::ast::Expr, body: &Stmt, pos: Pos) -> R<()> {
+        let string = self.string();
+        match target {
+            ForInTarget::Var(d) => {
+                let t = self.type_opt(d.ty.as_ref(), d.pos)?;
+                self.unify(&string, &t, d.pos)?;
+                self.define_local(&d.name, string, d.pos)?;
+            }
+            ForInTarget::Expr(e) if matches!(e.kind, crate::ast::ExprKind::Ident(_)) => {
+                let t = self.type_val(e)?;
+                self.unify(&string, &t, e.pos)?;
+                self.unify(&t, &string, e.pos)?;
+            }
+            ForInTarget::Expr(_) => return Err(self.error(pos, "Invalid forin parameter")),
+        }
+        let t = self.type_val(object)?;
+        self.no_void(&t, object.pos)?;
+        self.type_stmt(body)
+    }
+}
+
+/// The span of the declarations of a `for (var ...)`.
+fn var_decls_pos(decls: &[VarDecl], fallback: Pos) -> Pos {
+    match (decls.first(), decls.last()) {
+        (Some(a), Some(b)) => a.pos.union(b.pos),
+        _ => fallback,
+    }
+}
