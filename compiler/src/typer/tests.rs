@@ -112,7 +112,41 @@ fn stmt_idents(s: &Stmt, out: &mut Vec<(NodeId, String)>) {
             update.iter().for_each(|x| e(x, out));
             stmt_idents(body, out);
         }
-        _ => {}
+        StmtKind::ForIn { target, object, body } => {
+            if let crate::ast::ForInTarget::Expr(x) = target {
+                e(x, out);
+            }
+            e(object, out);
+            stmt_idents(body, out);
+        }
+        StmtKind::Switch { subject, cases } => {
+            e(subject, out);
+            for c in cases {
+                if let Some(t) = &c.test {
+                    e(t, out);
+                }
+                c.body.iter().for_each(|s| stmt_idents(s, out));
+            }
+        }
+        StmtKind::Try { body, catches, finally } => {
+            body.stmts.iter().for_each(|s| stmt_idents(s, out));
+            catches.iter().for_each(|c| c.body.stmts.iter().for_each(|s| stmt_idents(s, out)));
+            if let Some(f) = finally {
+                f.stmts.iter().for_each(|s| stmt_idents(s, out));
+            }
+        }
+        StmtKind::With { object, body } => {
+            e(object, out);
+            stmt_idents(body, out);
+        }
+        StmtKind::Function(f) => function_idents(f, out),
+        StmtKind::Empty | StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
+    }
+}
+
+fn function_idents(f: &crate::ast::Function, out: &mut Vec<(NodeId, String)>) {
+    if let Some(b) = &f.body {
+        b.stmts.iter().for_each(|s| stmt_idents(s, out));
     }
 }
 
@@ -141,6 +175,7 @@ fn expr_idents(e: &Expr, out: &mut Vec<(NodeId, String)>) {
         }
         ExprKind::Array(xs) | ExprKind::Sequence(xs) => xs.iter().for_each(|x| expr_idents(x, out)),
         ExprKind::Object(fields) => fields.iter().for_each(|(_, x)| expr_idents(x, out)),
+        ExprKind::Function(f) => function_idents(f, out),
         _ => {}
     }
 }
@@ -250,4 +285,331 @@ fn ch14_02_redeclares_locals_with_warnings() {
     let redefinitions: Vec<&String> = w.iter().filter(|m| m.contains("Local variable redefinition")).collect();
     assert_eq!(redefinitions.len(), 3, "{w:?}");
     assert!(redefinitions[0].ends_with(": Warning Local variable redefinition : dx"), "{w:?}");
+}
+
+// ---- messages, each as the full line MTASC prints ----
+
+/// `characters a-b` of the `nth` (0-based) occurrence of `needle` on 1-based `line` of
+/// `text`: an oracle independent of the typer for where an error should point.
+fn chars(text: &str, line: usize, needle: &str) -> String {
+    let l = text.lines().nth(line - 1).expect("line exists");
+    let start = l.find(needle).unwrap_or_else(|| panic!("{needle:?} on line {line}"));
+    format!("{line}: characters {}-{}", start, start + needle.len())
+}
+
+fn error_of(files: &[(&str, &str)]) -> String {
+    run(files).error()
+}
+
+#[test]
+fn unknown_variable_outside_movieclip() {
+    let a = "class A {\n    function f():Void {\n        var dx:Number = _xmouse;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Unknown variable _xmouse", chars(a, 3, "_xmouse"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn unknown_class_in_expression() {
+    let a = "class A {\n    function f():Void {\n        var s = new Segment();\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Unknown class Segment", chars(a, 3, "Segment"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn local_redefinition_with_conflicting_types_is_an_error() {
+    let a = "class A {\n    function f():Void {\n        var dx:Number = 1;\n        var dx:String = \"a\";\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Local variable redefinition : dx", chars(a, 4, "var dx:String = \"a\""));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn local_redefinition_with_the_same_type_is_a_warning() {
+    let a = "class A {\n    function f():Void {\n        var dx:Number = 1;\n        var dx:Number = 2;\n        var dx = 3;\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    r.ok();
+    assert_eq!(
+        r.warnings(),
+        vec![
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 4, "var dx:Number = 2")),
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 5, "var dx = 3")),
+        ]
+    );
+}
+
+#[test]
+fn sequential_loops_may_declare_the_same_variable_silently() {
+    let a = "class A {\n    function f():Void {\n        for (var i:Number = 0; i < 2; i++) {}\n        for (var i:Number = 0; i < 2; i++) {}\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    r.ok();
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn loop_variable_used_after_the_loop_is_a_warning_and_a_local() {
+    let a = "class A {\n    function f():Number {\n        for (var i:Number = 0; i < 2; i++) {}\n        return i;\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let c = r.class("A");
+    assert_eq!(binding_of(c, "i"), Binding::Local("i".to_string()));
+    assert_eq!(
+        r.warnings(),
+        vec![format!("A.as:{} : Warning Local variable i used outside of the block declaring it", chars(a, 4, "i"))]
+    );
+}
+
+#[test]
+fn strict_mode_requires_types() {
+    let a = "class A {\n    function f():Void {\n        var x = 1;\n    }\n}\n";
+    let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { strict: true, ..opts() });
+    assert_eq!(r.error(), format!("A.as:{} : type error Type required in strict mode", chars(a, 3, "var x = 1")));
+    let typed = "class A {\n    function f(n:Number):Void {\n        var x:Number = n;\n    }\n}\n";
+    run_with(&[("A.as", typed)], &["A.as"], &TyperOptions { strict: true, ..opts() }).ok();
+}
+
+#[test]
+fn member_variable_in_static_function() {
+    let a = "class A extends MovieClip {\n    static function f():Void {\n        var dx:Number = _xmouse;\n    }\n}\n";
+    let expected =
+        format!("A.as:{} : type error Cannot access member variable _xmouse in static function", chars(a, 3, "_xmouse"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn no_field_on_a_class_that_is_not_dynamic() {
+    let a = "class Ch14_01 extends MovieClip {\n    var seg0:MovieClip;\n    function onEnterFrame():Void {\n        this.seg1._rotation = 0;\n    }\n}\n";
+    let expected = format!("Ch14_01.as:{} : type error Ch14_01 has no field seg1", chars(a, 4, "this.seg1"));
+    assert_eq!(error_of(&[("Ch14_01.as", a)]), expected);
+}
+
+#[test]
+fn fields_of_dynamic_classes_and_index_access_are_free() {
+    let a = "class A {\n    function f(mc:MovieClip, o:Object):Void {\n        mc.anything._x = 1;\n        o.tx = 2;\n        var s:String = this[\"seg\" + 1];\n    }\n}\n";
+    run(&[("A.as", a)]).ok();
+}
+
+#[test]
+fn no_static_field() {
+    let a = "class A {\n    function f():Void {\n        var x:Number = Math.foo;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Math has no static field foo", chars(a, 3, "Math.foo"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn number_should_be_string() {
+    let a = "class A {\n    function f():Void {\n        var s:String = 1;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Number should be String", chars(a, 3, "1"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn argument_types_are_checked_but_not_their_count() {
+    let a = "class A {\n    function g(n:Number, m:Number):Void {}\n    function f():Void {\n        g(1);\n        g(\"x\", 2);\n    }\n}\n";
+    let expected = format!("A.as:{} : type error String should be Number", chars(a, 5, "\"x\""));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn number_should_be_void() {
+    let a = "class A {\n    function f():Void {\n        return 1;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Number should be Void", chars(a, 3, "1"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn missing_return() {
+    let a = "class A {\n    function f():Number {\n        var x:Number = 1;\n    }\n}\n";
+    // MTASC places a method from `function` to the closing parenthesis.
+    let expected = format!("A.as:{} : type error Missing return of type Number", chars(a, 2, "function f()"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn return_without_value_in_a_function_returning_something() {
+    let a = "class A {\n    function f(c:Boolean):Number {\n        if (c) return;\n        return 1;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Return type cannot be Void", chars(a, 3, "return"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn class_not_found_in_an_annotation() {
+    let a = "class A {\n    function f():Void {\n        var s:Segment;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error class not found : Segment", chars(a, 3, "var s:Segment"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn class_name_must_match_the_file() {
+    let a = "class A {\n    var b:B;\n}\n";
+    let b = "class C {\n}\n";
+    let expected = format!("B.as:{} : type error class name mistake : should be B", chars(b, 1, "C"));
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+}
+
+#[test]
+fn a_root_may_declare_another_name_than_its_file() {
+    let a = "class Other {\n}\n";
+    let r = run_with(&[("dir/A.as", a)], &["dir/A.as"], &opts());
+    assert_eq!(r.ok().program.classes[0].path, tp("Other"));
+}
+
+#[test]
+fn main_entry_point_not_found() {
+    let a = "class A {\n    function f():Void {}\n}\n";
+    let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { main: true, ..opts() });
+    assert_eq!(r.error(), "Main entry point not found");
+}
+
+#[test]
+fn duplicate_main_entry_point() {
+    let a = "class A {\n    static function main():Void { B.main(); }\n}\n";
+    let b = "class B {\n    static function main():Void {}\n}\n";
+    let r = run_with(&[("A.as", a), ("B.as", b)], &["A.as"], &TyperOptions { main: true, ..opts() });
+    assert_eq!(r.error(), "Duplicate main entry point : A and B");
+}
+
+#[test]
+fn private_fields_only_from_the_class_and_subclasses() {
+    let b = "class B {\n    private var x:Number;\n    private static function make():B { return null; }\n}\n";
+    let sub = "class Sub extends B {\n    function f():Void { x = 1; var b:B = make(); }\n}\n";
+    run(&[("Sub.as", sub), ("B.as", b)]).ok();
+    let a = "class A {\n    function f(b:B):Void {\n        b.x = 1;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Cannot access private field x", chars(a, 3, "b.x"));
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+}
+
+#[test]
+fn interface_members_must_be_implemented() {
+    let i = "interface I {\n    function run():Void;\n}\n";
+    let a = "class A implements I {\n}\n";
+    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), "A.as:1: character 0 : type error Missing field run required by I");
+    let ok = "class A implements I {\n    function run():Void {}\n}\n";
+    run(&[("A.as", ok), ("I.as", i)]).ok();
+}
+
+#[test]
+fn field_redefinition() {
+    let a = "class A {\n    var x:Number;\n    function x():Void {}\n}\n";
+    let expected = format!("A.as:{} : type error Field redefiniton : x", chars(a, 3, "function x()"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn calling_a_number() {
+    let a = "class A {\n    function f(n:Number):Void {\n        n();\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Cannot call non-function object Number", chars(a, 3, "n"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn void_where_object_expected() {
+    let a = "class A {\n    function g():Void {}\n    function f():Void {\n        var x = g() + 1;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Void where Object expected", chars(a, 4, "g()"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn this_in_static_function() {
+    let a = "class A {\n    static function f():Void {\n        var x = this;\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Cannot access this in static function", chars(a, 3, "this"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn unused_imports_warn_with_wimp() {
+    let a = "import flash.geom.Point;\nimport flash.geom.Rectangle;\nclass A {\n    var r:Rectangle;\n}\n";
+    let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { wimp: true, ..opts() });
+    r.ok();
+    assert_eq!(
+        r.warnings(),
+        // MTASC places an import at its keyword.
+        vec![format!("A.as:{} : Warning import not used", chars(a, 1, "import"))]
+    );
+    let quiet = run_with(&[("A.as", a)], &["A.as"], &opts());
+    assert_eq!(quiet.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn infer_types_locals_from_initializers() {
+    let a = "class A {\n    function f():Void {\n        var x = 1;\n        var s:String = x;\n    }\n}\n";
+    run(&[("A.as", a)]).ok();
+    let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { infer: true, ..opts() });
+    assert_eq!(r.error(), format!("A.as:{} : type error Number should be String", chars(a, 4, "x")));
+}
+
+#[test]
+fn casts_are_typed_and_recorded() {
+    let a = "class A {\n    function f(o:Object):Void {\n        var mc:MovieClip = MovieClip(o);\n        var n:Number = MovieClip(o);\n    }\n}\n";
+    let expected = format!("A.as:{} : type error MovieClip should be Number", chars(a, 4, "MovieClip(o)"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+    let ok = "class A {\n    function f(o:Object):Void {\n        var mc:MovieClip = MovieClip(o);\n    }\n}\n";
+    let r = run(&[("A.as", ok)]);
+    let c = r.class("A");
+    assert_eq!(binding_of(c, "MovieClip"), Binding::Class(tp("MovieClip")));
+    assert!(c.types.values().any(|t| *t == Type::Class(tp("MovieClip"))));
+}
+
+// ---- bindings ----
+
+#[test]
+fn statics_globals_and_class_paths_are_bound() {
+    let base = "class Base {\n    static var count:Number = 0;\n}\n";
+    let a = "import flash.geom.Point;\nclass A extends Base {\n    static var LIMIT:Number = 3;\n    function f():Void {\n        trace(LIMIT + count);\n        var p:Point = new Point(1, 2);\n        var q = new flash.geom.Rectangle(0, 0, 1, 1);\n        var t:Number = getTimer();\n        _root._x = A.count;\n        var g = _global;\n    }\n}\n";
+    let r = run(&[("A.as", a), ("Base.as", base)]);
+    let c = r.class("A");
+    assert_eq!(binding_of(c, "trace"), Binding::Global("trace".to_string()));
+    assert_eq!(binding_of(c, "getTimer"), Binding::Global("getTimer".to_string()));
+    assert_eq!(binding_of(c, "_root"), Binding::Global("_root".to_string()));
+    assert_eq!(binding_of(c, "_global"), Binding::Global("_global".to_string()));
+    assert_eq!(binding_of(c, "LIMIT"), Binding::Static { class: tp("A"), name: "LIMIT".to_string() });
+    assert_eq!(binding_of(c, "count"), Binding::Static { class: tp("Base"), name: "count".to_string() });
+    assert_eq!(binding_of(c, "Point"), Binding::Class(tp("flash.geom.Point")));
+    assert_eq!(binding_of(c, "flash"), Binding::Class(tp("flash.geom.Rectangle")));
+    assert_eq!(binding_of(c, "A"), Binding::Class(tp("A")));
+    // The outermost node of the dotted class name, and the inherited static read
+    // through the subclass, are bound too.
+    let field_bindings: Vec<&Binding> = c.bindings.values().collect();
+    assert!(field_bindings.contains(&&Binding::Static { class: tp("Base"), name: "count".to_string() }));
+    let rect_nodes = c.bindings.values().filter(|b| **b == Binding::Class(tp("flash.geom.Rectangle"))).count();
+    assert_eq!(rect_nodes, 3, "flash, flash.geom and flash.geom.Rectangle");
+    // Superclass first.
+    let names: Vec<String> = r.ok().program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["Base".to_string(), "A".to_string()]);
+}
+
+#[test]
+fn closures_see_enclosing_locals_but_not_members() {
+    let a = "class A extends MovieClip {\n    function f():Void {\n        var speed:Number = 5;\n        onEnterFrame = function() { this._x += speed; };\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let c = r.class("A");
+    assert_eq!(binding_of(c, "speed"), Binding::Local("speed".to_string()));
+    assert_eq!(binding_of(c, "onEnterFrame"), Binding::Member("onEnterFrame".to_string()));
+    let bad = "class A extends MovieClip {\n    function f():Void {\n        onEnterFrame = function() { _x += 1; };\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Cannot access member variable _x in static function", chars(bad, 3, "_x"));
+    assert_eq!(error_of(&[("A.as", bad)]), expected);
+}
+
+#[test]
+fn excluded_classes_are_checked_but_not_generated() {
+    let a = "class A {\n    var b:B;\n}\n";
+    let b = "class B {\n}\n";
+    let mut o = opts();
+    o.excluded.insert("B".to_string());
+    let r = run_with(&[("A.as", a), ("B.as", b)], &["A.as"], &o);
+    let names: Vec<String> = r.ok().program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["A".to_string()]);
+}
+
+#[test]
+fn cyclic_inheritance_is_an_error_not_a_hang() {
+    let a = "class A extends B {\n}\n";
+    let b = "class B extends A {\n}\n";
+    let expected = format!("A.as:{} : type error Cyclic inheritance : A", chars(a, 1, "B"));
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+}
+
+#[test]
+fn member_initializers_accept_static_expressions() {
+    let a = "class A {\n    var bottom:Number = Stage.height;\n    var half:Number = bottom / 2;\n}\n";
+    let expected =
+        format!("A.as:{} : type error Cannot access member variable bottom in static function", chars(a, 3, "bottom"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
 }
