@@ -16,6 +16,7 @@ mod loader;
 mod scope;
 mod stmt;
 mod types;
+mod walk;
 
 use std::collections::BTreeSet;
 
@@ -195,7 +196,34 @@ impl<'a> Typer<'a> {
         for &i in &c.interfaces {
             self.visit_for_order(i, visited, order);
         }
+        for r in self.static_init_refs(id) {
+            self.visit_for_order(r, visited, order);
+        }
         order.push(id);
+    }
+
+    /// Classes named in the class's static initializers, which run when the class is
+    /// defined: MTASC defines those classes first.
+    fn static_init_refs(&self, id: ClassId) -> Vec<ClassId> {
+        let c = self.classes.get(id);
+        let mut refs = Vec::new();
+        for m in &c.module.class.members {
+            let Member::Var(v) = m else { continue };
+            let (true, Some(init)) = (v.is_static, &v.init) else { continue };
+            for e in walk::all(init) {
+                let path = match c.bindings.get(&e.id) {
+                    Some(Binding::Class(p)) => p,
+                    Some(Binding::Static { class, .. }) => class,
+                    _ => continue,
+                };
+                if let Some(r) = self.classes.lookup(path) {
+                    if r != id && !refs.contains(&r) {
+                        refs.push(r);
+                    }
+                }
+            }
+        }
+        refs
     }
 
     fn build_program(&mut self) -> R<TypedProgram> {

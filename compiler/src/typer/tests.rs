@@ -613,3 +613,13 @@ fn member_initializers_accept_static_expressions() {
         format!("A.as:{} : type error Cannot access member variable bottom in static function", chars(a, 3, "bottom"));
     assert_eq!(error_of(&[("A.as", a)]), expected);
 }
+
+
+#[test]
+fn classes_used_by_static_initializers_are_generated_first() {
+    let a = "class A {\n    static var conf:Object = Conf.make();\n}\n";
+    let conf = "class Conf {\n    static function make():Object { return null; }\n}\n";
+    let r = run(&[("A.as", a), ("Conf.as", conf)]);
+    let names: Vec<String> = r.ok().program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["Conf".to_string(), "A".to_string()]);
+}

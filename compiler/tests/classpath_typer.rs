@@ -1,0 +1,105 @@
+//! The class path and the typer together, on real directories.
+
+use std::fs;
+use std::path::PathBuf;
+
+use as2c::ast::TypePath;
+use as2c::classpath::ClassPath;
+use as2c::error::{PosStyle, SourceMap};
+use as2c::typer::{type_program, TyperOptions};
+
+/// A fresh directory under the system temp dir, removed when dropped.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(tag: &str) -> TempDir {
+        let dir = std::env::temp_dir().join(format!("as2c-{tag}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+
+    fn write(&self, relative: &str, text: &str) {
+        let path = self.0.join(relative);
+        fs::create_dir_all(path.parent().unwrap()).unwrap();
+        fs::write(path, text).unwrap();
+    }
+
+    fn path(&self) -> String {
+        self.0.to_string_lossy().into_owned()
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn opts() -> TyperOptions {
+    TyperOptions { version: 8, main: true, ..TyperOptions::default() }
+}
+
+#[test]
+fn a_file_under_a_cp_dir_loads_its_package_from_the_same_dir() {
+    let dir = TempDir::new("cp-ok");
+    dir.write("Main.as", "import ik.Segment;\nclass Main {\n    static function main(mc:MovieClip):Void {\n        var s:Segment = new Segment(mc);\n    }\n}\n");
+    dir.write("ik/Segment.as", "class ik.Segment {\n    var clip:MovieClip;\n    function Segment(mc:MovieClip) { clip = mc; }\n}\n");
+    let cp = ClassPath::new(&[dir.path()], 8);
+    let root = cp.class_of_file(&format!("{}/Main.as", dir.path()));
+    assert_eq!(root, TypePath::simple("Main"));
+    let mut sources = SourceMap::default();
+    let typed = type_program(&cp, &[root], &opts(), &mut sources).map_err(|f| sources.render(&f.error, PosStyle::Java));
+    let typed = typed.unwrap();
+    let names: Vec<String> = typed.program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["Main".to_string(), "ik.Segment".to_string()]);
+    assert_eq!(typed.program.main_class, Some(TypePath::simple("Main")));
+}
+
+#[test]
+fn errors_name_the_file_as_found_on_the_class_path() {
+    let dir = TempDir::new("cp-err");
+    dir.write("Main.as", "class Main {\n    var s:ik.Segment;\n}\n");
+    dir.write("ik/Segment.as", "class ik.Segment {\n    function f():Void { return 1; }\n}\n");
+    let cp = ClassPath::new(&[dir.path()], 8);
+    let mut sources = SourceMap::default();
+    let failure = type_program(&cp, &[TypePath::simple("Main")], &TyperOptions::default(), &mut sources).unwrap_err();
+    let line = sources.render(&failure.error, PosStyle::Java);
+    let col = "    function f():Void { return ".len();
+    assert_eq!(line, format!("{}/ik/Segment.as:2: characters {}-{} : type error Number should be Void", dir.path(), col, col + 1));
+}
+
+#[test]
+fn a_missing_root_is_reported_without_position() {
+    let cp = ClassPath::new(&[], 8);
+    let mut sources = SourceMap::default();
+    let failure = type_program(&cp, &[TypePath::simple("Nowhere")], &TyperOptions::default(), &mut sources).unwrap_err();
+    assert_eq!(sources.render(&failure.error, PosStyle::Java), "class not found : Nowhere");
+}
+
+#[test]
+fn pack_lists_a_package_of_the_embedded_std8() {
+    let cp = ClassPath::new(&[], 8);
+    let (classes, warning) = cp.package_classes("flash/geom");
+    assert!(warning.is_none());
+    let names: Vec<String> = classes.iter().map(|c| c.dotted()).collect();
+    assert!(names.contains(&"flash.geom.Point".to_string()), "{names:?}");
+    assert!(names.contains(&"flash.geom.Rectangle".to_string()), "{names:?}");
+    let (none, warning) = ClassPath::new(&[], 7).package_classes("flash/geom");
+    assert!(none.is_empty());
+    assert_eq!(
+        SourceMap::default().render(&warning.unwrap(), PosStyle::Java),
+        "Warning : package flash/geom not found"
+    );
+}
+
+#[test]
+fn user_classes_shadow_the_embedded_std() {
+    let dir = TempDir::new("cp-shadow");
+    dir.write("Stage.as", "intrinsic class Stage {\n    static var depth:Number;\n}\n");
+    dir.write("Main.as", "class Main {\n    var d:Number = Stage.depth;\n}\n");
+    let cp = ClassPath::new(&[dir.path()], 8);
+    let mut sources = SourceMap::default();
+    let typed = type_program(&cp, &[TypePath::simple("Main")], &TyperOptions::default(), &mut sources);
+    assert!(typed.is_ok());
+}
