@@ -179,7 +179,7 @@ impl<'a> Typer<'a> {
         }
         order.retain(|&id| {
             let c = self.classes.get(id);
-            !c.intrinsic && !self.opts.excluded.contains(&c.path.dotted())
+            !c.intrinsic && !is_excluded(&self.opts.excluded, &c.path)
         });
         order
     }
@@ -319,6 +319,15 @@ impl<'a> Typer<'a> {
     fn std_class(&mut self, name: &str) -> R<Option<ClassId>> {
         self.try_load(&TypePath::simple(name))
     }
+}
+
+/// MTASC's `-exclude` entries: a full class name, or `a.b.*` for every class of a
+/// package and its subpackages.
+fn is_excluded(excluded: &BTreeSet<String>, path: &TypePath) -> bool {
+    if excluded.contains(&path.dotted()) {
+        return true;
+    }
+    (1..=path.package.len()).any(|n| excluded.contains(&format!("{}.*", path.package[..n].join("."))))
 }
 
 #[cfg(test)]

@@ -623,3 +623,70 @@ fn classes_used_by_static_initializers_are_generated_first() {
     let names: Vec<String> = r.ok().program.classes.iter().map(|c| c.path.dotted()).collect();
     assert_eq!(names, vec!["Conf".to_string(), "A".to_string()]);
 }
+
+#[test]
+fn getters_setters_and_super() {
+    let base = "class Base {\n    function Base(n:Number) {}\n    function size():Number { return 1; }\n}\n";
+    let a = "class A extends Base {\n    private var w:Number;\n    function A() { super(2); }\n    function get width():Number { return w; }\n    function set width(v:Number):Void { w = v; }\n    function size():Number { return super.size() + width; }\n    function f(o:A):String { return o.width; }\n}\n";
+    let r = run(&[("A.as", a), ("Base.as", base)]);
+    let expected = format!("A.as:{} : type error Number should be String", chars(a, 7, "o.width"));
+    assert_eq!(r.error(), expected);
+    let bad_super = "class A extends Base {\n    function A() { super(\"x\"); }\n}\n";
+    let expected = format!("A.as:{} : type error String should be Number", chars(bad_super, 2, "super(\"x\")"));
+    assert_eq!(error_of(&[("A.as", bad_super), ("Base.as", base)]), expected);
+    let outside = "class A extends Base {\n    function A() { super(1); }\n    function f():Void { super(1); }\n}\n";
+    let expected = format!(
+        "A.as:{} : type error Super constructor can only be called in class constructor",
+        chars(outside, 3, "super(1)")
+    );
+    assert_eq!(error_of(&[("A.as", outside), ("Base.as", base)]), expected);
+}
+
+#[test]
+fn setter_with_two_parameters() {
+    let a = "class A {\n    function set width(v:Number, w:Number):Void {}\n}\n";
+    let expected = format!("A.as:{} : type error Setter can only have one parameter", chars(a, 2, "function set width(v:Number, w:Number)"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn implementing_a_class_or_extending_an_interface() {
+    let i = "interface I {\n}\n";
+    let b = "class B {\n}\n";
+    let a = "class A implements B {\n}\n";
+    let expected = format!("A.as:{} : type error Cannot implements a class", chars(a, 1, "B"));
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+    let a = "class A extends I {\n}\n";
+    let expected = format!("A.as:{} : type error Cannot extends an interface", chars(a, 1, "I"));
+    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), expected);
+}
+
+#[test]
+fn with_statement_names_resolve_to_the_object() {
+    let a = "class A {\n    function f(mc:MovieClip):Void {\n        with (mc) {\n            _x = 1;\n            var s:String = _y;\n        }\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Number should be String", chars(a, 5, "_y"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn new_of_a_number_and_calls_of_dynamic_values() {
+    let a = "class A {\n    function f(n:Number, o):Void {\n        o.anything(1, 2);\n        var x = new n();\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Invalid type : Number for new call", chars(a, 4, "new n()"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+}
+
+#[test]
+fn untyped_functions_accept_anything_and_return_void_or_any() {
+    let a = "class A {\n    function drag(seg, x, y) { seg._x = x; }\n    function get(v) { return v; }\n    function f():Void {\n        drag(\"a\", 1, true);\n        var s:String = get(1);\n        var n:Number = get(\"s\");\n    }\n}\n";
+    run(&[("A.as", a)]).ok();
+}
+
+#[test]
+fn exclude_entries_may_name_whole_packages() {
+    let set = |items: &[&str]| items.iter().map(|s| s.to_string()).collect::<BTreeSet<String>>();
+    assert!(is_excluded(&set(&["a.B"]), &tp("a.B")));
+    assert!(is_excluded(&set(&["a.*"]), &tp("a.b.C")));
+    assert!(is_excluded(&set(&["a.b.*"]), &tp("a.b.C")));
+    assert!(!is_excluded(&set(&["a.b.*"]), &tp("a.C")));
+    assert!(!is_excluded(&set(&["B"]), &tp("a.B")));
+}
