@@ -291,7 +291,7 @@ mod tests {
         fs::write(dir.join("pk/L.as"), "class pk.L {}").unwrap();
         fs::write(dir.join("pk/notes.txt"), "x").unwrap();
         let d = dir.to_string_lossy().into_owned();
-        let cp = ClassPath::user_only(&[d.clone()]);
+        let cp = ClassPath::user_only(std::slice::from_ref(&d));
         let (shown, text) = cp.find(&path(&["pk"], "K")).unwrap();
         assert_eq!(shown, format!("{d}/pk/K.as"));
         assert_eq!(text, "class pk.K {}");

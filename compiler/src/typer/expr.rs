@@ -187,6 +187,9 @@ impl<'a> Typer<'a> {
     fn resolve_package(&mut self, e: &Expr) -> R<Ty> {
         let chain = dotted_chain(e);
         let names: Vec<String> = chain.iter().map(|(_, n, _)| n.clone()).collect();
+        if names.is_empty() {
+            return Ok(Ty::Dyn);
+        }
         for candidate in self.package_candidates(&names) {
             for k in (candidate.offset..candidate.full.len()).rev() {
                 let path = TypePath { package: candidate.full[..k].to_vec(), name: candidate.full[k].clone() };

@@ -82,7 +82,7 @@ fn idents(module: &Module) -> Vec<(NodeId, String)> {
 }
 
 fn stmt_idents(s: &Stmt, out: &mut Vec<(NodeId, String)>) {
-    let mut e = |x: &Expr, out: &mut Vec<(NodeId, String)>| expr_idents(x, out);
+    let e = |x: &Expr, out: &mut Vec<(NodeId, String)>| expr_idents(x, out);
     match &s.kind {
         StmtKind::Var(decls) => decls.iter().filter_map(|d| d.init.as_ref()).for_each(|x| e(x, out)),
         StmtKind::Expr(x) | StmtKind::Throw(x) | StmtKind::Return(Some(x)) => e(x, out),
