@@ -68,7 +68,12 @@ impl<'a> SourceMap<'a> {
         (line, column)
     }
 
-    pub fn diagnostic(&self, span: &Range<usize>, field: &str, message: impl Into<String>) -> Diagnostic {
+    pub fn diagnostic(
+        &self,
+        span: &Range<usize>,
+        field: &str,
+        message: impl Into<String>,
+    ) -> Diagnostic {
         let (line, column) = self.line_column(span.start);
         Diagnostic {
             file: self.file.to_string(),
@@ -120,6 +125,9 @@ mod tests {
     #[test]
     fn display_leaves_out_an_empty_field() {
         let map = SourceMap::new("x.toml", "a");
-        assert_eq!(map.diagnostic(&(0..1), "", "duplicate key").to_string(), "x.toml:1:1: duplicate key");
+        assert_eq!(
+            map.diagnostic(&(0..1), "", "duplicate key").to_string(),
+            "x.toml:1:1: duplicate key"
+        );
     }
 }

@@ -31,7 +31,9 @@ impl Art {
     /// The box the player uses for the shape (and so for `_width`/`_height`):
     /// the edges plus half the stroke on every side, as Flash itself stores it.
     pub fn shape_bounds(&self) -> TwipRect {
-        let half_stroke = self.outline.map_or(0, |outline| (i32::from(outline.width) + 1) / 2);
+        let half_stroke = self
+            .outline
+            .map_or(0, |outline| (i32::from(outline.width) + 1) / 2);
         self.edge_bounds().grow(half_stroke)
     }
 }
@@ -49,7 +51,10 @@ pub fn drawing_art(drawing: &Drawing) -> Vec<Art> {
 fn segment_art(segment: &SegmentDrawing) -> Vec<Art> {
     let bar = Art {
         fill: segment.fill,
-        outline: Some(Outline { width: pixels_to_twips(segment.outline_width) as u16, color: segment.outline }),
+        outline: Some(Outline {
+            width: pixels_to_twips(segment.outline_width) as u16,
+            color: segment.outline,
+        }),
         contours: vec![rounded_bar(0.0, segment.pivot_distance, segment.thickness)],
     };
     if segment.pivot_radius == 0.0 {
@@ -67,7 +72,11 @@ fn segment_art(segment: &SegmentDrawing) -> Vec<Art> {
 }
 
 fn ball_art(ball: &BallDrawing) -> Art {
-    Art { fill: ball.color, outline: None, contours: vec![circle(0.0, 0.0, ball.radius)] }
+    Art {
+        fill: ball.color,
+        outline: None,
+        contours: vec![circle(0.0, 0.0, ball.radius)],
+    }
 }
 
 /// The box of the whole drawing, as the player reports it for the clip.
@@ -99,7 +108,13 @@ mod tests {
     fn segment_is_a_stroked_bar_under_two_dots() {
         let art = segment_art(&book_segment());
         assert_eq!(art.len(), 2);
-        assert_eq!(art[0].outline, Some(Outline { width: 20, color: Rgb::new(0, 0, 0) }));
+        assert_eq!(
+            art[0].outline,
+            Some(Outline {
+                width: 20,
+                color: Rgb::new(0, 0, 0)
+            })
+        );
         assert_eq!(art[0].contours.len(), 1);
         assert_eq!(art[1].outline, None);
         assert_eq!(art[1].contours.len(), 2);
@@ -110,26 +125,59 @@ mod tests {
     fn segment_bounds_include_half_the_one_pixel_stroke() {
         // bar -10..130 x -10..10 px, plus 0.5 px of stroke all round
         let drawing = Drawing::Segment(book_segment());
-        assert_eq!(drawing_bounds(&drawing), TwipRect { x_min: -210, x_max: 2610, y_min: -210, y_max: 210 });
+        assert_eq!(
+            drawing_bounds(&drawing),
+            TwipRect {
+                x_min: -210,
+                x_max: 2610,
+                y_min: -210,
+                y_max: 210
+            }
+        );
     }
 
     #[test]
     fn hairline_segment_bounds_are_the_bar_itself() {
-        let drawing = Drawing::Segment(SegmentDrawing { outline_width: 0.0, ..book_segment() });
-        assert_eq!(drawing_bounds(&drawing), TwipRect { x_min: -200, x_max: 2600, y_min: -200, y_max: 200 });
+        let drawing = Drawing::Segment(SegmentDrawing {
+            outline_width: 0.0,
+            ..book_segment()
+        });
+        assert_eq!(
+            drawing_bounds(&drawing),
+            TwipRect {
+                x_min: -200,
+                x_max: 2600,
+                y_min: -200,
+                y_max: 200
+            }
+        );
     }
 
     #[test]
     fn segment_without_dots_has_one_layer() {
-        let art = segment_art(&SegmentDrawing { pivot_radius: 0.0, ..book_segment() });
+        let art = segment_art(&SegmentDrawing {
+            pivot_radius: 0.0,
+            ..book_segment()
+        });
         assert_eq!(art.len(), 1);
     }
 
     #[test]
     fn ball_is_exactly_its_diameter_wide() {
-        let drawing = Drawing::Ball(BallDrawing { radius: 20.0, color: Rgb::new(255, 0, 0) });
+        let drawing = Drawing::Ball(BallDrawing {
+            radius: 20.0,
+            color: Rgb::new(255, 0, 0),
+        });
         let bounds = drawing_bounds(&drawing);
-        assert_eq!(bounds, TwipRect { x_min: -400, x_max: 400, y_min: -400, y_max: 400 });
+        assert_eq!(
+            bounds,
+            TwipRect {
+                x_min: -400,
+                x_max: 400,
+                y_min: -400,
+                y_max: 400
+            }
+        );
         assert_eq!(bounds.width(), 800); // 40 px
     }
 }

@@ -19,7 +19,10 @@ pub struct TwipPoint {
 impl TwipPoint {
     /// The nearest twip to a point given in pixels.
     pub fn from_pixels(x: f64, y: f64) -> Self {
-        TwipPoint { x: pixels_to_twips(x), y: pixels_to_twips(y) }
+        TwipPoint {
+            x: pixels_to_twips(x),
+            y: pixels_to_twips(y),
+        }
     }
 }
 
@@ -59,7 +62,12 @@ pub struct TwipRect {
 
 impl TwipRect {
     fn around(point: TwipPoint) -> Self {
-        TwipRect { x_min: point.x, x_max: point.x, y_min: point.y, y_max: point.y }
+        TwipRect {
+            x_min: point.x,
+            x_max: point.x,
+            y_min: point.y,
+            y_max: point.y,
+        }
     }
 
     fn include(&mut self, x: i32, y: i32) {
@@ -115,9 +123,13 @@ pub fn circle(center_x: f64, center_y: f64, radius: f64) -> Contour {
 pub fn rounded_bar(from_x: f64, to_x: f64, thickness: f64) -> Contour {
     let half = thickness / 2.0;
     let start = TwipPoint::from_pixels(from_x, -half);
-    let mut edges = vec![Edge::Line { to: TwipPoint::from_pixels(to_x, -half) }];
+    let mut edges = vec![Edge::Line {
+        to: TwipPoint::from_pixels(to_x, -half),
+    }];
     edges.extend(arc(to_x, 0.0, half, -PI / 2.0, PI / 2.0));
-    edges.push(Edge::Line { to: TwipPoint::from_pixels(from_x, half) });
+    edges.push(Edge::Line {
+        to: TwipPoint::from_pixels(from_x, half),
+    });
     edges.extend(arc(from_x, 0.0, half, PI / 2.0, 3.0 * PI / 2.0));
     Contour { start, edges }
 }
@@ -133,7 +145,12 @@ fn arc(center_x: f64, center_y: f64, radius: f64, from: f64, to: f64) -> Vec<Edg
         .map(|piece| {
             let start_angle = from + step * piece as f64;
             Edge::Curve {
-                control: point_on_circle(center_x, center_y, control_radius, start_angle + step / 2.0),
+                control: point_on_circle(
+                    center_x,
+                    center_y,
+                    control_radius,
+                    start_angle + step / 2.0,
+                ),
                 to: point_on_circle(center_x, center_y, radius, start_angle + step),
             }
         })
@@ -141,7 +158,10 @@ fn arc(center_x: f64, center_y: f64, radius: f64, from: f64, to: f64) -> Vec<Edg
 }
 
 fn point_on_circle(center_x: f64, center_y: f64, radius: f64, angle: f64) -> TwipPoint {
-    TwipPoint::from_pixels(center_x + radius * angle.cos(), center_y + radius * angle.sin())
+    TwipPoint::from_pixels(
+        center_x + radius * angle.cos(),
+        center_y + radius * angle.sin(),
+    )
 }
 
 /// The exact box around the drawn outline: its anchors plus, for each curve,
@@ -198,7 +218,10 @@ mod tests {
     fn circle_of_radius_20_has_eight_curves_and_closes() {
         let circle = circle(0.0, 0.0, 20.0);
         assert_eq!(circle.edges.len(), 8);
-        assert!(circle.edges.iter().all(|edge| matches!(edge, Edge::Curve { .. })));
+        assert!(circle
+            .edges
+            .iter()
+            .all(|edge| matches!(edge, Edge::Curve { .. })));
         assert_eq!(circle.start, TwipPoint { x: 400, y: 0 });
         assert!(closes(&circle));
     }
@@ -206,7 +229,15 @@ mod tests {
     #[test]
     fn circle_bounds_are_exactly_the_diameter() {
         let bounds = contour_bounds(&circle(0.0, 0.0, 20.0));
-        assert_eq!(bounds, TwipRect { x_min: -400, x_max: 400, y_min: -400, y_max: 400 });
+        assert_eq!(
+            bounds,
+            TwipRect {
+                x_min: -400,
+                x_max: 400,
+                y_min: -400,
+                y_max: 400
+            }
+        );
     }
 
     #[test]
@@ -215,7 +246,10 @@ mod tests {
         for edge in &circle.edges {
             let end = edge.end();
             let distance = ((end.x * end.x + end.y * end.y) as f64).sqrt();
-            assert!((distance - 400.0).abs() <= 1.0, "anchor {end:?} is {distance} twips from the centre");
+            assert!(
+                (distance - 400.0).abs() <= 1.0,
+                "anchor {end:?} is {distance} twips from the centre"
+            );
         }
     }
 
@@ -225,11 +259,16 @@ mod tests {
         let circle = circle(0.0, 0.0, 20.0);
         let mut from = circle.start;
         for edge in &circle.edges {
-            let Edge::Curve { control, to } = *edge else { panic!("circle has a straight edge") };
+            let Edge::Curve { control, to } = *edge else {
+                panic!("circle has a straight edge")
+            };
             let mid_x = 0.25 * from.x as f64 + 0.5 * control.x as f64 + 0.25 * to.x as f64;
             let mid_y = 0.25 * from.y as f64 + 0.5 * control.y as f64 + 0.25 * to.y as f64;
             let distance = (mid_x * mid_x + mid_y * mid_y).sqrt();
-            assert!((distance - 400.0).abs() < 1.5, "curve midpoint {distance} twips from centre");
+            assert!(
+                (distance - 400.0).abs() < 1.5,
+                "curve midpoint {distance} twips from centre"
+            );
             from = to;
         }
     }
@@ -241,7 +280,15 @@ mod tests {
         assert_eq!(bar.start, TwipPoint { x: 0, y: -200 });
         // top line, 4 curves round the right end, bottom line, 4 curves round the left end
         assert_eq!(bar.edges.len(), 10);
-        assert_eq!(contour_bounds(&bar), TwipRect { x_min: -200, x_max: 2600, y_min: -200, y_max: 200 });
+        assert_eq!(
+            contour_bounds(&bar),
+            TwipRect {
+                x_min: -200,
+                x_max: 2600,
+                y_min: -200,
+                y_max: 200
+            }
+        );
     }
 
     #[test]
@@ -253,9 +300,35 @@ mod tests {
 
     #[test]
     fn union_and_grow() {
-        let a = TwipRect { x_min: 0, x_max: 10, y_min: 0, y_max: 10 };
-        let b = TwipRect { x_min: -5, x_max: 5, y_min: 2, y_max: 20 };
-        assert_eq!(a.union(b), TwipRect { x_min: -5, x_max: 10, y_min: 0, y_max: 20 });
-        assert_eq!(a.grow(10), TwipRect { x_min: -10, x_max: 20, y_min: -10, y_max: 20 });
+        let a = TwipRect {
+            x_min: 0,
+            x_max: 10,
+            y_min: 0,
+            y_max: 10,
+        };
+        let b = TwipRect {
+            x_min: -5,
+            x_max: 5,
+            y_min: 2,
+            y_max: 20,
+        };
+        assert_eq!(
+            a.union(b),
+            TwipRect {
+                x_min: -5,
+                x_max: 10,
+                y_min: 0,
+                y_max: 20
+            }
+        );
+        assert_eq!(
+            a.grow(10),
+            TwipRect {
+                x_min: -10,
+                x_max: 20,
+                y_min: -10,
+                y_max: 20
+            }
+        );
     }
 }

@@ -52,7 +52,8 @@ impl std::error::Error for BuildError {}
 /// name used in messages and recorded in the manifest.
 pub fn build(file: &str, text: &str, options: BuildOptions) -> Result<Built, BuildError> {
     let document = reader::read_document(file, text).map_err(BuildError::Invalid)?;
-    let swf = swfout::swf_bytes(&document, options).map_err(|error| BuildError::Swf(error.to_string()))?;
+    let swf = swfout::swf_bytes(&document, options)
+        .map_err(|error| BuildError::Swf(error.to_string()))?;
     let manifest = manifest::manifest_json(file, &document, options.compress);
     Ok(Built { swf, manifest })
 }

@@ -44,14 +44,22 @@ fn parse_arguments(arguments: &[String]) -> Result<Arguments, String> {
     })
 }
 
-fn value_of<'a>(rest: &mut impl Iterator<Item = &'a String>, option: &str) -> Result<PathBuf, String> {
-    rest.next().map(PathBuf::from).ok_or_else(|| format!("{option} needs a file name"))
+fn value_of<'a>(
+    rest: &mut impl Iterator<Item = &'a String>,
+    option: &str,
+) -> Result<PathBuf, String> {
+    rest.next()
+        .map(PathBuf::from)
+        .ok_or_else(|| format!("{option} needs a file name"))
 }
 
 /// Writes through a temporary sibling file and a rename, so readers see
 /// either the old file or the complete new one.
 fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let file_name = path.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_default();
+    let file_name = path
+        .file_name()
+        .map(|name| name.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let temporary = path.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
     let result = fs::File::create(&temporary)
         .and_then(|mut file| file.write_all(bytes).and_then(|()| file.sync_all()))
@@ -64,10 +72,19 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 
 fn run(arguments: Arguments) -> Result<(), String> {
     let file = arguments.input.to_string_lossy().into_owned();
-    let text = fs::read_to_string(&arguments.input).map_err(|error| format!("{file}: cannot read: {error}"))?;
-    let built = build(&file, &text, BuildOptions { compress: arguments.compress }).map_err(|error| error.to_string())?;
+    let text = fs::read_to_string(&arguments.input)
+        .map_err(|error| format!("{file}: cannot read: {error}"))?;
+    let built = build(
+        &file,
+        &text,
+        BuildOptions {
+            compress: arguments.compress,
+        },
+    )
+    .map_err(|error| error.to_string())?;
     let write = |path: &Path, bytes: &[u8]| {
-        write_atomically(path, bytes).map_err(|error| format!("{}: cannot write: {error}", path.display()))
+        write_atomically(path, bytes)
+            .map_err(|error| format!("{}: cannot write: {error}", path.display()))
     };
     write(&arguments.output, &built.swf)?;
     if let Some(manifest) = &arguments.manifest {
@@ -78,7 +95,10 @@ fn run(arguments: Arguments) -> Result<(), String> {
 
 fn main() -> ExitCode {
     let arguments: Vec<String> = std::env::args().skip(1).collect();
-    if arguments.iter().any(|argument| argument == "-h" || argument == "--help") {
+    if arguments
+        .iter()
+        .any(|argument| argument == "-h" || argument == "--help")
+    {
         println!("{USAGE}");
         return ExitCode::SUCCESS;
     }
@@ -103,12 +123,23 @@ mod tests {
     use super::*;
 
     fn strings(arguments: &[&str]) -> Vec<String> {
-        arguments.iter().map(|argument| argument.to_string()).collect()
+        arguments
+            .iter()
+            .map(|argument| argument.to_string())
+            .collect()
     }
 
     #[test]
     fn reads_input_output_manifest_and_compress() {
-        let parsed = parse_arguments(&strings(&["a.toml", "-o", "a.swf", "--manifest", "a.json", "--compress"])).unwrap();
+        let parsed = parse_arguments(&strings(&[
+            "a.toml",
+            "-o",
+            "a.swf",
+            "--manifest",
+            "a.json",
+            "--compress",
+        ]))
+        .unwrap();
         assert_eq!(
             parsed,
             Arguments {
@@ -122,16 +153,25 @@ mod tests {
 
     #[test]
     fn output_is_required() {
-        assert_eq!(parse_arguments(&strings(&["a.toml"])), Err("missing -o <out.swf>".to_string()));
+        assert_eq!(
+            parse_arguments(&strings(&["a.toml"])),
+            Err("missing -o <out.swf>".to_string())
+        );
     }
 
     #[test]
     fn unknown_options_and_extra_files_are_refused() {
-        assert_eq!(parse_arguments(&strings(&["a.toml", "-x"])), Err("unknown option -x".to_string()));
+        assert_eq!(
+            parse_arguments(&strings(&["a.toml", "-x"])),
+            Err("unknown option -x".to_string())
+        );
         assert_eq!(
             parse_arguments(&strings(&["a.toml", "b.toml", "-o", "a.swf"])),
             Err("unexpected argument b.toml".to_string())
         );
-        assert_eq!(parse_arguments(&strings(&["a.toml", "-o"])), Err("-o needs a file name".to_string()));
+        assert_eq!(
+            parse_arguments(&strings(&["a.toml", "-o"])),
+            Err("-o needs a file name".to_string())
+        );
     }
 }

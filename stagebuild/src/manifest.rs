@@ -6,9 +6,9 @@
 use serde::Serialize;
 
 use crate::document::{Document, Drawing, Instance, Symbol};
+use crate::drawings::drawing_bounds;
 use crate::geometry::{TwipRect, TWIPS_PER_PIXEL};
 use crate::swfout::{instance_matrix, plan_library, SymbolPlan, SWF_VERSION};
-use crate::drawings::drawing_bounds;
 
 #[derive(Serialize)]
 struct Manifest<'a> {
@@ -106,17 +106,31 @@ pub fn manifest_json(source: &str, document: &Document, compressed: bool) -> Str
             book_file: document.movie.book_file.as_deref(),
             class: document.movie.class.as_deref(),
         },
-        swf: SwfJson { version: SWF_VERSION, compressed, frames: 1 },
+        swf: SwfJson {
+            version: SWF_VERSION,
+            compressed,
+            frames: 1,
+        },
         stage: StageJson {
             width: document.stage.width,
             height: document.stage.height,
             frame_rate: document.stage.frame_rate,
             background: document.stage.background.to_hex(),
         },
-        symbols: document.symbols.iter().zip(&plans).map(|(symbol, plan)| symbol_json(symbol, plan)).collect(),
-        instances: document.instances.iter().map(|instance| instance_json(document, instance)).collect(),
+        symbols: document
+            .symbols
+            .iter()
+            .zip(&plans)
+            .map(|(symbol, plan)| symbol_json(symbol, plan))
+            .collect(),
+        instances: document
+            .instances
+            .iter()
+            .map(|instance| instance_json(document, instance))
+            .collect(),
     };
-    let mut json = serde_json::to_string_pretty(&manifest).expect("the manifest has only plain data");
+    let mut json =
+        serde_json::to_string_pretty(&manifest).expect("the manifest has only plain data");
     json.push('\n');
     json
 }
@@ -150,12 +164,17 @@ fn drawing_json(drawing: &Drawing) -> DrawingJson {
             pivot_radius: segment.pivot_radius,
             pivot_color: segment.pivot_color.to_hex(),
         },
-        Drawing::Ball(ball) => DrawingJson::Ball { radius: ball.radius, color: ball.color.to_hex() },
+        Drawing::Ball(ball) => DrawingJson::Ball {
+            radius: ball.radius,
+            color: ball.color.to_hex(),
+        },
     }
 }
 
 fn instance_json<'a>(document: &Document, instance: &'a Instance) -> InstanceJson<'a> {
-    let symbol = document.symbol(&instance.symbol).expect("the reader checked symbol references");
+    let symbol = document
+        .symbol(&instance.symbol)
+        .expect("the reader checked symbol references");
     let placed = placed_bounds(drawing_bounds(&symbol.drawing), instance);
     InstanceJson {
         name: &instance.name,
@@ -176,7 +195,12 @@ fn instance_json<'a>(document: &Document, instance: &'a Instance) -> InstanceJso
 /// twips.
 fn placed_bounds(bounds: TwipRect, instance: &Instance) -> TwipRect {
     let matrix = instance_matrix(instance);
-    let (a, b, c, d) = (matrix.a.to_f64(), matrix.b.to_f64(), matrix.c.to_f64(), matrix.d.to_f64());
+    let (a, b, c, d) = (
+        matrix.a.to_f64(),
+        matrix.b.to_f64(),
+        matrix.c.to_f64(),
+        matrix.d.to_f64(),
+    );
     let corners = [
         (bounds.x_min, bounds.y_min),
         (bounds.x_max, bounds.y_min),
@@ -187,7 +211,10 @@ fn placed_bounds(bounds: TwipRect, instance: &Instance) -> TwipRect {
         .iter()
         .map(|&(x, y)| {
             let (x, y) = (f64::from(x), f64::from(y));
-            ((a * x + c * y).round() as i32, (b * x + d * y).round() as i32)
+            (
+                (a * x + c * y).round() as i32,
+                (b * x + d * y).round() as i32,
+            )
         })
         .collect();
     TwipRect {

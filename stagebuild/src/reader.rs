@@ -32,8 +32,9 @@ const SEGMENT_FIELDS: &[&str] = &[
     "pivot_color",
 ];
 const BALL_FIELDS: &[&str] = &["radius", "color"];
-const INSTANCE_FIELDS: &[&str] =
-    &["symbol", "name", "x", "y", "scale", "xscale", "yscale", "rotation", "depth"];
+const INSTANCE_FIELDS: &[&str] = &[
+    "symbol", "name", "x", "y", "scale", "xscale", "yscale", "rotation", "depth",
+];
 
 /// Flash stores positions and lengths in twips, 20 to the pixel.
 const TWIPS_PER_PIXEL: f64 = 20.0;
@@ -50,7 +51,10 @@ pub fn read_document(file: &str, text: &str) -> Result<Document, Diagnostics> {
         Ok(root) => root,
         Err(error) => return Err(Diagnostics(vec![syntax_error(&map, &error)])),
     };
-    let mut reader = Reader { map, errors: Vec::new() };
+    let mut reader = Reader {
+        map,
+        errors: Vec::new(),
+    };
     let document = reader.read_root(&root);
     reader.into_result(document)
 }
@@ -83,7 +87,12 @@ struct Fields<'t, 'i> {
 
 impl<'t, 'i> Fields<'t, 'i> {
     fn new(path: impl Into<String>, table: &'t DeTable<'i>, span: Range<usize>) -> Self {
-        Fields { path: path.into(), table, span, taken: Vec::new() }
+        Fields {
+            path: path.into(),
+            table,
+            span,
+            taken: Vec::new(),
+        }
     }
 
     fn field_path(&self, key: &str) -> String {
@@ -116,7 +125,8 @@ impl<'s> Reader<'s> {
             _ => {
                 // Source order reads best; the sort is stable, so problems at one
                 // place keep the order in which they were found.
-                self.errors.sort_by_key(|diagnostic| (diagnostic.line, diagnostic.column));
+                self.errors
+                    .sort_by_key(|diagnostic| (diagnostic.line, diagnostic.column));
                 Err(Diagnostics(self.errors))
             }
         }
@@ -135,7 +145,9 @@ impl<'s> Reader<'s> {
             Some(value) => self.read_movie(value),
             None => Some(MovieInfo::default()),
         };
-        let stage = self.required(&mut fields, "stage").and_then(|value| self.read_stage(value));
+        let stage = self
+            .required(&mut fields, "stage")
+            .and_then(|value| self.read_stage(value));
         let symbols = self.read_symbols(&mut fields);
         let instances = self.read_instances(&mut fields);
         self.reject_unknown_fields(&fields, TOP_LEVEL_FIELDS);
@@ -144,7 +156,12 @@ impl<'s> Reader<'s> {
         let (instances, instance_places) = instances?;
         self.check_symbols_are_distinct(&symbols, &symbol_places);
         self.check_instances(&symbols, &instances, &instance_places);
-        Some(Document { movie: movie?, stage: stage?, symbols, instances })
+        Some(Document {
+            movie: movie?,
+            stage: stage?,
+            symbols,
+            instances,
+        })
     }
 
     fn read_movie(&mut self, value: &Value) -> Option<MovieInfo> {
@@ -153,7 +170,11 @@ impl<'s> Reader<'s> {
         let book_file = self.optional_string(&mut fields, "book_file");
         let class = self.optional_class_name(&mut fields, "class");
         self.reject_unknown_fields(&fields, MOVIE_FIELDS);
-        Some(MovieInfo { title: title?, book_file: book_file?, class: class? })
+        Some(MovieInfo {
+            title: title?,
+            book_file: book_file?,
+            class: class?,
+        })
     }
 
     fn read_stage(&mut self, value: &Value) -> Option<Stage> {
@@ -216,8 +237,15 @@ impl<'s> Reader<'s> {
         };
         let (name, name_span) = name?;
         let linkage = linkage?;
-        let places = SymbolPlaces { name: name_span, linkage: linkage.as_ref().map(|(_, span)| span.clone()) };
-        let symbol = Symbol { name, linkage: linkage.map(|(id, _)| id), drawing: drawing? };
+        let places = SymbolPlaces {
+            name: name_span,
+            linkage: linkage.as_ref().map(|(_, span)| span.clone()),
+        };
+        let symbol = Symbol {
+            name,
+            linkage: linkage.map(|(id, _)| id),
+            drawing: drawing?,
+        };
         Some((symbol, places))
     }
 
@@ -243,10 +271,16 @@ impl<'s> Reader<'s> {
     fn read_ball(&mut self, fields: &mut Fields) -> Option<BallDrawing> {
         let radius = self.optional_length(fields, "radius", 20.0, 1.0, 500.0);
         let color = self.optional_color(fields, "color", Rgb::new(0xFF, 0, 0));
-        Some(BallDrawing { radius: radius?, color: color? })
+        Some(BallDrawing {
+            radius: radius?,
+            color: color?,
+        })
     }
 
-    fn read_instances(&mut self, root: &mut Fields) -> Option<(Vec<Instance>, Vec<InstancePlaces>)> {
+    fn read_instances(
+        &mut self,
+        root: &mut Fields,
+    ) -> Option<(Vec<Instance>, Vec<InstancePlaces>)> {
         let tables = self.array_of_tables(root, "instance")?;
         let mut instances = Vec::new();
         let mut places = Vec::new();
@@ -282,19 +316,41 @@ impl<'s> Reader<'s> {
         let (name, name_span) = name?;
         let (depth, depth_span) = depth?;
         let (xscale, yscale) = scales?;
-        let instance = Instance { symbol, name, x: x?, y: y?, xscale, yscale, rotation: rotation?, depth };
-        let places = InstancePlaces { symbol: symbol_span, name: name_span, depth: depth_span };
+        let instance = Instance {
+            symbol,
+            name,
+            x: x?,
+            y: y?,
+            xscale,
+            yscale,
+            rotation: rotation?,
+            depth,
+        };
+        let places = InstancePlaces {
+            symbol: symbol_span,
+            name: name_span,
+            depth: depth_span,
+        };
         Some((instance, places))
     }
 
     /// `scale` sets both axes; `xscale`/`yscale` set one each; none means 100%.
     fn read_scales(&mut self, fields: &mut Fields) -> Option<(f64, f64)> {
         if fields.has("scale") {
-            let conflicting: Vec<&'static str> =
-                ["xscale", "yscale"].into_iter().filter(|key| fields.has(key)).collect();
+            let conflicting: Vec<&'static str> = ["xscale", "yscale"]
+                .into_iter()
+                .filter(|key| fields.has(key))
+                .collect();
             for key in conflicting {
-                let span = fields.take(key).map(|value| value.span()).unwrap_or(fields.span.clone());
-                self.error(&span, &fields.field_path(key), "give either scale or xscale/yscale, not both");
+                let span = fields
+                    .take(key)
+                    .map(|value| value.span())
+                    .unwrap_or(fields.span.clone());
+                self.error(
+                    &span,
+                    &fields.field_path(key),
+                    "give either scale or xscale/yscale, not both",
+                );
             }
             let scale = self.optional_scale(fields, "scale")?;
             return Some((scale, scale));
@@ -308,21 +364,41 @@ impl<'s> Reader<'s> {
 
     fn check_symbols_are_distinct(&mut self, symbols: &[Symbol], places: &[SymbolPlaces]) {
         for (index, symbol) in symbols.iter().enumerate() {
-            let earlier = symbols[..index].iter().position(|other| other.name == symbol.name);
+            let earlier = symbols[..index]
+                .iter()
+                .position(|other| other.name == symbol.name);
             if let Some(first) = earlier {
-                let message = format!("duplicate symbol name \"{}\" (first used by symbol[{first}])", symbol.name);
-                self.error(&places[index].name, &format!("symbol[{index}].name"), message);
+                let message = format!(
+                    "duplicate symbol name \"{}\" (first used by symbol[{first}])",
+                    symbol.name
+                );
+                self.error(
+                    &places[index].name,
+                    &format!("symbol[{index}].name"),
+                    message,
+                );
             }
-            let Some(linkage) = &symbol.linkage else { continue };
-            let earlier = symbols[..index].iter().position(|other| other.linkage.as_ref() == Some(linkage));
+            let Some(linkage) = &symbol.linkage else {
+                continue;
+            };
+            let earlier = symbols[..index]
+                .iter()
+                .position(|other| other.linkage.as_ref() == Some(linkage));
             if let (Some(first), Some(span)) = (earlier, &places[index].linkage) {
-                let message = format!("duplicate linkage identifier \"{linkage}\" (first used by symbol[{first}])");
+                let message = format!(
+                    "duplicate linkage identifier \"{linkage}\" (first used by symbol[{first}])"
+                );
                 self.error(span, &format!("symbol[{index}].linkage"), message);
             }
         }
     }
 
-    fn check_instances(&mut self, symbols: &[Symbol], instances: &[Instance], places: &[InstancePlaces]) {
+    fn check_instances(
+        &mut self,
+        symbols: &[Symbol],
+        instances: &[Instance],
+        places: &[InstancePlaces],
+    ) {
         for (index, instance) in instances.iter().enumerate() {
             if !symbols.iter().any(|symbol| symbol.name == instance.symbol) {
                 let message = format!(
@@ -330,18 +406,39 @@ impl<'s> Reader<'s> {
                     instance.symbol,
                     symbol_list(symbols)
                 );
-                self.error(&places[index].symbol, &format!("instance[{index}].symbol"), message);
+                self.error(
+                    &places[index].symbol,
+                    &format!("instance[{index}].symbol"),
+                    message,
+                );
             }
-            if let Some(first) = instances[..index].iter().position(|other| other.name == instance.name) {
-                let message = format!("duplicate instance name \"{}\" (first used by instance[{first}])", instance.name);
-                self.error(&places[index].name, &format!("instance[{index}].name"), message);
+            if let Some(first) = instances[..index]
+                .iter()
+                .position(|other| other.name == instance.name)
+            {
+                let message = format!(
+                    "duplicate instance name \"{}\" (first used by instance[{first}])",
+                    instance.name
+                );
+                self.error(
+                    &places[index].name,
+                    &format!("instance[{index}].name"),
+                    message,
+                );
             }
-            if let Some(first) = instances[..index].iter().position(|other| other.depth == instance.depth) {
+            if let Some(first) = instances[..index]
+                .iter()
+                .position(|other| other.depth == instance.depth)
+            {
                 let message = format!(
                     "depth {} is already used by instance[{first}] (\"{}\")",
                     instance.depth, instances[first].name
                 );
-                self.error(&places[index].depth, &format!("instance[{index}].depth"), message);
+                self.error(
+                    &places[index].depth,
+                    &format!("instance[{index}].depth"),
+                    message,
+                );
             }
         }
     }
@@ -352,26 +449,43 @@ impl<'s> Reader<'s> {
         match value.get_ref() {
             DeValue::Table(table) => Some(Fields::new(path, table, value.span())),
             other => {
-                self.error(&value.span(), path, format!("expected a table, found {}", describe(other)));
+                self.error(
+                    &value.span(),
+                    path,
+                    format!("expected a table, found {}", describe(other)),
+                );
                 None
             }
         }
     }
 
     /// The elements of an optional `[[key]]` array (empty when absent).
-    fn array_of_tables<'t, 'i>(&mut self, fields: &mut Fields<'t, 'i>, key: &'static str) -> Option<Vec<&'t Value<'i>>> {
-        let Some(value) = fields.take(key) else { return Some(Vec::new()) };
+    fn array_of_tables<'t, 'i>(
+        &mut self,
+        fields: &mut Fields<'t, 'i>,
+        key: &'static str,
+    ) -> Option<Vec<&'t Value<'i>>> {
+        let Some(value) = fields.take(key) else {
+            return Some(Vec::new());
+        };
         match value.get_ref() {
             DeValue::Array(array) => Some(array.iter().collect()),
             other => {
-                let message = format!("expected an array of tables (write each one under [[{key}]]), found {}", describe(other));
+                let message = format!(
+                    "expected an array of tables (write each one under [[{key}]]), found {}",
+                    describe(other)
+                );
                 self.error(&value.span(), key, message);
                 None
             }
         }
     }
 
-    fn required<'t, 'i>(&mut self, fields: &mut Fields<'t, 'i>, key: &'static str) -> Option<&'t Value<'i>> {
+    fn required<'t, 'i>(
+        &mut self,
+        fields: &mut Fields<'t, 'i>,
+        key: &'static str,
+    ) -> Option<&'t Value<'i>> {
         let value = fields.take(key);
         if value.is_none() {
             let span = fields.span.clone();
@@ -396,27 +510,45 @@ impl<'s> Reader<'s> {
         match value.get_ref() {
             DeValue::String(text) => Some((text.to_string(), value.span())),
             other => {
-                self.error(&value.span(), path, format!("expected a string, found {}", describe(other)));
+                self.error(
+                    &value.span(),
+                    path,
+                    format!("expected a string, found {}", describe(other)),
+                );
                 None
             }
         }
     }
 
-    fn required_string(&mut self, fields: &mut Fields, key: &'static str) -> Option<(String, Range<usize>)> {
+    fn required_string(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+    ) -> Option<(String, Range<usize>)> {
         let value = self.required(fields, key)?;
         self.string(value, &fields.field_path(key))
     }
 
     /// `Some(None)` when absent, `None` when present but wrong.
-    fn optional_string(&mut self, fields: &mut Fields, key: &'static str) -> Option<Option<String>> {
-        let Some(value) = fields.take(key) else { return Some(None) };
+    fn optional_string(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+    ) -> Option<Option<String>> {
+        let Some(value) = fields.take(key) else {
+            return Some(None);
+        };
         let (text, _) = self.string(value, &fields.field_path(key))?;
         Some(Some(text))
     }
 
     /// Instance and symbol names: ActionScript identifiers, so that code can
     /// say `seg0._x` and `this["seg" + i]`.
-    fn required_name(&mut self, fields: &mut Fields, key: &'static str) -> Option<(String, Range<usize>)> {
+    fn required_name(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+    ) -> Option<(String, Range<usize>)> {
         let (name, span) = self.required_string(fields, key)?;
         if !is_identifier(&name) {
             let message = format!("\"{name}\" is not an ActionScript identifier (letters, digits, _ and $, not starting with a digit)");
@@ -426,23 +558,39 @@ impl<'s> Reader<'s> {
         Some((name, span))
     }
 
-    fn optional_class_name(&mut self, fields: &mut Fields, key: &'static str) -> Option<Option<String>> {
-        let Some(value) = fields.take(key) else { return Some(None) };
+    fn optional_class_name(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+    ) -> Option<Option<String>> {
+        let Some(value) = fields.take(key) else {
+            return Some(None);
+        };
         let path = fields.field_path(key);
         let (name, span) = self.string(value, &path)?;
         if !name.split('.').all(is_identifier) {
-            self.error(&span, &path, format!("\"{name}\" is not an ActionScript class name"));
+            self.error(
+                &span,
+                &path,
+                format!("\"{name}\" is not an ActionScript class name"),
+            );
             return None;
         }
         Some(Some(name))
     }
 
     fn optional_linkage(&mut self, fields: &mut Fields) -> Option<Option<(String, Range<usize>)>> {
-        let Some(value) = fields.take("linkage") else { return Some(None) };
+        let Some(value) = fields.take("linkage") else {
+            return Some(None);
+        };
         let path = fields.field_path("linkage");
         let (linkage, span) = self.string(value, &path)?;
         if linkage.is_empty() || linkage.chars().any(char::is_control) {
-            self.error(&span, &path, "a linkage identifier must be non-empty, without control characters");
+            self.error(
+                &span,
+                &path,
+                "a linkage identifier must be non-empty, without control characters",
+            );
             return None;
         }
         Some(Some((linkage, span)))
@@ -454,12 +602,21 @@ impl<'s> Reader<'s> {
         let (text, span) = self.string(value, path)?;
         let color = parse_hex_color(&text);
         if color.is_none() {
-            self.error(&span, path, format!("expected a colour as \"#RRGGBB\", found \"{text}\""));
+            self.error(
+                &span,
+                path,
+                format!("expected a colour as \"#RRGGBB\", found \"{text}\""),
+            );
         }
         color
     }
 
-    fn optional_color(&mut self, fields: &mut Fields, key: &'static str, default: Rgb) -> Option<Rgb> {
+    fn optional_color(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+        default: Rgb,
+    ) -> Option<Rgb> {
         match fields.take(key) {
             Some(value) => self.color(value, &fields.field_path(key)),
             None => Some(default),
@@ -470,10 +627,21 @@ impl<'s> Reader<'s> {
 
     fn number(&mut self, value: &Value, path: &str) -> Option<f64> {
         let number = match value.get_ref() {
-            DeValue::Integer(integer) => i64::from_str_radix(integer.as_str(), integer.radix()).ok().map(|n| n as f64),
-            DeValue::Float(float) => float.as_str().replace('_', "").parse::<f64>().ok().filter(|n| n.is_finite()),
+            DeValue::Integer(integer) => i64::from_str_radix(integer.as_str(), integer.radix())
+                .ok()
+                .map(|n| n as f64),
+            DeValue::Float(float) => float
+                .as_str()
+                .replace('_', "")
+                .parse::<f64>()
+                .ok()
+                .filter(|n| n.is_finite()),
             other => {
-                self.error(&value.span(), path, format!("expected a number, found {}", describe(other)));
+                self.error(
+                    &value.span(),
+                    path,
+                    format!("expected a number, found {}", describe(other)),
+                );
                 return None;
             }
         };
@@ -486,7 +654,11 @@ impl<'s> Reader<'s> {
     fn number_in_range(&mut self, value: &Value, path: &str, min: f64, max: f64) -> Option<f64> {
         let number = self.number(value, path)?;
         if !(min..=max).contains(&number) {
-            self.error(&value.span(), path, format!("must be between {min} and {max}, found {number}"));
+            self.error(
+                &value.span(),
+                path,
+                format!("must be between {min} and {max}, found {number}"),
+            );
             return None;
         }
         Some(number)
@@ -495,7 +667,11 @@ impl<'s> Reader<'s> {
     fn whole_number(&mut self, value: &Value, path: &str, min: i64, max: i64) -> Option<i64> {
         let DeValue::Integer(integer) = value.get_ref() else {
             let found = describe(value.get_ref());
-            self.error(&value.span(), path, format!("expected a whole number, found {found}"));
+            self.error(
+                &value.span(),
+                path,
+                format!("expected a whole number, found {found}"),
+            );
             return None;
         };
         let number = i64::from_str_radix(integer.as_str(), integer.radix()).ok();
@@ -509,12 +685,25 @@ impl<'s> Reader<'s> {
         }
     }
 
-    fn required_whole(&mut self, fields: &mut Fields, key: &'static str, min: i64, max: i64) -> Option<i64> {
+    fn required_whole(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+        min: i64,
+        max: i64,
+    ) -> Option<i64> {
         let value = self.required(fields, key)?;
         self.whole_number(value, &fields.field_path(key), min, max)
     }
 
-    fn optional_number(&mut self, fields: &mut Fields, key: &'static str, default: f64, min: f64, max: f64) -> Option<f64> {
+    fn optional_number(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+        default: f64,
+        min: f64,
+        max: f64,
+    ) -> Option<f64> {
         match fields.take(key) {
             Some(value) => self.number_in_range(value, &fields.field_path(key), min, max),
             None => Some(default),
@@ -537,7 +726,14 @@ impl<'s> Reader<'s> {
         self.twips_number(value, &fields.field_path(key), -8192.0, 8192.0)
     }
 
-    fn optional_length(&mut self, fields: &mut Fields, key: &'static str, default: f64, min: f64, max: f64) -> Option<f64> {
+    fn optional_length(
+        &mut self,
+        fields: &mut Fields,
+        key: &'static str,
+        default: f64,
+        min: f64,
+        max: f64,
+    ) -> Option<f64> {
         match fields.take(key) {
             Some(value) => self.twips_number(value, &fields.field_path(key), min, max),
             None => Some(default),
@@ -546,11 +742,14 @@ impl<'s> Reader<'s> {
 
     /// Scales are percentages, as in the Transform panel and `_xscale`.
     fn optional_scale(&mut self, fields: &mut Fields, key: &'static str) -> Option<f64> {
-        let Some(value) = fields.take(key) else { return Some(100.0) };
+        let Some(value) = fields.take(key) else {
+            return Some(100.0);
+        };
         let path = fields.field_path(key);
         let scale = self.number(value, &path)?;
         if !(1.0..=1000.0).contains(&scale) {
-            let message = format!("must be between 1 and 1000 percent, found {scale} (50 means half size)");
+            let message =
+                format!("must be between 1 and 1000 percent, found {scale} (50 means half size)");
             self.error(&value.span(), &path, message);
             return None;
         }
@@ -578,7 +777,9 @@ fn is_multiple_of_step(value: f64, steps_per_unit: f64) -> bool {
 
 fn is_identifier(name: &str) -> bool {
     let mut chars = name.chars();
-    let starts_well = chars.next().is_some_and(|first| first.is_ascii_alphabetic() || first == '_' || first == '$');
+    let starts_well = chars
+        .next()
+        .is_some_and(|first| first.is_ascii_alphabetic() || first == '_' || first == '$');
     starts_well && chars.all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '$')
 }
 
@@ -595,7 +796,11 @@ fn symbol_list(symbols: &[Symbol]) -> String {
     if symbols.is_empty() {
         return "no symbols".to_string();
     }
-    symbols.iter().map(|symbol| symbol.name.as_str()).collect::<Vec<_>>().join(", ")
+    symbols
+        .iter()
+        .map(|symbol| symbol.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn describe(value: &DeValue) -> &'static str {

@@ -9,9 +9,9 @@
 //! bytes.
 
 use swf::{
-    CharacterId, Color, Compression, ExportedAsset, FileAttributes, FillStyle, Fixed16, Fixed8, Header,
-    LineStyle, Matrix, PlaceObject, PlaceObjectAction, Point, PointDelta, Rectangle, Shape, ShapeFlag,
-    ShapeRecord, ShapeStyles, Sprite, StyleChangeData, SwfStr, Tag, Twips,
+    CharacterId, Color, Compression, ExportedAsset, FileAttributes, FillStyle, Fixed16, Fixed8,
+    Header, LineStyle, Matrix, PlaceObject, PlaceObjectAction, Point, PointDelta, Rectangle, Shape,
+    ShapeFlag, ShapeRecord, ShapeStyles, Sprite, StyleChangeData, SwfStr, Tag, Twips,
 };
 
 use crate::document::{Document, Instance, Rgb, Symbol};
@@ -53,7 +53,11 @@ pub fn plan_library(document: &Document) -> Vec<SymbolPlan> {
         .map(|symbol| {
             let art = drawing_art(&symbol.drawing);
             let shape_ids = art.iter().map(|_| take_id()).collect();
-            SymbolPlan { sprite_id: take_id(), shape_ids, art }
+            SymbolPlan {
+                sprite_id: take_id(),
+                shape_ids,
+                art,
+            }
         })
         .collect()
 }
@@ -70,7 +74,11 @@ pub fn swf_bytes(document: &Document, options: BuildOptions) -> Result<Vec<u8>, 
 fn header(document: &Document, options: BuildOptions) -> Header {
     let stage = &document.stage;
     Header {
-        compression: if options.compress { Compression::Zlib } else { Compression::None },
+        compression: if options.compress {
+            Compression::Zlib
+        } else {
+            Compression::None
+        },
         version: SWF_VERSION,
         stage_size: Rectangle {
             x_min: Twips::ZERO,
@@ -120,7 +128,11 @@ fn symbol_tags<'a>(plan: &SymbolPlan) -> Vec<Tag<'a>> {
         .map(|(layer, &id)| Tag::PlaceObject(Box::new(place(id, layer as u16 + 1, None, None))))
         .collect();
     sprite_tags.push(Tag::ShowFrame);
-    tags.push(Tag::DefineSprite(Sprite { id: plan.sprite_id, num_frames: 1, tags: sprite_tags }));
+    tags.push(Tag::DefineSprite(Sprite {
+        id: plan.sprite_id,
+        num_frames: 1,
+        tags: sprite_tags,
+    }));
     tags
 }
 
@@ -130,7 +142,10 @@ fn exported_assets<'a>(symbols: &'a [Symbol], plans: &[SymbolPlan]) -> Vec<Expor
         .zip(plans)
         .filter_map(|(symbol, plan)| {
             let linkage = symbol.linkage.as_deref()?;
-            Some(ExportedAsset { id: plan.sprite_id, name: SwfStr::from_utf8_str(linkage) })
+            Some(ExportedAsset {
+                id: plan.sprite_id,
+                name: SwfStr::from_utf8_str(linkage),
+            })
         })
         .collect()
 }
@@ -154,10 +169,20 @@ fn sprite_id_of(document: &Document, plans: &[SymbolPlan], symbol_name: &str) ->
 fn place_instance(instance: &Instance, sprite_id: CharacterId) -> Tag<'_> {
     let matrix = instance_matrix(instance);
     let name = SwfStr::from_utf8_str(&instance.name);
-    Tag::PlaceObject(Box::new(place(sprite_id, instance.depth, Some(matrix), Some(name))))
+    Tag::PlaceObject(Box::new(place(
+        sprite_id,
+        instance.depth,
+        Some(matrix),
+        Some(name),
+    )))
 }
 
-fn place<'a>(id: CharacterId, depth: u16, matrix: Option<Matrix>, name: Option<&'a SwfStr>) -> PlaceObject<'a> {
+fn place<'a>(
+    id: CharacterId,
+    depth: u16,
+    matrix: Option<Matrix>,
+    name: Option<&'a SwfStr>,
+) -> PlaceObject<'a> {
     PlaceObject {
         version: 2,
         action: PlaceObjectAction::Place(id),
@@ -203,18 +228,34 @@ fn fixed16(value: f64) -> Fixed16 {
 }
 
 fn color(rgb: Rgb) -> Color {
-    Color { r: rgb.red, g: rgb.green, b: rgb.blue, a: 255 }
+    Color {
+        r: rgb.red,
+        g: rgb.green,
+        b: rgb.blue,
+        a: 255,
+    }
 }
 
 fn shape(id: CharacterId, art: &Art) -> Shape {
     let line_styles = art
         .outline
         .iter()
-        .map(|outline| LineStyle::new().with_width(Twips::new(i32::from(outline.width))).with_color(color(outline.color)))
+        .map(|outline| {
+            LineStyle::new()
+                .with_width(Twips::new(i32::from(outline.width)))
+                .with_color(color(outline.color))
+        })
         .collect();
-    let styles = ShapeStyles { fill_styles: vec![FillStyle::Color(color(art.fill))], line_styles };
+    let styles = ShapeStyles {
+        fill_styles: vec![FillStyle::Color(color(art.fill))],
+        line_styles,
+    };
     let line_style = art.outline.map(|_| 1);
-    let records = art.contours.iter().flat_map(|contour| contour_records(contour, line_style)).collect();
+    let records = art
+        .contours
+        .iter()
+        .flat_map(|contour| contour_records(contour, line_style))
+        .collect();
     Shape {
         version: SHAPE_VERSION,
         id,
@@ -231,7 +272,10 @@ fn shape(id: CharacterId, art: &Art) -> Shape {
 /// style 1 in SWF terms.
 fn contour_records(contour: &Contour, line_style: Option<u32>) -> Vec<ShapeRecord> {
     let mut records = vec![ShapeRecord::StyleChange(Box::new(StyleChangeData {
-        move_to: Some(Point::new(Twips::new(contour.start.x), Twips::new(contour.start.y))),
+        move_to: Some(Point::new(
+            Twips::new(contour.start.x),
+            Twips::new(contour.start.y),
+        )),
         fill_style_0: Some(0),
         fill_style_1: Some(1),
         line_style: Some(line_style.unwrap_or(0)),
@@ -247,10 +291,13 @@ fn contour_records(contour: &Contour, line_style: Option<u32>) -> Vec<ShapeRecor
 
 fn edge_record(from: TwipPoint, edge: &Edge) -> ShapeRecord {
     match *edge {
-        Edge::Line { to } => ShapeRecord::StraightEdge { delta: delta(from, to) },
-        Edge::Curve { control, to } => {
-            ShapeRecord::CurvedEdge { control_delta: delta(from, control), anchor_delta: delta(control, to) }
-        }
+        Edge::Line { to } => ShapeRecord::StraightEdge {
+            delta: delta(from, to),
+        },
+        Edge::Curve { control, to } => ShapeRecord::CurvedEdge {
+            control_delta: delta(from, control),
+            anchor_delta: delta(control, to),
+        },
     }
 }
 

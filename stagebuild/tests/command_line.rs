@@ -1,0 +1,128 @@
+//! The fla2swf program: outputs written whole or not at all, errors on stderr.
+
+use std::fs;
+use std::path::PathBuf;
+use std::process::Command;
+
+const GOOD: &str = "[stage]\nwidth = 550\nheight = 400\nframe_rate = 24\nbackground = \"#FFFFFF\"\n\n[[symbol]]\nname = \"segment\"\nkind = \"segment\"\n\n[[instance]]\nsymbol = \"segment\"\nname = \"seg0\"\nx = 275\ny = 200\ndepth = 1\n";
+
+/// A fresh folder for one test.
+fn scratch(test: &str) -> PathBuf {
+    let folder = std::env::temp_dir().join(format!("fla2swf-{test}-{}", std::process::id()));
+    let _ = fs::remove_dir_all(&folder);
+    fs::create_dir_all(&folder).unwrap();
+    folder
+}
+
+fn fla2swf(arguments: &[&std::ffi::OsStr]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_fla2swf"))
+        .args(arguments)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
+    let folder = scratch("good");
+    let input = folder.join("stage.toml");
+    fs::write(&input, GOOD).unwrap();
+    let (swf, json) = (folder.join("out.swf"), folder.join("out.json"));
+    let output = fla2swf(&[
+        input.as_os_str(),
+        "-o".as_ref(),
+        swf.as_os_str(),
+        "--manifest".as_ref(),
+        json.as_os_str(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(output.stderr.is_empty());
+    assert_eq!(&fs::read(&swf).unwrap()[..4], b"FWS\x08");
+    assert!(fs::read_to_string(&json).unwrap().contains("\"seg0\""));
+    let mut left: Vec<String> = fs::read_dir(&folder)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    left.sort();
+    assert_eq!(
+        left,
+        vec!["out.json", "out.swf", "stage.toml"],
+        "no temporary files are left"
+    );
+}
+
+#[test]
+fn compress_writes_a_cws_file() {
+    let folder = scratch("compress");
+    let input = folder.join("stage.toml");
+    fs::write(&input, GOOD).unwrap();
+    let swf = folder.join("out.swf");
+    let output = fla2swf(&[
+        input.as_os_str(),
+        "-o".as_ref(),
+        swf.as_os_str(),
+        "--compress".as_ref(),
+    ]);
+    assert!(output.status.success());
+    assert_eq!(&fs::read(&swf).unwrap()[..4], b"CWS\x08");
+}
+
+#[test]
+fn a_bad_file_exits_1_with_the_message_and_leaves_the_old_output_alone() {
+    let folder = scratch("bad");
+    let input = folder.join("stage.toml");
+    fs::write(&input, GOOD.replace("x = 275", "x = \"left\"")).unwrap();
+    let swf = folder.join("out.swf");
+    fs::write(&swf, b"previous build").unwrap();
+    let json = folder.join("out.json");
+    let output = fla2swf(&[
+        input.as_os_str(),
+        "-o".as_ref(),
+        swf.as_os_str(),
+        "--manifest".as_ref(),
+        json.as_os_str(),
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8(output.stderr).unwrap();
+    assert_eq!(
+        stderr,
+        format!(
+            "{}:14:5: instance[0].x: expected a number, found a string\n",
+            input.display()
+        )
+    );
+    assert_eq!(fs::read(&swf).unwrap(), b"previous build");
+    assert!(!json.exists());
+    assert_eq!(
+        fs::read_dir(&folder).unwrap().count(),
+        2,
+        "no temporary files are left"
+    );
+}
+
+#[test]
+fn a_missing_input_file_exits_1() {
+    let folder = scratch("missing");
+    let swf = folder.join("out.swf");
+    let output = fla2swf(&[
+        folder.join("nope.toml").as_os_str(),
+        "-o".as_ref(),
+        swf.as_os_str(),
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("nope.toml: cannot read:"));
+    assert!(!swf.exists());
+}
+
+#[test]
+fn bad_usage_exits_2_with_the_usage() {
+    let output = fla2swf(&["stage.toml".as_ref()]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8(output.stderr).unwrap(),
+        "fla2swf: missing -o <out.swf>\nusage: fla2swf <file.toml> -o <out.swf> [--manifest <out.json>] [--compress]\n"
+    );
+}
