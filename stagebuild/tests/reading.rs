@@ -417,3 +417,30 @@ fn all_problems_of_a_file_are_reported_in_source_order() {
         ]
     );
 }
+
+#[test]
+fn infinity_is_not_a_position() {
+    assert_eq!(
+        single_error(&with_instances(&SEG0.replace("x = 275", "x = inf"))),
+        "t.toml:12:5: instance[0].x: expected a finite number"
+    );
+}
+
+#[test]
+fn numbers_may_use_underscores_exponents_and_hex() {
+    let text = with_instances(
+        &SEG0
+            .replace("x = 275", "x = 1_000.5")
+            .replace("y = 200", "y = 2.5e2")
+            .replace("depth = 1", "depth = 0x10"),
+    );
+    let document = read_document("t.toml", &text).unwrap();
+    assert_eq!(
+        (
+            document.instances[0].x,
+            document.instances[0].y,
+            document.instances[0].depth
+        ),
+        (1000.5, 250.0, 16)
+    );
+}
