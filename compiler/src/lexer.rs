@@ -1,1 +1,664 @@
-//! (being written)
+//! Turns AS2 source text into tokens, the way MTASC's lexer does: byte positions, comments
+//! dropped, `syntax error` diagnostics for bad characters, strings and comments.
+
+use std::fmt;
+
+use crate::ast::BinaryOp;
+use crate::error::{Diagnostic, FileId, Phase, Pos};
+
+/// Words the lexer never hands out as identifiers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Keyword {
+    Function,
+    Class,
+    Var,
+    If,
+    Else,
+    While,
+    Do,
+    For,
+    Break,
+    Continue,
+    Return,
+    Interface,
+    Extends,
+    Implements,
+    Import,
+    Switch,
+    Case,
+    Default,
+    Static,
+    Intrinsic,
+    Dynamic,
+    Public,
+    Private,
+    Try,
+    Catch,
+    Finally,
+    Throw,
+    With,
+    New,
+    This,
+    Delete,
+    Typeof,
+    InstanceOf,
+    In,
+    /// Flash 5's spelling of `&&`.
+    And,
+}
+
+const KEYWORDS: &[(&str, Keyword)] = &[
+    ("function", Keyword::Function),
+    ("class", Keyword::Class),
+    ("var", Keyword::Var),
+    ("if", Keyword::If),
+    ("else", Keyword::Else),
+    ("while", Keyword::While),
+    ("do", Keyword::Do),
+    ("for", Keyword::For),
+    ("break", Keyword::Break),
+    ("continue", Keyword::Continue),
+    ("return", Keyword::Return),
+    ("interface", Keyword::Interface),
+    ("extends", Keyword::Extends),
+    ("implements", Keyword::Implements),
+    ("import", Keyword::Import),
+    ("switch", Keyword::Switch),
+    ("case", Keyword::Case),
+    ("default", Keyword::Default),
+    ("static", Keyword::Static),
+    ("intrinsic", Keyword::Intrinsic),
+    ("dynamic", Keyword::Dynamic),
+    ("public", Keyword::Public),
+    ("private", Keyword::Private),
+    ("try", Keyword::Try),
+    ("catch", Keyword::Catch),
+    ("finally", Keyword::Finally),
+    ("throw", Keyword::Throw),
+    ("with", Keyword::With),
+    ("new", Keyword::New),
+    ("this", Keyword::This),
+    ("delete", Keyword::Delete),
+    ("typeof", Keyword::Typeof),
+    ("instanceof", Keyword::InstanceOf),
+    ("in", Keyword::In),
+    ("and", Keyword::And),
+];
+
+impl Keyword {
+    pub fn from_word(word: &str) -> Option<Keyword> {
+        KEYWORDS.iter().find(|(w, _)| *w == word).map(|(_, k)| *k)
+    }
+
+    pub fn as_str(self) -> &'static str {
+        KEYWORDS.iter().find(|(_, k)| *k == self).map(|(w, _)| *w).unwrap_or("")
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TokenKind {
+    Eof,
+    Ident(String),
+    Keyword(Keyword),
+    /// A decimal or `0x` integer, as written.
+    Int(String),
+    /// A number with a fraction or an exponent, as written.
+    Float(String),
+    /// `value` has its escapes resolved; `raw` is the text between the quotes, which is
+    /// what MTASC prints in `Unexpected "..."`.
+    Str { value: String, raw: String },
+    /// A binary operator other than assignment.
+    Binop(BinaryOp),
+    /// `=` (`None`) or a compound assignment such as `+=`.
+    Assign(Option<BinaryOp>),
+    Increment,
+    Decrement,
+    /// `!`
+    Not,
+    /// `~`
+    BitNot,
+    Semicolon,
+    Comma,
+    BraceOpen,
+    BraceClose,
+    BracketOpen,
+    BracketClose,
+    ParenOpen,
+    ParenClose,
+    Dot,
+    Colon,
+    Question,
+    /// `#`, only meaningful in `#include`.
+    Sharp,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Token {
+    pub kind: TokenKind,
+    pub pos: Pos,
+}
+
+/// MTASC's spelling of an operator (`s_binop`).
+pub fn binop_str(op: BinaryOp) -> &'static str {
+    use BinaryOp::*;
+    match op {
+        Add => "+",
+        Sub => "-",
+        Mul => "*",
+        Div => "/",
+        Mod => "%",
+        Shl => "<<",
+        Shr => ">>",
+        UShr => ">>>",
+        BitAnd => "&",
+        BitOr => "|",
+        BitXor => "^",
+        Eq => "==",
+        NotEq => "!=",
+        StrictEq => "===",
+        StrictNotEq => "!==",
+        Lt => "<",
+        LtEq => "<=",
+        Gt => ">",
+        GtEq => ">=",
+        And => "&&",
+        Or => "||",
+        InstanceOf => "instanceof",
+        In => "in",
+    }
+}
+
+/// MTASC escapes only these three characters when it prints a string token.
+fn escape_for_message(raw: &str) -> String {
+    let mut s = String::with_capacity(raw.len());
+    for c in raw.chars() {
+        match c {
+            '\n' => s.push_str("\\n"),
+            '\t' => s.push_str("\\t"),
+            '\r' => s.push_str("\\r"),
+            c => s.push(c),
+        }
+    }
+    s
+}
+
+/// Prints a token the way MTASC's `s_token` does, for `Unexpected <token>`.
+impl fmt::Display for TokenKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use TokenKind::*;
+        match self {
+            Eof => f.write_str("<end of file>"),
+            Ident(s) | Int(s) | Float(s) => f.write_str(s),
+            Keyword(k) => f.write_str(k.as_str()),
+            Str { raw, .. } => write!(f, "\"{}\"", escape_for_message(raw)),
+            Binop(op) => f.write_str(binop_str(*op)),
+            Assign(None) => f.write_str("="),
+            Assign(Some(op)) => write!(f, "{}=", binop_str(*op)),
+            Increment => f.write_str("++"),
+            Decrement => f.write_str("--"),
+            Not => f.write_str("!"),
+            BitNot => f.write_str("~"),
+            Semicolon => f.write_str(";"),
+            Comma => f.write_str(","),
+            BraceOpen => f.write_str("{"),
+            BraceClose => f.write_str("}"),
+            BracketOpen => f.write_str("["),
+            BracketClose => f.write_str("]"),
+            ParenOpen => f.write_str("("),
+            ParenClose => f.write_str(")"),
+            Dot => f.write_str("."),
+            Colon => f.write_str(":"),
+            Question => f.write_str("?"),
+            Sharp => f.write_str("#"),
+        }
+    }
+}
+
+/// Operators by spelling, longest first so that the first match is the longest one.
+const OPERATORS: &[(&str, TokenKind)] = &[
+    (">>>=", TokenKind::Assign(Some(BinaryOp::UShr))),
+    ("===", TokenKind::Binop(BinaryOp::StrictEq)),
+    ("!==", TokenKind::Binop(BinaryOp::StrictNotEq)),
+    ("<<=", TokenKind::Assign(Some(BinaryOp::Shl))),
+    (">>=", TokenKind::Assign(Some(BinaryOp::Shr))),
+    (">>>", TokenKind::Binop(BinaryOp::UShr)),
+    ("++", TokenKind::Increment),
+    ("--", TokenKind::Decrement),
+    ("%=", TokenKind::Assign(Some(BinaryOp::Mod))),
+    ("&=", TokenKind::Assign(Some(BinaryOp::BitAnd))),
+    ("|=", TokenKind::Assign(Some(BinaryOp::BitOr))),
+    ("^=", TokenKind::Assign(Some(BinaryOp::BitXor))),
+    ("+=", TokenKind::Assign(Some(BinaryOp::Add))),
+    ("-=", TokenKind::Assign(Some(BinaryOp::Sub))),
+    ("*=", TokenKind::Assign(Some(BinaryOp::Mul))),
+    ("/=", TokenKind::Assign(Some(BinaryOp::Div))),
+    ("==", TokenKind::Binop(BinaryOp::Eq)),
+    ("!=", TokenKind::Binop(BinaryOp::NotEq)),
+    ("<=", TokenKind::Binop(BinaryOp::LtEq)),
+    (">=", TokenKind::Binop(BinaryOp::GtEq)),
+    ("&&", TokenKind::Binop(BinaryOp::And)),
+    ("||", TokenKind::Binop(BinaryOp::Or)),
+    ("<<", TokenKind::Binop(BinaryOp::Shl)),
+    (">>", TokenKind::Binop(BinaryOp::Shr)),
+    ("~", TokenKind::BitNot),
+    ("!", TokenKind::Not),
+    ("<", TokenKind::Binop(BinaryOp::Lt)),
+    (">", TokenKind::Binop(BinaryOp::Gt)),
+    (";", TokenKind::Semicolon),
+    (":", TokenKind::Colon),
+    (",", TokenKind::Comma),
+    (".", TokenKind::Dot),
+    ("%", TokenKind::Binop(BinaryOp::Mod)),
+    ("&", TokenKind::Binop(BinaryOp::BitAnd)),
+    ("|", TokenKind::Binop(BinaryOp::BitOr)),
+    ("^", TokenKind::Binop(BinaryOp::BitXor)),
+    ("+", TokenKind::Binop(BinaryOp::Add)),
+    ("*", TokenKind::Binop(BinaryOp::Mul)),
+    ("/", TokenKind::Binop(BinaryOp::Div)),
+    ("-", TokenKind::Binop(BinaryOp::Sub)),
+    ("=", TokenKind::Assign(None)),
+    ("[", TokenKind::BracketOpen),
+    ("]", TokenKind::BracketClose),
+    ("{", TokenKind::BraceOpen),
+    ("}", TokenKind::BraceClose),
+    ("(", TokenKind::ParenOpen),
+    (")", TokenKind::ParenClose),
+    ("?", TokenKind::Question),
+    ("#", TokenKind::Sharp),
+];
+
+const UTF8_BOM: &[u8] = b"\xEF\xBB\xBF";
+
+fn is_ident_start(b: u8) -> bool {
+    b == b'_' || b == b'$' || b.is_ascii_alphabetic()
+}
+
+fn is_ident_char(b: u8) -> bool {
+    is_ident_start(b) || b.is_ascii_digit()
+}
+
+struct Lexer<'a> {
+    file: FileId,
+    text: &'a str,
+    bytes: &'a [u8],
+    at: usize,
+}
+
+/// All tokens of a file, comments and blanks dropped, ending with one `Eof` token.
+pub fn tokenize(file: FileId, text: &str) -> Result<Vec<Token>, Diagnostic> {
+    let mut lexer = Lexer { file, text, bytes: text.as_bytes(), at: 0 };
+    let mut tokens = Vec::with_capacity(text.len() / 4 + 1);
+    loop {
+        let token = lexer.next_token()?;
+        let done = token.kind == TokenKind::Eof;
+        tokens.push(token);
+        if done {
+            return Ok(tokens);
+        }
+    }
+}
+
+impl<'a> Lexer<'a> {
+    fn pos(&self, min: usize, max: usize) -> Pos {
+        Pos::new(self.file, min, max)
+    }
+
+    /// Lexer errors point at one character, like MTASC's (`pmin = pmax`).
+    fn error(&self, at: usize, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::error(Phase::Syntax, self.pos(at, at), message)
+    }
+
+    fn peek_at(&self, offset: usize) -> Option<u8> {
+        self.bytes.get(self.at + offset).copied()
+    }
+
+    fn rest(&self) -> &'a [u8] {
+        &self.bytes[self.at..]
+    }
+
+    fn token(&self, kind: TokenKind, start: usize) -> Token {
+        Token { kind, pos: self.pos(start, self.at) }
+    }
+
+    fn next_token(&mut self) -> Result<Token, Diagnostic> {
+        self.skip_blanks_and_comments()?;
+        let start = self.at;
+        let Some(b) = self.peek_at(0) else {
+            return Ok(self.token(TokenKind::Eof, start));
+        };
+        if b.is_ascii_digit() || (b == b'.' && self.peek_at(1).is_some_and(|c| c.is_ascii_digit())) {
+            return Ok(self.number());
+        }
+        if is_ident_start(b) {
+            return Ok(self.word());
+        }
+        if b == b'"' || b == b'\'' {
+            return self.string(b);
+        }
+        for (spelling, kind) in OPERATORS {
+            if self.rest().starts_with(spelling.as_bytes()) {
+                self.at += spelling.len();
+                return Ok(self.token(kind.clone(), start));
+            }
+        }
+        Err(self.error(start, invalid_character_message(b)))
+    }
+
+    fn skip_blanks_and_comments(&mut self) -> Result<(), Diagnostic> {
+        loop {
+            match self.peek_at(0) {
+                Some(b' ' | b'\t' | b'\n' | b'\r') => self.at += 1,
+                Some(0xEF) if self.rest().starts_with(UTF8_BOM) => self.at += UTF8_BOM.len(),
+                Some(b'/') if self.peek_at(1) == Some(b'/') => self.skip_line_comment(),
+                Some(b'/') if self.peek_at(1) == Some(b'*') => self.skip_block_comment()?,
+                _ => return Ok(()),
+            }
+        }
+    }
+
+    fn skip_line_comment(&mut self) {
+        while let Some(b) = self.peek_at(0) {
+            if b == b'\n' || b == b'\r' {
+                break;
+            }
+            self.at += 1;
+        }
+    }
+
+    fn skip_block_comment(&mut self) -> Result<(), Diagnostic> {
+        let start = self.at;
+        self.at += 2;
+        loop {
+            match self.peek_at(0) {
+                None => return Err(self.error(start, "Unclosed comment")),
+                Some(b'*') if self.peek_at(1) == Some(b'/') => {
+                    self.at += 2;
+                    return Ok(());
+                }
+                Some(_) => self.at += 1,
+            }
+        }
+    }
+
+    fn skip_digits(&mut self, hex: bool) -> usize {
+        let from = self.at;
+        while let Some(b) = self.peek_at(0) {
+            if b.is_ascii_digit() || (hex && b.is_ascii_hexdigit()) {
+                self.at += 1;
+            } else {
+                break;
+            }
+        }
+        self.at - from
+    }
+
+    /// Longest match over MTASC's number forms: `0x1F`, `12`, `1.`, `1.5`, `.5`, `1.5e-3`.
+    fn number(&mut self) -> Token {
+        let start = self.at;
+        let is_hex_prefix = self.rest().starts_with(b"0x") || self.rest().starts_with(b"0X");
+        if is_hex_prefix && self.peek_at(2).is_some_and(|b| b.is_ascii_hexdigit()) {
+            self.at += 2;
+            self.skip_digits(true);
+            return self.token(TokenKind::Int(self.text[start..self.at].to_string()), start);
+        }
+        let mut is_float = false;
+        self.skip_digits(false);
+        if self.peek_at(0) == Some(b'.') {
+            self.at += 1;
+            self.skip_digits(false);
+            is_float = true;
+        }
+        if self.skip_exponent() {
+            is_float = true;
+        }
+        let text = self.text[start..self.at].to_string();
+        let kind = if is_float { TokenKind::Float(text) } else { TokenKind::Int(text) };
+        self.token(kind, start)
+    }
+
+    /// `e5`, `E+5`, `e-5`: taken only when digits follow, else the `e` starts an identifier.
+    fn skip_exponent(&mut self) -> bool {
+        if !matches!(self.peek_at(0), Some(b'e' | b'E')) {
+            return false;
+        }
+        let sign = usize::from(matches!(self.peek_at(1), Some(b'+' | b'-')));
+        if !self.peek_at(1 + sign).is_some_and(|b| b.is_ascii_digit()) {
+            return false;
+        }
+        self.at += 1 + sign;
+        self.skip_digits(false);
+        true
+    }
+
+    fn word(&mut self) -> Token {
+        let start = self.at;
+        while self.peek_at(0).is_some_and(is_ident_char) {
+            self.at += 1;
+        }
+        let word = &self.text[start..self.at];
+        let kind = match Keyword::from_word(word) {
+            Some(k) => TokenKind::Keyword(k),
+            None => TokenKind::Ident(word.to_string()),
+        };
+        self.token(kind, start)
+    }
+
+    /// A string in either quote; it may span lines. Escapes are resolved here.
+    fn string(&mut self, quote: u8) -> Result<Token, Diagnostic> {
+        let start = self.at;
+        self.at += 1;
+        let content_start = self.at;
+        loop {
+            match self.peek_at(0) {
+                None => return Err(self.error(start, "Unterminated string")),
+                Some(b'\\') => self.at += if self.peek_at(1).is_some() { 2 } else { 1 },
+                Some(b) if b == quote => break,
+                Some(_) => self.at += 1,
+            }
+        }
+        // Both ends sit next to an ASCII quote, so they are char boundaries.
+        let raw = self.text.get(content_start..self.at).unwrap_or("").to_string();
+        self.at += 1;
+        let value = unescape(&raw);
+        Ok(self.token(TokenKind::Str { value, raw }, start))
+    }
+}
+
+fn invalid_character_message(b: u8) -> String {
+    if b > 32 && b < 128 {
+        format!("Invalid character '{}'", b as char)
+    } else {
+        format!("Invalid character 0x{b:02X}")
+    }
+}
+
+fn hex_value(digits: &str) -> Option<u32> {
+    u32::from_str_radix(digits, 16).ok()
+}
+
+/// Resolves `\n \t \r \\ \' \" \xHH \uHHHH`; any other escaped character stands for itself.
+fn unescape(raw: &str) -> String {
+    let mut out = String::with_capacity(raw.len());
+    let mut chars = raw.char_indices().peekable();
+    while let Some((_, c)) = chars.next() {
+        if c != '\\' {
+            out.push(c);
+            continue;
+        }
+        let Some((j, e)) = chars.next() else {
+            out.push('\\');
+            break;
+        };
+        match e {
+            'n' => out.push('\n'),
+            't' => out.push('\t'),
+            'r' => out.push('\r'),
+            'x' | 'u' => {
+                let len = if e == 'x' { 2 } else { 4 };
+                let digits = raw.get(j + 1..j + 1 + len).filter(|d| d.bytes().all(|b| b.is_ascii_hexdigit()));
+                match digits.and_then(hex_value).and_then(char::from_u32) {
+                    Some(ch) => {
+                        out.push(ch);
+                        for _ in 0..len {
+                            chars.next();
+                        }
+                    }
+                    None => out.push(e),
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::{PosStyle, SourceFile, SourceMap};
+
+    fn kinds(text: &str) -> Vec<TokenKind> {
+        tokenize(FileId(0), text).unwrap().into_iter().map(|t| t.kind).collect()
+    }
+
+    fn error_line(text: &str) -> String {
+        let mut map = SourceMap::default();
+        let id = map.add(SourceFile::new("A.as", text));
+        let d = tokenize(id, text).unwrap_err();
+        map.render(&d, PosStyle::Java)
+    }
+
+    fn ident(s: &str) -> TokenKind {
+        TokenKind::Ident(s.to_string())
+    }
+
+    fn string(value: &str, raw: &str) -> TokenKind {
+        TokenKind::Str { value: value.to_string(), raw: raw.to_string() }
+    }
+
+    #[test]
+    fn words_numbers_and_punctuation() {
+        assert_eq!(
+            kinds("var segLength:Number = 60;"),
+            vec![
+                TokenKind::Keyword(Keyword::Var),
+                ident("segLength"),
+                TokenKind::Colon,
+                ident("Number"),
+                TokenKind::Assign(None),
+                TokenKind::Int("60".into()),
+                TokenKind::Semicolon,
+                TokenKind::Eof,
+            ]
+        );
+    }
+
+    #[test]
+    fn identifiers_may_hold_dollar_and_underscore() {
+        assert_eq!(kinds("_x $a a$1"), vec![ident("_x"), ident("$a"), ident("a$1"), TokenKind::Eof]);
+    }
+
+    #[test]
+    fn number_forms() {
+        assert_eq!(
+            kinds("0xFF 12 1. 1.5 .5 1e3 2.5E-3 1e 0x"),
+            vec![
+                TokenKind::Int("0xFF".into()),
+                TokenKind::Int("12".into()),
+                TokenKind::Float("1.".into()),
+                TokenKind::Float("1.5".into()),
+                TokenKind::Float(".5".into()),
+                TokenKind::Float("1e3".into()),
+                TokenKind::Float("2.5E-3".into()),
+                TokenKind::Int("1".into()),
+                ident("e"),
+                TokenKind::Int("0".into()),
+                ident("x"),
+                TokenKind::Eof,
+            ]
+        );
+    }
+
+    #[test]
+    fn longest_operator_wins() {
+        assert_eq!(
+            kinds(">>>= >>> >> >>= === !== == = ! !="),
+            vec![
+                TokenKind::Assign(Some(BinaryOp::UShr)),
+                TokenKind::Binop(BinaryOp::UShr),
+                TokenKind::Binop(BinaryOp::Shr),
+                TokenKind::Assign(Some(BinaryOp::Shr)),
+                TokenKind::Binop(BinaryOp::StrictEq),
+                TokenKind::Binop(BinaryOp::StrictNotEq),
+                TokenKind::Binop(BinaryOp::Eq),
+                TokenKind::Assign(None),
+                TokenKind::Not,
+                TokenKind::Binop(BinaryOp::NotEq),
+                TokenKind::Eof,
+            ]
+        );
+    }
+
+    #[test]
+    fn comments_and_bom_are_skipped() {
+        assert_eq!(
+            kinds("\u{FEFF}a // one\r\n/* two\n * lines */ b"),
+            vec![ident("a"), ident("b"), TokenKind::Eof]
+        );
+    }
+
+    #[test]
+    fn string_escapes_are_resolved() {
+        assert_eq!(
+            kinds(r#""a\n\t\r\\\"" 'it\'s' "\x41\u00e9" "\q""#),
+            vec![
+                string("a\n\t\r\\\"", r#"a\n\t\r\\\""#),
+                string("it's", r"it\'s"),
+                string("A\u{e9}", r"\x41\u00e9"),
+                string("q", r"\q"),
+                TokenKind::Eof,
+            ]
+        );
+    }
+
+    #[test]
+    fn strings_may_span_lines() {
+        assert_eq!(kinds("\"a\nb\""), vec![string("a\nb", "a\nb"), TokenKind::Eof]);
+    }
+
+    #[test]
+    fn positions_are_byte_ranges() {
+        let tokens = tokenize(FileId(0), "ab  \"cd\"").unwrap();
+        assert_eq!((tokens[0].pos.min, tokens[0].pos.max), (0, 2));
+        assert_eq!((tokens[1].pos.min, tokens[1].pos.max), (4, 8));
+        assert_eq!((tokens[2].pos.min, tokens[2].pos.max), (8, 8));
+    }
+
+    #[test]
+    fn tokens_print_like_mtasc() {
+        let printed: Vec<String> = kinds("a 1.5 'x\ty' >>>= instanceof ++ ;").iter().map(|k| k.to_string()).collect();
+        assert_eq!(printed, vec!["a", "1.5", "\"x\\ty\"", ">>>=", "instanceof", "++", ";", "<end of file>"]);
+    }
+
+    #[test]
+    fn invalid_character() {
+        assert_eq!(error_line("class A {\n  @x\n}"), "A.as:2: character 2 : syntax error Invalid character '@'");
+    }
+
+    #[test]
+    fn invalid_control_or_non_ascii_character() {
+        assert_eq!(error_line("a\u{0c}"), "A.as:1: character 1 : syntax error Invalid character 0x0C");
+        assert_eq!(error_line("é"), "A.as:1: character 0 : syntax error Invalid character 0xC3");
+    }
+
+    #[test]
+    fn unterminated_string() {
+        assert_eq!(error_line("var s = \"abc\n"), "A.as:1: character 8 : syntax error Unterminated string");
+        assert_eq!(error_line("var s = 'abc\\'"), "A.as:1: character 8 : syntax error Unterminated string");
+    }
+
+    #[test]
+    fn unclosed_comment() {
+        assert_eq!(error_line("a\n  /* never\nclosed"), "A.as:2: character 2 : syntax error Unclosed comment");
+    }
+}

@@ -1,1 +1,1450 @@
-//! (being written)
+//! Recursive-descent parser for one `.as` file, following MTASC's grammar: which tokens
+//! start what, operator priorities (MTASC's own, not JavaScript's), optional semicolons
+//! everywhere, and `parse error Unexpected <token>` at the first token that fits nowhere.
+
+use crate::ast::*;
+use crate::error::{Diagnostic, FileId, Phase, Pos};
+use crate::lexer::{tokenize, Keyword, Token, TokenKind};
+
+/// Parses a whole file: its imports and its one class or interface.
+pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
+    let tokens = tokenize(file, text)?;
+    let mut module = Parser::new(tokens).module()?;
+    number_nodes(&mut module);
+    Ok(module)
+}
+
+/// Nesting deeper than this is refused with a diagnostic rather than risking the stack.
+const MAX_DEPTH: u32 = 256;
+
+/// Binary operator levels, loosest first, as MTASC's `priority` ranks them.
+/// `||`, `&&` and the comparisons group to the right (MTASC never swaps equal
+/// non-numeric priorities); the numeric levels group to the left.
+const LEVEL_OR: u8 = 0;
+const LEVEL_AND: u8 = 1;
+const LEVEL_COMPARE: u8 = 2;
+const LEVEL_BITWISE: u8 = 3;
+const LEVEL_SHIFT: u8 = 4;
+const LEVEL_ADD: u8 = 5;
+const LEVEL_MUL: u8 = 6;
+const LEVEL_MOD: u8 = 7;
+/// MTASC folds `instanceof` into the nearest operand, tighter than any operator.
+const LEVEL_INSTANCEOF: u8 = 8;
+
+fn binop_level(op: BinaryOp) -> u8 {
+    use BinaryOp::*;
+    match op {
+        Or => LEVEL_OR,
+        And => LEVEL_AND,
+        Eq | NotEq | StrictEq | StrictNotEq | Lt | LtEq | Gt | GtEq => LEVEL_COMPARE,
+        BitOr | BitAnd | BitXor => LEVEL_BITWISE,
+        Shl | Shr | UShr => LEVEL_SHIFT,
+        Add | Sub => LEVEL_ADD,
+        Mul | Div => LEVEL_MUL,
+        Mod => LEVEL_MOD,
+        InstanceOf | In => LEVEL_INSTANCEOF,
+    }
+}
+
+fn groups_right(level: u8) -> bool {
+    level <= LEVEL_COMPARE
+}
+
+/// Literals and names MTASC's lexer reports as plain identifiers.
+fn named_constant(name: &str) -> Option<ExprKind> {
+    Some(match name {
+        "true" => ExprKind::Bool(true),
+        "false" => ExprKind::Bool(false),
+        "null" => ExprKind::Null,
+        "undefined" => ExprKind::Undefined,
+        "super" => ExprKind::Super,
+        _ => return None,
+    })
+}
+
+/// MTASC's first tokens of `parse_eval`.
+fn starts_expr(token: &TokenKind) -> bool {
+    use Keyword::*;
+    match token {
+        TokenKind::Ident(_) | TokenKind::Int(_) | TokenKind::Float(_) | TokenKind::Str { .. } => true,
+        TokenKind::Keyword(Function | Throw | Delete | Typeof | New | This) => true,
+        TokenKind::ParenOpen | TokenKind::BraceOpen | TokenKind::BracketOpen => true,
+        TokenKind::Increment | TokenKind::Decrement | TokenKind::Not | TokenKind::BitNot => true,
+        TokenKind::Binop(BinaryOp::Sub) => true,
+        _ => false,
+    }
+}
+
+/// MTASC lets `++`/`--` follow only names, fields, indexes and constants.
+fn takes_postfix_update(e: &Expr) -> bool {
+    use ExprKind::*;
+    matches!(
+        e.kind,
+        Ident(_) | Field(..) | Index(..) | Int(_) | Float(_) | String(_) | Bool(_) | Null | Undefined | This | Super
+    )
+}
+
+/// An integer literal is an `Int` when it fits in 32 bits, else a `Float`.
+fn int_literal(text: &str) -> ExprKind {
+    let value = match text.strip_prefix("0x").or_else(|| text.strip_prefix("0X")) {
+        Some(hex) => u128::from_str_radix(hex, 16).ok().map(|v| v as f64),
+        None => text.parse::<u128>().ok().map(|v| v as f64),
+    };
+    let value = value.unwrap_or(f64::INFINITY);
+    if value <= i32::MAX as f64 {
+        ExprKind::Int(value as i32)
+    } else {
+        ExprKind::Float(value)
+    }
+}
+
+fn float_literal(text: &str) -> ExprKind {
+    // Rust does not read "1." or ".5" forms with an exponent oddly: "1.e3" needs a zero.
+    let normalized = text.replacen(".e", ".0e", 1).replacen(".E", ".0E", 1);
+    ExprKind::Float(normalized.parse::<f64>().unwrap_or(0.0))
+}
+
+struct Parser {
+    tokens: Vec<Token>,
+    at: usize,
+    depth: u32,
+}
+
+type PResult<T> = Result<T, Diagnostic>;
+
+impl Parser {
+    fn new(tokens: Vec<Token>) -> Parser {
+        Parser { tokens, at: 0, depth: 0 }
+    }
+
+    // ---- token access -------------------------------------------------------------
+
+    fn peek(&self) -> &TokenKind {
+        &self.tokens[self.at].kind
+    }
+
+    fn peek_second(&self) -> &TokenKind {
+        let i = (self.at + 1).min(self.tokens.len() - 1);
+        &self.tokens[i].kind
+    }
+
+    fn pos(&self) -> Pos {
+        self.tokens[self.at].pos
+    }
+
+    fn is(&self, kind: &TokenKind) -> bool {
+        self.peek() == kind
+    }
+
+    fn is_keyword(&self, k: Keyword) -> bool {
+        *self.peek() == TokenKind::Keyword(k)
+    }
+
+    /// Consumes the current token (never the final `Eof`) and returns its position.
+    fn bump(&mut self) -> Pos {
+        let pos = self.pos();
+        if self.at + 1 < self.tokens.len() {
+            self.at += 1;
+        }
+        pos
+    }
+
+    /// Consumes the current token and hands back its kind.
+    fn take(&mut self) -> (TokenKind, Pos) {
+        let pos = self.pos();
+        let kind = std::mem::replace(&mut self.tokens[self.at].kind, TokenKind::Eof);
+        if self.at + 1 < self.tokens.len() {
+            self.at += 1;
+        } else {
+            self.tokens[self.at].kind = TokenKind::Eof;
+        }
+        (kind, pos)
+    }
+
+    fn eat(&mut self, kind: &TokenKind) -> Option<Pos> {
+        if self.is(kind) {
+            Some(self.bump())
+        } else {
+            None
+        }
+    }
+
+    fn eat_keyword(&mut self, k: Keyword) -> Option<Pos> {
+        self.eat(&TokenKind::Keyword(k))
+    }
+
+    fn unexpected(&self) -> Diagnostic {
+        Diagnostic::error(Phase::Parse, self.pos(), format!("Unexpected {}", self.peek()))
+    }
+
+    fn expect(&mut self, kind: &TokenKind) -> PResult<Pos> {
+        self.eat(kind).ok_or_else(|| self.unexpected())
+    }
+
+    fn expect_ident(&mut self) -> PResult<(String, Pos)> {
+        match self.peek() {
+            TokenKind::Ident(_) => match self.take() {
+                (TokenKind::Ident(name), pos) => Ok((name, pos)),
+                _ => unreachable!("peeked an identifier"),
+            },
+            _ => Err(self.unexpected()),
+        }
+    }
+
+    fn enter(&mut self) -> PResult<()> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(Diagnostic::error(Phase::Parse, self.pos(), "Expression too deeply nested"));
+        }
+        Ok(())
+    }
+
+    fn leave(&mut self) {
+        self.depth -= 1;
+    }
+
+    fn expr_node(&self, kind: ExprKind, pos: Pos) -> Expr {
+        Expr { id: NodeId(0), kind, pos }
+    }
+
+    // ---- file level ---------------------------------------------------------------
+
+    fn module(&mut self) -> PResult<Module> {
+        let mut imports = Vec::new();
+        let mut class = None;
+        loop {
+            match self.peek() {
+                TokenKind::Eof => break,
+                TokenKind::Semicolon => {
+                    self.bump();
+                }
+                TokenKind::BracketOpen => self.skip_metadata()?,
+                TokenKind::Sharp => self.skip_include()?,
+                TokenKind::Keyword(Keyword::Import) => imports.push(self.import()?),
+                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic)
+                    if class.is_none() =>
+                {
+                    class = Some(self.class_decl()?)
+                }
+                _ => return Err(self.unexpected()),
+            }
+        }
+        match class {
+            Some(class) => Ok(Module { imports, class }),
+            None => Err(self.unexpected()),
+        }
+    }
+
+    /// `[Inspectable(...)]`-style metadata: MTASC skips every token up to the first `]`.
+    fn skip_metadata(&mut self) -> PResult<()> {
+        self.bump();
+        loop {
+            match self.peek() {
+                TokenKind::BracketClose => {
+                    self.bump();
+                    return Ok(());
+                }
+                TokenKind::Eof => return Err(self.unexpected()),
+                _ => {
+                    self.bump();
+                }
+            }
+        }
+    }
+
+    /// `#include "file"`: MTASC accepts and ignores it (it warns unless it names
+    /// ComponentVersion.as).
+    fn skip_include(&mut self) -> PResult<()> {
+        self.expect(&TokenKind::Sharp)?;
+        match self.peek() {
+            TokenKind::Ident(name) if name == "include" => {
+                self.bump();
+            }
+            _ => return Err(self.unexpected()),
+        }
+        match self.peek() {
+            TokenKind::Str { .. } => {
+                self.bump();
+                Ok(())
+            }
+            _ => Err(self.unexpected()),
+        }
+    }
+
+    /// `import a.b.C` or `import a.b.*`. Its position is the `import` keyword alone, as in MTASC.
+    fn import(&mut self) -> PResult<Import> {
+        let pos = self.bump();
+        let mut package = Vec::new();
+        loop {
+            if self.eat(&TokenKind::Binop(BinaryOp::Mul)).is_some() {
+                return Ok(Import { package, name: None, pos });
+            }
+            let (name, _) = self.expect_ident()?;
+            if self.eat(&TokenKind::Dot).is_none() {
+                return Ok(Import { package, name: Some(name), pos });
+            }
+            package.push(name);
+        }
+    }
+
+    fn class_decl(&mut self) -> PResult<ClassDecl> {
+        if self.is_keyword(Keyword::Interface) {
+            let start = self.bump();
+            return self.class_rest(start, true, false, false);
+        }
+        let (mut is_intrinsic, mut is_dynamic) = (false, false);
+        loop {
+            if self.eat_keyword(Keyword::Intrinsic).is_some() {
+                is_intrinsic = true;
+            } else if self.eat_keyword(Keyword::Dynamic).is_some() {
+                is_dynamic = true;
+            } else {
+                break;
+            }
+        }
+        let start = self.expect(&TokenKind::Keyword(Keyword::Class))?;
+        self.class_rest(start, false, is_intrinsic, is_dynamic)
+    }
+
+    /// Everything after `class`/`interface`; the position runs from that keyword to `}`.
+    fn class_rest(&mut self, start: Pos, is_interface: bool, is_intrinsic: bool, is_dynamic: bool) -> PResult<ClassDecl> {
+        let path = self.type_ref()?;
+        let (extends, implements) = self.heritage()?;
+        self.expect(&TokenKind::BraceOpen)?;
+        let without_bodies = is_interface || is_intrinsic;
+        let (members, end) = self.class_body(without_bodies, is_intrinsic)?;
+        Ok(ClassDecl {
+            path: path.path,
+            is_interface,
+            is_intrinsic,
+            is_dynamic,
+            extends,
+            implements,
+            members,
+            pos: start.union(end),
+            name_pos: path.pos,
+        })
+    }
+
+    /// `extends A implements B, C`, in any order and any number.
+    fn heritage(&mut self) -> PResult<(Vec<TypeRef>, Vec<TypeRef>)> {
+        let (mut extends, mut implements) = (Vec::new(), Vec::new());
+        loop {
+            if self.eat_keyword(Keyword::Extends).is_some() {
+                extends.push(self.type_ref()?);
+            } else if self.eat_keyword(Keyword::Implements).is_some() {
+                implements.push(self.type_ref()?);
+                while self.eat(&TokenKind::Comma).is_some() {
+                    implements.push(self.type_ref()?);
+                }
+            } else {
+                return Ok((extends, implements));
+            }
+        }
+    }
+
+    /// Members up to the closing brace, whose position is returned.
+    fn class_body(&mut self, without_bodies: bool, keyword_names: bool) -> PResult<(Vec<Member>, Pos)> {
+        let mut members = Vec::new();
+        loop {
+            match self.peek() {
+                TokenKind::BraceClose => return Ok((members, self.bump())),
+                TokenKind::Semicolon => {
+                    self.bump();
+                }
+                TokenKind::BracketOpen => self.skip_metadata()?,
+                TokenKind::Sharp => self.skip_include()?,
+                _ => self.member(without_bodies, keyword_names, &mut members)?,
+            }
+        }
+    }
+
+    /// `static`, `public`, `private` in any order, each at most once.
+    fn member_flags(&mut self) -> (bool, Option<Visibility>) {
+        let (mut is_static, mut visibility) = (false, None);
+        loop {
+            if !is_static && self.eat_keyword(Keyword::Static).is_some() {
+                is_static = true;
+            } else if visibility.is_none() && self.eat_keyword(Keyword::Public).is_some() {
+                visibility = Some(Visibility::Public);
+            } else if visibility.is_none() && self.eat_keyword(Keyword::Private).is_some() {
+                visibility = Some(Visibility::Private);
+            } else {
+                return (is_static, visibility);
+            }
+        }
+    }
+
+    fn member(&mut self, without_bodies: bool, keyword_names: bool, members: &mut Vec<Member>) -> PResult<()> {
+        let (is_static, visibility) = self.member_flags();
+        let visibility = visibility.unwrap_or_default();
+        if let Some(var_pos) = self.eat_keyword(Keyword::Var) {
+            for decl in self.var_decls()? {
+                let pos = var_pos.union(decl.pos);
+                members.push(Member::Var(VarMember { name: decl.name, ty: decl.ty, init: decl.init, is_static, visibility, pos }));
+            }
+            return Ok(());
+        }
+        let start = self.expect(&TokenKind::Keyword(Keyword::Function))?;
+        let (name, kind) = self.method_name(keyword_names)?;
+        self.expect(&TokenKind::ParenOpen)?;
+        let (params, close) = self.params()?;
+        let ret = self.type_option()?;
+        let body = if without_bodies { None } else { Some(self.body_block()?) };
+        let end = body.as_ref().map(|b| b.pos).or(ret.as_ref().map(|t| t.pos)).unwrap_or(close);
+        let func = Function { name: Some(name.clone()), params, ret, body, pos: start.union(end) };
+        // MTASC positions a method from `function` to the closing parenthesis.
+        let pos = start.union(close);
+        members.push(Member::Function(FunctionMember { name, kind, is_static, visibility, func, pos }));
+        Ok(())
+    }
+
+    /// `name`, `get name`, `set name`; a method may be called `get` or `set` itself.
+    /// Intrinsic classes (MTASC: TopLevel.as) may also use keywords such as `typeof`.
+    fn method_name(&mut self, keyword_names: bool) -> PResult<(String, AccessorKind)> {
+        if let TokenKind::Keyword(k) = self.peek() {
+            if keyword_names {
+                let name = k.as_str().to_string();
+                self.bump();
+                return Ok((name, AccessorKind::Normal));
+            }
+        }
+        let (name, _) = self.expect_ident()?;
+        let kind = match name.as_str() {
+            "get" => AccessorKind::Getter,
+            "set" => AccessorKind::Setter,
+            _ => return Ok((name, AccessorKind::Normal)),
+        };
+        if matches!(self.peek(), TokenKind::Ident(_)) {
+            let (real, _) = self.expect_ident()?;
+            return Ok((real, kind));
+        }
+        Ok((name, AccessorKind::Normal))
+    }
+
+    /// Parameters after `(`, through `)`, whose position is returned too.
+    fn params(&mut self) -> PResult<(Vec<Param>, Pos)> {
+        let mut params = Vec::new();
+        if let Some(close) = self.eat(&TokenKind::ParenClose) {
+            return Ok((params, close));
+        }
+        loop {
+            let (name, name_pos) = self.expect_ident()?;
+            let ty = self.type_option()?;
+            let pos = ty.as_ref().map_or(name_pos, |t| name_pos.union(t.pos));
+            params.push(Param { name, ty, pos });
+            if let Some(close) = self.eat(&TokenKind::ParenClose) {
+                return Ok((params, close));
+            }
+            self.expect(&TokenKind::Comma)?;
+        }
+    }
+
+    fn type_option(&mut self) -> PResult<Option<TypeRef>> {
+        if self.eat(&TokenKind::Colon).is_none() {
+            return Ok(None);
+        }
+        self.type_ref().map(Some)
+    }
+
+    /// A dotted name: `Number`, `flash.geom.Point`.
+    fn type_ref(&mut self) -> PResult<TypeRef> {
+        let (first, mut pos) = self.expect_ident()?;
+        let mut parts = vec![first];
+        while self.eat(&TokenKind::Dot).is_some() {
+            let (name, p) = self.expect_ident()?;
+            parts.push(name);
+            pos = pos.union(p);
+        }
+        let name = parts.pop().unwrap_or_default();
+        Ok(TypeRef { path: TypePath { package: parts, name }, pos })
+    }
+
+    /// Declarators after `var`: `a:Number = 1, b`. MTASC also accepts none at all.
+    fn var_decls(&mut self) -> PResult<Vec<VarDecl>> {
+        let mut decls = Vec::new();
+        while matches!(self.peek(), TokenKind::Ident(_)) {
+            let (name, name_pos) = self.expect_ident()?;
+            let ty = self.type_option()?;
+            let init = if self.eat(&TokenKind::Assign(None)).is_some() { Some(self.expr()?) } else { None };
+            let mut pos = name_pos;
+            if let Some(t) = &ty {
+                pos = pos.union(t.pos);
+            }
+            if let Some(e) = &init {
+                pos = pos.union(e.pos);
+            }
+            decls.push(VarDecl { name, ty, init, pos });
+            if self.eat(&TokenKind::Comma).is_none() {
+                break;
+            }
+        }
+        Ok(decls)
+    }
+
+    // ---- statements ---------------------------------------------------------------
+
+    fn starts_statement(&self) -> bool {
+        use Keyword::*;
+        match self.peek() {
+            TokenKind::BraceOpen | TokenKind::Sharp => true,
+            TokenKind::Keyword(For | If | Return | Break | Continue | While | Do | Switch | Var | Try | With) => true,
+            _ => self.starts_expr(),
+        }
+    }
+
+    fn starts_expr(&self) -> bool {
+        starts_expr(self.peek())
+    }
+
+    /// Whether the token after the current one could start an expression.
+    fn second_starts_expr(&self) -> bool {
+        starts_expr(self.peek_second())
+    }
+
+    fn stmt(&self, kind: StmtKind, pos: Pos) -> Stmt {
+        Stmt { kind, pos }
+    }
+
+    fn statement(&mut self) -> PResult<Stmt> {
+        self.enter()?;
+        let stmt = self.statement_inner();
+        self.leave();
+        stmt
+    }
+
+    fn statement_inner(&mut self) -> PResult<Stmt> {
+        use Keyword::*;
+        match self.peek() {
+            TokenKind::BraceOpen => {
+                let block = self.block()?;
+                let pos = block.pos;
+                Ok(self.stmt(StmtKind::Block(block), pos))
+            }
+            TokenKind::Sharp => {
+                self.skip_include()?;
+                self.statement()
+            }
+            TokenKind::Keyword(For) => self.for_statement(),
+            TokenKind::Keyword(If) => self.if_statement(),
+            TokenKind::Keyword(Return) => {
+                let start = self.bump();
+                let value = if self.starts_expr() { Some(self.expr()?) } else { None };
+                let pos = value.as_ref().map_or(start, |v| start.union(v.pos));
+                Ok(self.stmt(StmtKind::Return(value), pos))
+            }
+            TokenKind::Keyword(Break) => {
+                let pos = self.bump();
+                Ok(self.stmt(StmtKind::Break, pos))
+            }
+            TokenKind::Keyword(Continue) => {
+                let pos = self.bump();
+                Ok(self.stmt(StmtKind::Continue, pos))
+            }
+            TokenKind::Keyword(While) => {
+                let start = self.bump();
+                let cond = self.expr()?;
+                let body = self.statement_or_empty()?;
+                let pos = start.union(body.pos);
+                Ok(self.stmt(StmtKind::While { cond, body: Box::new(body) }, pos))
+            }
+            TokenKind::Keyword(Do) => {
+                let start = self.bump();
+                let body = self.statement()?;
+                self.expect(&TokenKind::Keyword(While))?;
+                let cond = self.expr()?;
+                let pos = start.union(cond.pos);
+                Ok(self.stmt(StmtKind::DoWhile { body: Box::new(body), cond }, pos))
+            }
+            TokenKind::Keyword(Switch) => self.switch_statement(),
+            TokenKind::Keyword(Var) => {
+                let start = self.bump();
+                let decls = self.var_decls()?;
+                let pos = decls.last().map_or(start, |d| start.union(d.pos));
+                Ok(self.stmt(StmtKind::Var(decls), pos))
+            }
+            TokenKind::Keyword(Try) => self.try_statement(),
+            TokenKind::Keyword(With) => {
+                let start = self.bump();
+                let object = self.expr()?;
+                let body = self.statement()?;
+                let pos = start.union(body.pos);
+                Ok(self.stmt(StmtKind::With { object, body: Box::new(body) }, pos))
+            }
+            TokenKind::Keyword(Throw) if self.second_starts_expr() => {
+                let start = self.bump();
+                let value = self.expr()?;
+                let pos = start.union(value.pos);
+                Ok(self.stmt(StmtKind::Throw(value), pos))
+            }
+            _ if self.starts_expr() => {
+                let e = self.expr()?;
+                let pos = e.pos;
+                Ok(self.stmt(StmtKind::Expr(e), pos))
+            }
+            _ => Err(self.unexpected()),
+        }
+    }
+
+    /// A statement, or a lone `;` standing for an empty one (MTASC's `parse_expr_opt`).
+    fn statement_or_empty(&mut self) -> PResult<Stmt> {
+        match self.eat(&TokenKind::Semicolon) {
+            Some(pos) => Ok(self.stmt(StmtKind::Empty, pos)),
+            None => self.statement(),
+        }
+    }
+
+    /// `{ ... }`; end of file inside is MTASC's `Unclosed parenthesis`, at the `{`.
+    fn block(&mut self) -> PResult<Block> {
+        let open = self.expect(&TokenKind::BraceOpen)?;
+        let mut stmts = Vec::new();
+        loop {
+            if self.starts_statement() {
+                stmts.push(self.statement()?);
+                continue;
+            }
+            match self.peek() {
+                TokenKind::Semicolon => {
+                    self.bump();
+                }
+                TokenKind::BraceClose => {
+                    let close = self.bump();
+                    return Ok(Block { stmts, pos: open.union(close) });
+                }
+                TokenKind::Eof => return Err(Diagnostic::error(Phase::Parse, open, "Unclosed parenthesis")),
+                _ => return Err(self.unexpected()),
+            }
+        }
+    }
+
+    /// A function or `try` body: MTASC takes any statement; a non-block one is wrapped.
+    fn body_block(&mut self) -> PResult<Block> {
+        let stmt = self.statement()?;
+        Ok(match stmt.kind {
+            StmtKind::Block(block) => block,
+            _ => Block { pos: stmt.pos, stmts: vec![stmt] },
+        })
+    }
+
+    fn if_statement(&mut self) -> PResult<Stmt> {
+        let start = self.bump();
+        let cond = self.expr()?;
+        let then = self.statement_or_empty()?;
+        let mut pos = start.union(then.pos);
+        while self.eat(&TokenKind::Semicolon).is_some() {}
+        let otherwise = if self.eat_keyword(Keyword::Else).is_some() {
+            let s = self.statement()?;
+            pos = pos.union(s.pos);
+            Some(Box::new(s))
+        } else {
+            None
+        };
+        Ok(self.stmt(StmtKind::If { cond, then: Box::new(then), otherwise }, pos))
+    }
+
+    fn for_statement(&mut self) -> PResult<Stmt> {
+        let start = self.bump();
+        self.expect(&TokenKind::ParenOpen)?;
+        let init = self.for_init()?;
+        if self.is_keyword(Keyword::In) {
+            return self.for_in_rest(start, init);
+        }
+        let init = match init {
+            Some(ForInit::Exprs(mut exprs)) => {
+                while self.eat(&TokenKind::Comma).is_some() {
+                    exprs.push(self.expr()?);
+                }
+                self.eat(&TokenKind::Semicolon);
+                Some(ForInit::Exprs(exprs))
+            }
+            Some(ForInit::Var(decls)) => {
+                self.eat(&TokenKind::Semicolon);
+                Some(ForInit::Var(decls))
+            }
+            None => None,
+        };
+        let conds = self.for_expr_list()?;
+        let update = self.for_expr_list()?;
+        self.expect(&TokenKind::ParenClose)?;
+        let body = self.statement_or_empty()?;
+        let pos = start.union(body.pos);
+        let cond = self.join_conditions(conds);
+        Ok(self.stmt(StmtKind::For { init, cond, update, body: Box::new(body) }, pos))
+    }
+
+    /// `var ...`, one expression, or a `;` that leaves the initialiser out.
+    fn for_init(&mut self) -> PResult<Option<ForInit>> {
+        if self.eat(&TokenKind::Semicolon).is_some() {
+            return Ok(None);
+        }
+        if self.eat_keyword(Keyword::Var).is_some() {
+            return Ok(Some(ForInit::Var(self.var_decls()?)));
+        }
+        if !self.starts_expr() {
+            return Err(self.unexpected());
+        }
+        Ok(Some(ForInit::Exprs(vec![self.expr()?])))
+    }
+
+    /// MTASC's `parse_eval_list`: `a, b` then an optional `;`, or just `;`, or nothing.
+    fn for_expr_list(&mut self) -> PResult<Vec<Expr>> {
+        let mut list = Vec::new();
+        if self.eat(&TokenKind::Semicolon).is_some() {
+            return Ok(list);
+        }
+        if !self.starts_expr() {
+            return Ok(list);
+        }
+        list.push(self.expr()?);
+        while self.eat(&TokenKind::Comma).is_some() {
+            list.push(self.expr()?);
+        }
+        self.eat(&TokenKind::Semicolon);
+        Ok(list)
+    }
+
+    /// Several conditions (`for (; a, b; )`) are evaluated in turn; the last decides.
+    fn join_conditions(&self, mut conds: Vec<Expr>) -> Option<Expr> {
+        match conds.len() {
+            0 => None,
+            1 => conds.pop(),
+            _ => {
+                let pos = conds[0].pos.union(conds[conds.len() - 1].pos);
+                Some(self.expr_node(ExprKind::Sequence(conds), pos))
+            }
+        }
+    }
+
+    fn for_in_rest(&mut self, start: Pos, init: Option<ForInit>) -> PResult<Stmt> {
+        let target = match init {
+            Some(ForInit::Var(mut decls)) if decls.len() == 1 => ForInTarget::Var(decls.remove(0)),
+            Some(ForInit::Exprs(mut exprs)) if exprs.len() == 1 => ForInTarget::Expr(exprs.remove(0)),
+            _ => return Err(self.unexpected()),
+        };
+        self.bump();
+        let object = self.expr()?;
+        self.expect(&TokenKind::ParenClose)?;
+        let body = self.statement_or_empty()?;
+        let pos = start.union(body.pos);
+        Ok(self.stmt(StmtKind::ForIn { target, object, body: Box::new(body) }, pos))
+    }
+
+    fn switch_statement(&mut self) -> PResult<Stmt> {
+        let start = self.bump();
+        let subject = self.expr()?;
+        self.expect(&TokenKind::BraceOpen)?;
+        let mut cases = Vec::new();
+        let mut defaults = Vec::new();
+        let close = loop {
+            let case_pos = self.pos();
+            let test = if self.eat_keyword(Keyword::Case).is_some() {
+                Some(self.expr()?)
+            } else if self.eat_keyword(Keyword::Default).is_some() {
+                defaults.push(case_pos);
+                None
+            } else if let Some(close) = self.eat(&TokenKind::BraceClose) {
+                break close;
+            } else {
+                return Err(self.unexpected());
+            };
+            self.expect(&TokenKind::Colon)?;
+            let body = self.case_body()?;
+            let pos = body.last().map_or(case_pos, |s| case_pos.union(s.pos));
+            cases.push(SwitchCase { test, body, pos });
+        };
+        // MTASC checks after reading the whole switch, and names the last extra default.
+        if defaults.len() > 1 {
+            return Err(Diagnostic::error(Phase::Parse, defaults[defaults.len() - 1], "Duplicate default"));
+        }
+        Ok(self.stmt(StmtKind::Switch { subject, cases }, start.union(close)))
+    }
+
+    /// Statements after `case x:` up to whatever cannot start one.
+    fn case_body(&mut self) -> PResult<Vec<Stmt>> {
+        let mut body = Vec::new();
+        loop {
+            if self.eat(&TokenKind::Semicolon).is_some() {
+                continue;
+            }
+            if !self.starts_statement() {
+                return Ok(body);
+            }
+            body.push(self.statement()?);
+        }
+    }
+
+    fn try_statement(&mut self) -> PResult<Stmt> {
+        let start = self.bump();
+        let body = self.body_block()?;
+        let mut pos = start.union(body.pos);
+        let mut catches = Vec::new();
+        while let Some(catch_pos) = self.eat_keyword(Keyword::Catch) {
+            self.expect(&TokenKind::ParenOpen)?;
+            let (name, _) = self.expect_ident()?;
+            let ty = self.type_option()?;
+            self.expect(&TokenKind::ParenClose)?;
+            let body = self.body_block()?;
+            pos = pos.union(body.pos);
+            catches.push(Catch { name, ty, pos: catch_pos.union(body.pos), body });
+        }
+        let finally = if self.eat_keyword(Keyword::Finally).is_some() {
+            let block = self.body_block()?;
+            pos = pos.union(block.pos);
+            Some(block)
+        } else {
+            None
+        };
+        Ok(self.stmt(StmtKind::Try { body, catches, finally }, pos))
+    }
+
+    // ---- expressions --------------------------------------------------------------
+
+    /// A full expression: assignment, the loosest, groups to the right.
+    fn expr(&mut self) -> PResult<Expr> {
+        self.enter()?;
+        let e = self.assignment();
+        self.leave();
+        e
+    }
+
+    fn assignment(&mut self) -> PResult<Expr> {
+        let target = self.conditional()?;
+        let TokenKind::Assign(op) = *self.peek() else {
+            return Ok(target);
+        };
+        self.bump();
+        let value = self.expr()?;
+        let pos = target.pos.union(value.pos);
+        Ok(self.expr_node(ExprKind::Assign { op, target: Box::new(target), value: Box::new(value) }, pos))
+    }
+
+    /// `c ? a : b`: both branches are full expressions, as in MTASC.
+    fn conditional(&mut self) -> PResult<Expr> {
+        let cond = self.binary(LEVEL_OR)?;
+        if self.eat(&TokenKind::Question).is_none() {
+            return Ok(cond);
+        }
+        let then = self.expr()?;
+        self.expect(&TokenKind::Colon)?;
+        let otherwise = self.expr()?;
+        let pos = cond.pos.union(otherwise.pos);
+        Ok(self.expr_node(ExprKind::Conditional(Box::new(cond), Box::new(then), Box::new(otherwise)), pos))
+    }
+
+    fn peek_binop(&self) -> Option<BinaryOp> {
+        match self.peek() {
+            TokenKind::Binop(op) => Some(*op),
+            TokenKind::Keyword(Keyword::And) => Some(BinaryOp::And),
+            TokenKind::Keyword(Keyword::InstanceOf) => Some(BinaryOp::InstanceOf),
+            _ => None,
+        }
+    }
+
+    fn binary_node(&self, op: BinaryOp, lhs: Expr, rhs: Expr) -> Expr {
+        let pos = lhs.pos.union(rhs.pos);
+        self.expr_node(ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), pos)
+    }
+
+    /// Operators at `min` level or tighter. Right-grouping levels collect a whole
+    /// same-level chain and fold it from the right, so long chains need no deep recursion.
+    fn binary(&mut self, min: u8) -> PResult<Expr> {
+        self.enter()?;
+        let result = self.binary_inner(min);
+        self.leave();
+        result
+    }
+
+    fn binary_inner(&mut self, min: u8) -> PResult<Expr> {
+        let mut lhs = self.unary()?;
+        while let Some(op) = self.peek_binop() {
+            let level = binop_level(op);
+            if level < min {
+                break;
+            }
+            if !groups_right(level) {
+                self.bump();
+                let rhs = self.binary(level + 1)?;
+                lhs = self.binary_node(op, lhs, rhs);
+                continue;
+            }
+            let mut operands = vec![lhs];
+            let mut ops = Vec::new();
+            while let Some(op) = self.peek_binop().filter(|op| binop_level(*op) == level) {
+                self.bump();
+                ops.push(op);
+                operands.push(self.binary(level + 1)?);
+            }
+            let mut folded = operands.pop().expect("a chain has operands");
+            while let (Some(op), Some(left)) = (ops.pop(), operands.pop()) {
+                folded = self.binary_node(op, left, folded);
+            }
+            lhs = folded;
+        }
+        Ok(lhs)
+    }
+
+    fn unary(&mut self) -> PResult<Expr> {
+        self.enter()?;
+        let result = self.unary_inner();
+        self.leave();
+        result
+    }
+
+    fn unary_inner(&mut self) -> PResult<Expr> {
+        let op = match self.peek() {
+            TokenKind::Not => UnaryOp::Not,
+            TokenKind::BitNot => UnaryOp::BitNot,
+            TokenKind::Binop(BinaryOp::Sub) => UnaryOp::Neg,
+            TokenKind::Increment | TokenKind::Decrement => return self.prefix_update(),
+            TokenKind::Keyword(Keyword::Typeof) if self.second_starts_expr() => UnaryOp::TypeOf,
+            TokenKind::Keyword(Keyword::Delete) if self.second_starts_expr() => UnaryOp::Delete,
+            _ => return self.postfix(),
+        };
+        let start = self.bump();
+        let operand = self.unary()?;
+        let pos = start.union(operand.pos);
+        Ok(self.expr_node(ExprKind::Unary(op, Box::new(operand)), pos))
+    }
+
+    fn prefix_update(&mut self) -> PResult<Expr> {
+        let op = if self.is(&TokenKind::Increment) { UpdateOp::Increment } else { UpdateOp::Decrement };
+        let start = self.bump();
+        let target = self.unary()?;
+        let pos = start.union(target.pos);
+        Ok(self.expr_node(ExprKind::Update { op, prefix: true, target: Box::new(target) }, pos))
+    }
+
+    fn postfix(&mut self) -> PResult<Expr> {
+        let e = self.primary()?;
+        self.suffixes(e, true)
+    }
+
+    /// `.f`, `[i]`, and (when `calls`) `(args)` and postfix `++`/`--`, as long as they come.
+    fn suffixes(&mut self, mut e: Expr, calls: bool) -> PResult<Expr> {
+        loop {
+            e = match self.peek() {
+                TokenKind::Dot => {
+                    self.bump();
+                    let (name, name_pos) = self.expect_ident()?;
+                    let pos = e.pos.union(name_pos);
+                    self.expr_node(ExprKind::Field(Box::new(e), name), pos)
+                }
+                TokenKind::BracketOpen => {
+                    self.bump();
+                    let index = self.expr()?;
+                    let close = self.expect(&TokenKind::BracketClose)?;
+                    let pos = e.pos.union(close);
+                    self.expr_node(ExprKind::Index(Box::new(e), Box::new(index)), pos)
+                }
+                TokenKind::ParenOpen if calls => {
+                    self.bump();
+                    let (args, close) = self.call_args()?;
+                    let pos = e.pos.union(close);
+                    self.expr_node(ExprKind::Call(Box::new(e), args), pos)
+                }
+                TokenKind::Increment | TokenKind::Decrement if calls && takes_postfix_update(&e) => {
+                    let op = if self.is(&TokenKind::Increment) { UpdateOp::Increment } else { UpdateOp::Decrement };
+                    let end = self.bump();
+                    let pos = e.pos.union(end);
+                    self.expr_node(ExprKind::Update { op, prefix: false, target: Box::new(e) }, pos)
+                }
+                _ => return Ok(e),
+            };
+        }
+    }
+
+    /// Arguments after `(`: `a, b`, optionally followed by `;` (MTASC allows it), then `)`.
+    fn call_args(&mut self) -> PResult<(Vec<Expr>, Pos)> {
+        let mut args = Vec::new();
+        if self.starts_expr() {
+            args.push(self.expr()?);
+            while self.eat(&TokenKind::Comma).is_some() {
+                args.push(self.expr()?);
+            }
+        }
+        self.eat(&TokenKind::Semicolon);
+        let close = self.expect(&TokenKind::ParenClose)?;
+        Ok((args, close))
+    }
+
+    fn primary(&mut self) -> PResult<Expr> {
+        match self.peek() {
+            TokenKind::Int(_) | TokenKind::Float(_) | TokenKind::Str { .. } | TokenKind::Ident(_) => Ok(self.constant()),
+            TokenKind::Keyword(Keyword::This) => {
+                let pos = self.bump();
+                Ok(self.expr_node(ExprKind::This, pos))
+            }
+            // Without an operand these are plain names (TopLevel's `typeof`, `delete`, `throw`).
+            TokenKind::Keyword(k @ (Keyword::Typeof | Keyword::Delete | Keyword::Throw)) => {
+                let name = k.as_str().to_string();
+                let pos = self.bump();
+                Ok(self.expr_node(ExprKind::Ident(name), pos))
+            }
+            TokenKind::Keyword(Keyword::Function) => self.function_expr(),
+            TokenKind::Keyword(Keyword::New) => self.new_expr(),
+            TokenKind::ParenOpen => {
+                let open = self.bump();
+                let inner = self.expr()?;
+                let close = self.expect(&TokenKind::ParenClose)?;
+                Ok(self.expr_node(ExprKind::Paren(Box::new(inner)), open.union(close)))
+            }
+            TokenKind::BraceOpen => self.object_literal(),
+            TokenKind::BracketOpen => self.array_literal(),
+            _ => Err(self.unexpected()),
+        }
+    }
+
+    fn constant(&mut self) -> Expr {
+        let (token, pos) = self.take();
+        let kind = match token {
+            TokenKind::Int(text) => int_literal(&text),
+            TokenKind::Float(text) => float_literal(&text),
+            TokenKind::Str { value, .. } => ExprKind::String(value),
+            TokenKind::Ident(name) => named_constant(&name).unwrap_or(ExprKind::Ident(name)),
+            _ => unreachable!("constant() is called on literal tokens only"),
+        };
+        self.expr_node(kind, pos)
+    }
+
+    /// `function (a:T, b):R body` — MTASC has no named function expressions.
+    fn function_expr(&mut self) -> PResult<Expr> {
+        let start = self.bump();
+        self.expect(&TokenKind::ParenOpen)?;
+        let (params, _) = self.params()?;
+        let ret = self.type_option()?;
+        let body = self.body_block()?;
+        let pos = start.union(body.pos);
+        let func = Function { name: None, params, ret, body: Some(body), pos };
+        Ok(self.expr_node(ExprKind::Function(Box::new(func)), pos))
+    }
+
+    /// `new a.b.C(args)` or `new C`: the class is a primary with `.`/`[]` suffixes.
+    fn new_expr(&mut self) -> PResult<Expr> {
+        let start = self.bump();
+        self.enter()?;
+        let callee = self.primary().and_then(|p| self.suffixes(p, false));
+        self.leave();
+        let callee = callee?;
+        let (args, end) = if self.eat(&TokenKind::ParenOpen).is_some() {
+            self.call_args()?
+        } else {
+            (Vec::new(), callee.pos)
+        };
+        Ok(self.expr_node(ExprKind::New(Box::new(callee), args), start.union(end)))
+    }
+
+    /// `{a: 1, b: 2}`: MTASC takes identifiers only as keys, and no trailing comma.
+    fn object_literal(&mut self) -> PResult<Expr> {
+        let open = self.bump();
+        let mut fields = Vec::new();
+        if let Some(close) = self.eat(&TokenKind::BraceClose) {
+            return Ok(self.expr_node(ExprKind::Object(fields), open.union(close)));
+        }
+        loop {
+            let (key, _) = self.expect_ident()?;
+            self.expect(&TokenKind::Colon)?;
+            fields.push((key, self.expr()?));
+            if let Some(close) = self.eat(&TokenKind::BraceClose) {
+                return Ok(self.expr_node(ExprKind::Object(fields), open.union(close)));
+            }
+            self.expect(&TokenKind::Comma)?;
+        }
+    }
+
+    /// `[a, b]`: no holes and no trailing comma, as in MTASC.
+    fn array_literal(&mut self) -> PResult<Expr> {
+        let open = self.bump();
+        let mut items = Vec::new();
+        if let Some(close) = self.eat(&TokenKind::BracketClose) {
+            return Ok(self.expr_node(ExprKind::Array(items), open.union(close)));
+        }
+        loop {
+            items.push(self.expr()?);
+            if let Some(close) = self.eat(&TokenKind::BracketClose) {
+                return Ok(self.expr_node(ExprKind::Array(items), open.union(close)));
+            }
+            self.expect(&TokenKind::Comma)?;
+        }
+    }
+}
+
+// ---- node numbering ---------------------------------------------------------------
+
+/// Gives every expression its id: 0, 1, 2... in source order (a node before its parts,
+/// parts left to right).
+fn number_nodes(module: &mut Module) {
+    let mut n = Numbering { next: 0 };
+    for member in &mut module.class.members {
+        match member {
+            Member::Var(v) => n.opt_expr(&mut v.init),
+            Member::Function(f) => n.function(&mut f.func),
+        }
+    }
+}
+
+struct Numbering {
+    next: u32,
+}
+
+impl Numbering {
+    fn function(&mut self, f: &mut Function) {
+        if let Some(body) = &mut f.body {
+            self.block(body);
+        }
+    }
+
+    fn block(&mut self, b: &mut Block) {
+        for s in &mut b.stmts {
+            self.stmt(s);
+        }
+    }
+
+    fn opt_expr(&mut self, e: &mut Option<Expr>) {
+        if let Some(e) = e {
+            self.expr(e);
+        }
+    }
+
+    fn var_decls(&mut self, decls: &mut [VarDecl]) {
+        for d in decls {
+            self.opt_expr(&mut d.init);
+        }
+    }
+
+    fn stmt(&mut self, s: &mut Stmt) {
+        match &mut s.kind {
+            StmtKind::Empty | StmtKind::Break | StmtKind::Continue => {}
+            StmtKind::Var(decls) => self.var_decls(decls),
+            StmtKind::Expr(e) | StmtKind::Throw(e) => self.expr(e),
+            StmtKind::Return(e) => self.opt_expr(e),
+            StmtKind::Block(b) => self.block(b),
+            StmtKind::Function(f) => self.function(f),
+            StmtKind::If { cond, then, otherwise } => {
+                self.expr(cond);
+                self.stmt(then);
+                if let Some(o) = otherwise {
+                    self.stmt(o);
+                }
+            }
+            StmtKind::While { cond, body } => {
+                self.expr(cond);
+                self.stmt(body);
+            }
+            StmtKind::DoWhile { body, cond } => {
+                self.stmt(body);
+                self.expr(cond);
+            }
+            StmtKind::For { init, cond, update, body } => {
+                match init {
+                    Some(ForInit::Var(decls)) => self.var_decls(decls),
+                    Some(ForInit::Exprs(exprs)) => exprs.iter_mut().for_each(|e| self.expr(e)),
+                    None => {}
+                }
+                self.opt_expr(cond);
+                update.iter_mut().for_each(|e| self.expr(e));
+                self.stmt(body);
+            }
+            StmtKind::ForIn { target, object, body } => {
+                match target {
+                    ForInTarget::Var(d) => self.opt_expr(&mut d.init),
+                    ForInTarget::Expr(e) => self.expr(e),
+                }
+                self.expr(object);
+                self.stmt(body);
+            }
+            StmtKind::Switch { subject, cases } => {
+                self.expr(subject);
+                for case in cases {
+                    self.opt_expr(&mut case.test);
+                    case.body.iter_mut().for_each(|s| self.stmt(s));
+                }
+            }
+            StmtKind::Try { body, catches, finally } => {
+                self.block(body);
+                catches.iter_mut().for_each(|c| self.block(&mut c.body));
+                if let Some(f) = finally {
+                    self.block(f);
+                }
+            }
+            StmtKind::With { object, body } => {
+                self.expr(object);
+                self.stmt(body);
+            }
+        }
+    }
+
+    fn expr(&mut self, e: &mut Expr) {
+        e.id = NodeId(self.next);
+        self.next += 1;
+        match &mut e.kind {
+            ExprKind::Int(_)
+            | ExprKind::Float(_)
+            | ExprKind::String(_)
+            | ExprKind::Bool(_)
+            | ExprKind::Null
+            | ExprKind::Undefined
+            | ExprKind::This
+            | ExprKind::Super
+            | ExprKind::Ident(_) => {}
+            ExprKind::Field(inner, _) | ExprKind::Unary(_, inner) | ExprKind::Paren(inner) => self.expr(inner),
+            ExprKind::Update { target, .. } => self.expr(target),
+            ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
+                self.expr(a);
+                self.expr(b);
+            }
+            ExprKind::Assign { target, value, .. } => {
+                self.expr(target);
+                self.expr(value);
+            }
+            ExprKind::Call(callee, args) | ExprKind::New(callee, args) => {
+                self.expr(callee);
+                args.iter_mut().for_each(|a| self.expr(a));
+            }
+            ExprKind::Conditional(c, a, b) => {
+                self.expr(c);
+                self.expr(a);
+                self.expr(b);
+            }
+            ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter_mut().for_each(|i| self.expr(i)),
+            ExprKind::Object(fields) => fields.iter_mut().for_each(|(_, v)| self.expr(v)),
+            ExprKind::Function(f) => self.function(f),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::{PosStyle, SourceFile, SourceMap};
+
+    fn parse(text: &str) -> Module {
+        match parse_module(FileId(0), text) {
+            Ok(m) => m,
+            Err(d) => panic!("{}", render_error(text, &d)),
+        }
+    }
+
+    fn render_error(text: &str, d: &Diagnostic) -> String {
+        let mut map = SourceMap::default();
+        map.add(SourceFile::new("A.as", text));
+        map.render(d, PosStyle::Java)
+    }
+
+    fn error_line(text: &str) -> String {
+        let d = parse_module(FileId(0), text).expect_err("should not parse");
+        render_error(text, &d)
+    }
+
+    /// A compact, unambiguous rendering of an expression tree, to compare shapes.
+    fn show(e: &Expr) -> String {
+        use ExprKind::*;
+        match &e.kind {
+            Int(i) => i.to_string(),
+            Float(f) => format!("{f:?}"),
+            String(s) => format!("{s:?}"),
+            Bool(b) => b.to_string(),
+            Null => "null".into(),
+            Undefined => "undefined".into(),
+            This => "this".into(),
+            Super => "super".into(),
+            Ident(n) => n.clone(),
+            Field(o, f) => format!("{}.{f}", show(o)),
+            Index(o, i) => format!("{}[{}]", show(o), show(i)),
+            Call(f, args) => format!("{}({})", show(f), list(args)),
+            New(c, args) => format!("new {}({})", show(c), list(args)),
+            Unary(op, x) => format!("({op:?} {})", show(x)),
+            Update { op, prefix, target } => format!("({op:?}{} {})", if *prefix { "Pre" } else { "Post" }, show(target)),
+            Binary(op, a, b) => format!("({} {} {})", show(a), crate::lexer::binop_str(*op), show(b)),
+            Assign { op, target, value } => {
+                let op = op.map_or("", crate::lexer::binop_str);
+                format!("({} {op}= {})", show(target), show(value))
+            }
+            Conditional(c, a, b) => format!("({} ? {} : {})", show(c), show(a), show(b)),
+            Array(items) => format!("[{}]", list(items)),
+            Object(fields) => {
+                let parts: Vec<std::string::String> = fields.iter().map(|(k, v)| format!("{k}: {}", show(v))).collect();
+                format!("{{{}}}", parts.join(", "))
+            }
+            Function(f) => format!("function/{}", f.params.len()),
+            Paren(x) => format!("<{}>", show(x)),
+            Sequence(items) => format!("seq({})", list(items)),
+        }
+    }
+
+    fn list(items: &[Expr]) -> std::string::String {
+        items.iter().map(show).collect::<Vec<_>>().join(", ")
+    }
+
+    /// The statements of `function f() { <body> }` in a class.
+    fn body_of(body: &str) -> Vec<Stmt> {
+        let m = parse(&format!("class A {{ function f() {{ {body} }} }}"));
+        match m.class.members.into_iter().next() {
+            Some(Member::Function(f)) => f.func.body.expect("has a body").stmts,
+            other => panic!("expected a method, got {other:?}"),
+        }
+    }
+
+    fn expr_of(src: &str) -> std::string::String {
+        let stmts = body_of(src);
+        assert_eq!(stmts.len(), 1, "one statement expected in {src:?}");
+        match &stmts[0].kind {
+            StmtKind::Expr(e) => show(e),
+            other => panic!("expected an expression statement, got {other:?}"),
+        }
+    }
+
+    const CH14_07: &str = r#"
+class Ch14_07 extends MovieClip
+{
+    var segLength:Number = 60;
+    var numSegments:Number = 2;
+    var seg0:MovieClip;
+
+    function onEnterFrame():Void
+    {
+        var target = reach(seg0, _xmouse, _ymouse);
+        for(var i:Number = 1;i<numSegments;i++)
+        {
+            target = reach(this["seg" + i], target.tx, target.ty);
+        }
+        for(i = numSegments-1;i>=1;i--)
+        {
+            position(this["seg" + i], this["seg" + (i-1)]);
+        }
+    }
+
+    function position(segA:MovieClip, segB:MovieClip):Void
+    {
+        var angle:Number = segA._rotation * Math.PI / 180;
+        segB._x = segA._x + Math.cos(angle) * segLength;
+        segB._y = segA._y + Math.sin(angle) * segLength;
+    }
+
+    function reach(seg:MovieClip, x:Number, y:Number):Object
+    {
+        var dx:Number = x - seg._x;
+        var dy:Number = y - seg._y;
+        var angle:Number = Math.atan2(dy, dx);
+        seg._rotation = angle * 180 / Math.PI;
+
+        var tx:Number = x - Math.cos(angle) * segLength;
+        var ty:Number = y - Math.sin(angle) * segLength;
+
+        return {tx:tx, ty:ty};
+    }
+
+    static function main(mc:MovieClip):Void
+    {
+        mc.__proto__ = Ch14_07.prototype;
+    }
+}
+"#;
+
+    #[test]
+    fn book_class_parses() {
+        let m = parse(CH14_07);
+        let c = &m.class;
+        assert_eq!(c.path, TypePath::simple("Ch14_07"));
+        assert_eq!(c.extends.len(), 1);
+        assert_eq!(c.extends[0].path, TypePath::simple("MovieClip"));
+        let names: Vec<&str> = c
+            .members
+            .iter()
+            .map(|m| match m {
+                Member::Var(v) => v.name.as_str(),
+                Member::Function(f) => f.name.as_str(),
+            })
+            .collect();
+        assert_eq!(names, ["segLength", "numSegments", "seg0", "onEnterFrame", "position", "reach", "main"]);
+        let Member::Var(seg_length) = &c.members[0] else { panic!("var expected") };
+        assert_eq!(seg_length.ty.as_ref().map(|t| t.path.name.as_str()), Some("Number"));
+        assert!(matches!(seg_length.init.as_ref().map(|e| &e.kind), Some(ExprKind::Int(60))));
+        let Member::Function(main) = &c.members[6] else { panic!("function expected") };
+        assert!(main.is_static);
+        assert_eq!(main.func.params[0].name, "mc");
+        assert_eq!(main.func.ret.as_ref().map(|t| t.path.name.as_str()), Some("Void"));
+    }
+
+    #[test]
+    fn book_reach_body_has_the_right_shape() {
+        let m = parse(CH14_07);
+        let Member::Function(reach) = &m.class.members[5] else { panic!("function expected") };
+        let stmts = &reach.func.body.as_ref().expect("body").stmts;
+        assert_eq!(stmts.len(), 7);
+        let StmtKind::Var(decls) = &stmts[0].kind else { panic!("var expected") };
+        assert_eq!(decls[0].name, "dx");
+        assert_eq!(show(decls[0].init.as_ref().expect("init")), "(x - seg._x)");
+        let StmtKind::Expr(rotation) = &stmts[3].kind else { panic!("expression expected") };
+        assert_eq!(show(rotation), "(seg._rotation = ((angle * 180) / Math.PI))");
+        let StmtKind::Var(tx) = &stmts[4].kind else { panic!("var expected") };
+        assert_eq!(show(tx[0].init.as_ref().expect("init")), "(x - (Math.cos(angle) * segLength))");
+        let StmtKind::Return(Some(value)) = &stmts[6].kind else { panic!("return expected") };
+        assert_eq!(show(value), "{tx: tx, ty: ty}");
+    }
+
+    #[test]
+    fn book_loops_have_the_right_shape() {
+        let m = parse(CH14_07);
+        let Member::Function(on_enter) = &m.class.members[3] else { panic!("function expected") };
+        let stmts = &on_enter.func.body.as_ref().expect("body").stmts;
+        let StmtKind::For { init: Some(ForInit::Var(decls)), cond: Some(cond), update, body } = &stmts[1].kind else {
+            panic!("for expected, got {:?}", stmts[1].kind)
+        };
+        assert_eq!(decls[0].name, "i");
+        assert_eq!(show(cond), "(i < numSegments)");
+        assert_eq!(list(update), "(IncrementPost i)");
+        let StmtKind::Block(block) = &body.kind else { panic!("block expected") };
+        let StmtKind::Expr(call) = &block.stmts[0].kind else { panic!("expression expected") };
+        assert_eq!(show(call), "(target = reach(this[(\"seg\" + i)], target.tx, target.ty))");
+        let StmtKind::For { init: Some(ForInit::Exprs(init)), update, .. } = &stmts[2].kind else { panic!("for expected") };
+        assert_eq!(list(init), "(i = (numSegments - 1))");
+        assert_eq!(list(update), "(DecrementPost i)");
+    }
+
+    #[test]
+    fn intrinsic_class_has_signatures_only() {
+        let m = parse(
+            "intrinsic class MovieClip {\n  var _x:Number;\n  public var _y:Number;\n\
+             function attachMovie(id:String, name:String, depth:Number, init:Object):MovieClip;\n\
+             function getBounds(bounds:Object):Object\n  static function foo():Void;\n}",
+        );
+        assert!(m.class.is_intrinsic);
+        assert_eq!(m.class.members.len(), 5);
+        let Member::Function(attach) = &m.class.members[2] else { panic!("function expected") };
+        assert_eq!(attach.name, "attachMovie");
+        assert!(attach.func.body.is_none());
+        let params: Vec<(&str, &str)> = attach
+            .func
+            .params
+            .iter()
+            .map(|p| (p.name.as_str(), p.ty.as_ref().map_or("", |t| t.path.name.as_str())))
+            .collect();
+        assert_eq!(params, [("id", "String"), ("name", "String"), ("depth", "Number"), ("init", "Object")]);
+        assert_eq!(attach.func.ret.as_ref().map(|t| t.path.name.as_str()), Some("MovieClip"));
+        let Member::Function(foo) = &m.class.members[4] else { panic!("function expected") };
+        assert!(foo.is_static);
+    }
+
+    #[test]
+    fn node_ids_are_sequential_in_source_order() {
+        let stmts = body_of("a = b + c;");
+        let StmtKind::Expr(assign) = &stmts[0].kind else { panic!("expression expected") };
+        let ExprKind::Assign { target, value, .. } = &assign.kind else { panic!("assign expected") };
+        let ExprKind::Binary(_, b, c) = &value.kind else { panic!("binary expected") };
+        let ids = [assign.id, target.id, value.id, b.id, c.id];
+        assert_eq!(ids, [NodeId(0), NodeId(1), NodeId(2), NodeId(3), NodeId(4)]);
+    }
+
+    #[test]
+    fn unexpected_token_is_named_with_its_position() {
+        assert_eq!(error_line("class A {\n  var x = ;\n}\n"), "A.as:2: characters 10-11 : parse error Unexpected ;");
+    }
+
+    #[test]
+    fn end_of_file_inside_a_block_is_an_unclosed_parenthesis() {
+        assert_eq!(
+            error_line("class A {\n  function f() {\n    x = 1;\n"),
+            "A.as:2: characters 15-16 : parse error Unclosed parenthesis"
+        );
+    }
+}
