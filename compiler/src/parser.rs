@@ -1447,4 +1447,405 @@ class Ch14_07 extends MovieClip
             "A.as:2: characters 15-16 : parse error Unclosed parenthesis"
         );
     }
+
+    #[test]
+    fn numeric_operators_group_left_by_mtasc_priority() {
+        assert_eq!(expr_of("a - b - c"), "((a - b) - c)");
+        assert_eq!(expr_of("a / b * c"), "((a / b) * c)");
+        assert_eq!(expr_of("a * b % c"), "(a * (b % c))");
+        assert_eq!(expr_of("a % b * c"), "((a % b) * c)");
+        assert_eq!(expr_of("a + b << 2"), "((a + b) << 2)");
+        assert_eq!(expr_of("a >> b >>> c"), "((a >> b) >>> c)");
+        assert_eq!(expr_of("a | b ^ c & d"), "(((a | b) ^ c) & d)");
+        assert_eq!(expr_of("a & b << c"), "(a & (b << c))");
+    }
+
+    #[test]
+    fn logic_and_comparisons_group_right() {
+        assert_eq!(expr_of("a || b && c"), "(a || (b && c))");
+        assert_eq!(expr_of("a && b || c"), "((a && b) || c)");
+        assert_eq!(expr_of("a || b || c"), "(a || (b || c))");
+        assert_eq!(expr_of("a < b == c"), "(a < (b == c))");
+        assert_eq!(expr_of("a & b == c"), "((a & b) == c)");
+        assert_eq!(expr_of("a == b + c === d"), "(a == ((b + c) === d))");
+        assert_eq!(expr_of("a != b && c !== d"), "((a != b) && (c !== d))");
+        assert_eq!(expr_of("a <= b || c >= d"), "((a <= b) || (c >= d))");
+        assert_eq!(expr_of("a and b"), "(a && b)");
+    }
+
+    #[test]
+    fn assignments_group_right_and_bind_loosest() {
+        assert_eq!(expr_of("a = b = c"), "(a = (b = c))");
+        assert_eq!(expr_of("a += b * 2"), "(a += (b * 2))");
+        assert_eq!(expr_of("a >>>= 2"), "(a >>>= 2)");
+        assert_eq!(expr_of("a <<= b >>= c"), "(a <<= (b >>= c))");
+        assert_eq!(expr_of("a -= b"), "(a -= b)");
+        assert_eq!(expr_of("a *= b /= c %= d &= e |= f ^= g"), "(a *= (b /= (c %= (d &= (e |= (f ^= g))))))");
+    }
+
+    #[test]
+    fn conditional_takes_whole_expressions() {
+        assert_eq!(expr_of("x + c ? a : b"), "((x + c) ? a : b)");
+        assert_eq!(expr_of("x = c ? a : b"), "(x = (c ? a : b))");
+        assert_eq!(expr_of("c ? a : b = 1"), "(c ? a : (b = 1))");
+        assert_eq!(expr_of("c ? a = 1 : b"), "(c ? (a = 1) : b)");
+        assert_eq!(expr_of("a ? b : c ? d : e"), "(a ? b : (c ? d : e))");
+        assert_eq!(expr_of("a || b ? c : d"), "((a || b) ? c : d)");
+    }
+
+    #[test]
+    fn prefix_operators_bind_tightest() {
+        assert_eq!(expr_of("-a * b"), "((Neg a) * b)");
+        assert_eq!(expr_of("!a == b"), "((Not a) == b)");
+        assert_eq!(expr_of("~a & b"), "((BitNot a) & b)");
+        assert_eq!(expr_of("- -a"), "(Neg (Neg a))");
+        assert_eq!(expr_of("-a.b(c)"), "(Neg a.b(c))");
+        assert_eq!(expr_of("!a ? b : c"), "((Not a) ? b : c)");
+        assert_eq!(expr_of("typeof a + \"x\""), "((TypeOf a) + \"x\")");
+        assert_eq!(expr_of("typeof(a) == \"number\""), "((TypeOf <a>) == \"number\")");
+        assert_eq!(expr_of("delete o.k"), "(Delete o.k)");
+        assert_eq!(expr_of("delete o[k]"), "(Delete o[k])");
+    }
+
+    #[test]
+    fn increments_and_decrements() {
+        assert_eq!(expr_of("a++ + ++b"), "((IncrementPost a) + (IncrementPre b))");
+        assert_eq!(expr_of("--a.b"), "(DecrementPre a.b)");
+        assert_eq!(expr_of("a[i]--"), "(DecrementPost a[i])");
+        assert_eq!(expr_of("-a++"), "(Neg (IncrementPost a))");
+    }
+
+    #[test]
+    fn postfix_update_only_follows_names_fields_and_indexes() {
+        // As in MTASC, `f()++ x` is a call followed by the statement `++x`.
+        let shown: Vec<String> = body_of("f()++ x")
+            .iter()
+            .map(|s| match &s.kind {
+                StmtKind::Expr(e) => show(e),
+                other => format!("{other:?}"),
+            })
+            .collect();
+        assert_eq!(shown, ["f()", "(IncrementPre x)"]);
+    }
+
+    #[test]
+    fn instanceof_binds_to_the_nearest_operands() {
+        assert_eq!(expr_of("a instanceof B && c"), "((a instanceof B) && c)");
+        assert_eq!(expr_of("a + b instanceof C"), "(a + (b instanceof C))");
+        assert_eq!(expr_of("!(a instanceof B)"), "(Not <(a instanceof B)>)");
+    }
+
+    #[test]
+    fn calls_fields_indexes_and_new() {
+        assert_eq!(expr_of("f(a)(b)[c].d"), "f(a)(b)[c].d");
+        assert_eq!(expr_of("f()"), "f()");
+        assert_eq!(expr_of("new a.b.C(1, 2).d"), "new a.b.C(1, 2).d");
+        assert_eq!(expr_of("new C"), "new C()");
+        assert_eq!(expr_of("new C().f()"), "new C().f()");
+        assert_eq!(expr_of("new this.cls[i](x)"), "new this.cls[i](x)");
+        assert_eq!(expr_of("x = new Array(3)"), "(x = new Array(3))");
+        assert_eq!(expr_of("f(a;)"), "f(a)");
+    }
+
+    #[test]
+    fn literals() {
+        assert_eq!(expr_of("[true, false, null, undefined, this, super]"), "[true, false, null, undefined, this, super]");
+        assert_eq!(expr_of("[0xFF, 2147483647, 2147483648, 0xFFFFFFFF]"), "[255, 2147483647, 2147483648.0, 4294967295.0]");
+        assert_eq!(expr_of("[1.5, .25, 1., 1e3, 2.5E-1, 1.e2]"), "[1.5, 0.25, 1.0, 1000.0, 0.25, 100.0]");
+        assert_eq!(expr_of("['a\\tb', \"c\"]"), "[\"a\\tb\", \"c\"]");
+        assert_eq!(expr_of("[[], {}, [1, [2]]]"), "[[], {}, [1, [2]]]");
+        assert_eq!(expr_of("x = {a: 1, b: {c: [2]}}"), "(x = {a: 1, b: {c: [2]}})");
+    }
+
+    #[test]
+    fn function_expressions() {
+        assert_eq!(expr_of("mc.onPress = function () { trace(1); }"), "(mc.onPress = function/0)");
+        let stmts = body_of("f = function (a:Number, b):String { return a; }");
+        let StmtKind::Expr(Expr { kind: ExprKind::Assign { value, .. }, .. }) = &stmts[0].kind else { panic!("assign") };
+        let ExprKind::Function(func) = &value.kind else { panic!("function expected") };
+        assert_eq!(func.params.len(), 2);
+        assert_eq!(func.ret.as_ref().map(|t| t.path.name.as_str()), Some("String"));
+        assert_eq!(func.body.as_ref().map(|b| b.stmts.len()), Some(1));
+    }
+
+    #[test]
+    fn parentheses_are_kept() {
+        assert_eq!(expr_of("(a + b) * c"), "(<(a + b)> * c)");
+        assert_eq!(expr_of("this[\"seg\" + (i - 1)]"), "this[(\"seg\" + <(i - 1)>)]");
+    }
+
+    /// A one-line summary of a statement tree, to compare shapes.
+    fn show_stmt(s: &Stmt) -> String {
+        use StmtKind::*;
+        let stmts = |v: &[Stmt]| v.iter().map(show_stmt).collect::<Vec<_>>().join(" ");
+        let decl = |d: &VarDecl| match &d.init {
+            Some(e) => format!("{}={}", d.name, show(e)),
+            None => d.name.clone(),
+        };
+        match &s.kind {
+            Empty => ";".into(),
+            Var(decls) => format!("var({})", decls.iter().map(decl).collect::<Vec<_>>().join(", ")),
+            Expr(e) => show(e),
+            Block(b) => format!("{{{}}}", stmts(&b.stmts)),
+            Function(f) => format!("function {:?}", f.name),
+            If { cond, then, otherwise } => match otherwise {
+                Some(o) => format!("if {} {} else {}", show(cond), show_stmt(then), show_stmt(o)),
+                None => format!("if {} {}", show(cond), show_stmt(then)),
+            },
+            While { cond, body } => format!("while {} {}", show(cond), show_stmt(body)),
+            DoWhile { body, cond } => format!("do {} while {}", show_stmt(body), show(cond)),
+            For { init, cond, update, body } => {
+                let init = match init {
+                    Some(ForInit::Var(d)) => format!("var({})", d.iter().map(decl).collect::<Vec<_>>().join(", ")),
+                    Some(ForInit::Exprs(e)) => list(e),
+                    None => String::new(),
+                };
+                let cond = cond.as_ref().map(show).unwrap_or_default();
+                format!("for({init}; {cond}; {}) {}", list(update), show_stmt(body))
+            }
+            ForIn { target, object, body } => {
+                let target = match target {
+                    ForInTarget::Var(d) => format!("var {}", decl(d)),
+                    ForInTarget::Expr(e) => show(e),
+                };
+                format!("for({target} in {}) {}", show(object), show_stmt(body))
+            }
+            Switch { subject, cases } => {
+                let cases: Vec<String> = cases
+                    .iter()
+                    .map(|c| match &c.test {
+                        Some(t) => format!("case {}: {}", show(t), stmts(&c.body)),
+                        None => format!("default: {}", stmts(&c.body)),
+                    })
+                    .collect();
+                format!("switch {} [{}]", show(subject), cases.join(" | "))
+            }
+            Break => "break".into(),
+            Continue => "continue".into(),
+            Return(v) => format!("return {}", v.as_ref().map(show).unwrap_or_default()).trim_end().to_string(),
+            Throw(e) => format!("throw {}", show(e)),
+            Try { body, catches, finally } => {
+                let mut out = format!("try {{{}}}", stmts(&body.stmts));
+                for c in catches {
+                    let ty = c.ty.as_ref().map(|t| format!(":{}", t.path.dotted())).unwrap_or_default();
+                    out += &format!(" catch({}{ty}) {{{}}}", c.name, stmts(&c.body.stmts));
+                }
+                if let Some(f) = finally {
+                    out += &format!(" finally {{{}}}", stmts(&f.stmts));
+                }
+                out
+            }
+            With { object, body } => format!("with {} {}", show(object), show_stmt(body)),
+        }
+    }
+
+    fn stmts_of(body: &str) -> Vec<String> {
+        body_of(body).iter().map(show_stmt).collect()
+    }
+
+    #[test]
+    fn semicolons_are_optional_between_statements() {
+        assert_eq!(stmts_of("a = 1 b = 2;; c()"), ["(a = 1)", "(b = 2)", "c()"]);
+        assert_eq!(stmts_of("var a = 1, b:String, c; return"), ["var(a=1, b, c)", "return"]);
+        assert_eq!(stmts_of("return a + 1;"), ["return (a + 1)"]);
+        assert_eq!(stmts_of("{ a(); { b(); } } ;"), ["{a() {b()}}"]);
+    }
+
+    #[test]
+    fn if_while_and_do() {
+        assert_eq!(stmts_of("if (a) b = 1; else c = 2;"), ["if <a> (b = 1) else (c = 2)"]);
+        assert_eq!(stmts_of("if (a) ; else { b(); }"), ["if <a> ; else {b()}"]);
+        assert_eq!(stmts_of("if (a) if (b) c(); else d();"), ["if <a> if <b> c() else d()"]);
+        assert_eq!(stmts_of("if (a) { b(); } c();"), ["if <a> {b()}", "c()"]);
+        assert_eq!(stmts_of("while (i < 3) i++;"), ["while <(i < 3)> (IncrementPost i)"]);
+        assert_eq!(stmts_of("do { i++; } while (i < 3);"), ["do {(IncrementPost i)} while <(i < 3)>"]);
+        assert_eq!(stmts_of("break; continue;"), ["break", "continue"]);
+    }
+
+    #[test]
+    fn for_loops() {
+        assert_eq!(stmts_of("for (;;) break;"), ["for(; ; ) break"]);
+        assert_eq!(
+            stmts_of("for (i = 0, j = 9; i < j; i++, j--) {}"),
+            ["for((i = 0), (j = 9); (i < j); (IncrementPost i), (DecrementPost j)) {}"]
+        );
+        assert_eq!(stmts_of("for (; a, b; ) {}"), ["for(; seq(a, b); ) {}"]);
+        assert_eq!(stmts_of("for (var i = 0, n = 3; i < n; ) ;"), ["for(var(i=0, n=3); (i < n); ) ;"]);
+        assert_eq!(stmts_of("for (var k in o) trace(k);"), ["for(var k in o) trace(k)"]);
+        assert_eq!(stmts_of("for (var k:String in o) {}"), ["for(var k in o) {}"]);
+        assert_eq!(stmts_of("for (k in o) {}"), ["for(k in o) {}"]);
+        assert_eq!(stmts_of("for (o.k in p) {}"), ["for(o.k in p) {}"]);
+    }
+
+    #[test]
+    fn switch_with_fall_through_and_default() {
+        assert_eq!(
+            stmts_of("switch (x) { case 1: a(); case 2: b(); break; default: c(); case 3: }"),
+            ["switch <x> [case 1: a() | case 2: b() break | default: c() | case 3: ]"]
+        );
+        assert_eq!(stmts_of("switch (x) { }"), ["switch <x> []"]);
+    }
+
+    #[test]
+    fn try_catch_finally_throw_and_with() {
+        assert_eq!(
+            stmts_of("try { a(); } catch (e:Error) { b(); } catch (f) { } finally { c(); }"),
+            ["try {a()} catch(e:Error) {b()} catch(f) {} finally {c()}"]
+        );
+        assert_eq!(stmts_of("try { a(); } finally { }"), ["try {a()} finally {}"]);
+        assert_eq!(stmts_of("throw new Error(\"x\");"), ["throw new Error(\"x\")"]);
+        assert_eq!(stmts_of("with (mc) { _x = 1; }"), ["with <mc> {(_x = 1)}"]);
+    }
+
+    #[test]
+    fn include_is_skipped() {
+        assert_eq!(stmts_of("#include \"x.as\"\n a();"), ["a()"]);
+    }
+
+    #[test]
+    fn imports_and_class_header() {
+        let m = parse(
+            "import a.b.C;\nimport flash.geom.*\n[Meta(x=\"1\")]\n\
+             dynamic class p.q.R extends p.Base implements I, J implements K { }",
+        );
+        assert_eq!(m.imports.len(), 2);
+        assert_eq!(m.imports[0].package, ["a", "b"]);
+        assert_eq!(m.imports[0].name.as_deref(), Some("C"));
+        assert_eq!(m.imports[1].package, ["flash", "geom"]);
+        assert_eq!(m.imports[1].name, None);
+        let c = &m.class;
+        assert!(c.is_dynamic && !c.is_intrinsic && !c.is_interface);
+        assert_eq!(c.path.dotted(), "p.q.R");
+        assert_eq!(c.extends[0].path.dotted(), "p.Base");
+        let implements: Vec<String> = c.implements.iter().map(|t| t.path.dotted()).collect();
+        assert_eq!(implements, ["I", "J", "K"]);
+    }
+
+    #[test]
+    fn class_and_name_positions() {
+        let text = "import a.B;\nclass C {\n}\n";
+        let m = parse(text);
+        assert_eq!((m.imports[0].pos.min, m.imports[0].pos.max), (0, 6));
+        assert_eq!((m.class.pos.min, m.class.pos.max), (12, 23));
+        assert_eq!((m.class.name_pos.min, m.class.name_pos.max), (18, 19));
+    }
+
+    #[test]
+    fn interfaces_have_no_bodies_and_may_extend_several() {
+        // MTASC takes one name per `extends`, so several interfaces need several keywords.
+        let m = parse("interface I extends J extends K { function f(a:Number):Void; function g() }");
+        assert!(m.class.is_interface);
+        assert_eq!(m.class.extends.len(), 2);
+        assert_eq!(m.class.implements.len(), 0);
+        assert_eq!(m.class.members.len(), 2);
+        assert!(m.class.members.iter().all(|m| matches!(m, Member::Function(f) if f.func.body.is_none())));
+    }
+
+    #[test]
+    fn member_modifiers_accessors_and_multi_vars() {
+        let m = parse(
+            "class A {\n  static private var a:Number = 1, b;\n  private static function f() {}\n\
+             public function get x():Number { return 1; }\n  function set x(v:Number):Void { }\n\
+             function get() {}\n  function set(v) {}\n}",
+        );
+        let summary: Vec<String> = m
+            .class
+            .members
+            .iter()
+            .map(|m| match m {
+                Member::Var(v) => format!("var {} static={} {:?}", v.name, v.is_static, v.visibility),
+                Member::Function(f) => format!("fn {} {:?} static={} {:?}", f.name, f.kind, f.is_static, f.visibility),
+            })
+            .collect();
+        assert_eq!(
+            summary,
+            [
+                "var a static=true Private",
+                "var b static=true Private",
+                "fn f Normal static=true Private",
+                "fn x Getter static=false Public",
+                "fn x Setter static=false Public",
+                "fn get Normal static=false Public",
+                "fn set Normal static=false Public",
+            ]
+        );
+    }
+
+    #[test]
+    fn method_position_runs_to_the_closing_parenthesis() {
+        let m = parse("class A {\n  function f(a) { }\n}");
+        let Member::Function(f) = &m.class.members[0] else { panic!("function expected") };
+        assert_eq!((f.pos.min, f.pos.max), (12, 25));
+        assert_eq!((f.func.pos.min, f.func.pos.max), (12, 29));
+    }
+
+    #[test]
+    fn intrinsic_classes_may_name_methods_with_keywords() {
+        let m = parse("intrinsic class TopLevel { private static function typeof(o):String; static function delete(o):Void; }");
+        let names: Vec<&str> = m
+            .class
+            .members
+            .iter()
+            .filter_map(|m| match m {
+                Member::Function(f) => Some(f.name.as_str()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(names, ["typeof", "delete"]);
+    }
+
+    #[test]
+    fn expression_ids_are_unique_and_dense() {
+        let m = parse(CH14_07);
+        let mut ids = Vec::new();
+        fn collect(e: &Expr, ids: &mut Vec<u32>) {
+            ids.push(e.id.0);
+            match &e.kind {
+                ExprKind::Field(a, _) | ExprKind::Unary(_, a) | ExprKind::Paren(a) => collect(a, ids),
+                ExprKind::Update { target, .. } => collect(target, ids),
+                ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
+                    collect(a, ids);
+                    collect(b, ids);
+                }
+                ExprKind::Assign { target, value, .. } => {
+                    collect(target, ids);
+                    collect(value, ids);
+                }
+                ExprKind::Call(f, args) | ExprKind::New(f, args) => {
+                    collect(f, ids);
+                    args.iter().for_each(|a| collect(a, ids));
+                }
+                ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter().for_each(|a| collect(a, ids)),
+                ExprKind::Object(fields) => fields.iter().for_each(|(_, v)| collect(v, ids)),
+                _ => {}
+            }
+        }
+        fn walk_stmt(s: &Stmt, ids: &mut Vec<u32>) {
+            match &s.kind {
+                StmtKind::Var(d) => d.iter().filter_map(|d| d.init.as_ref()).for_each(|e| collect(e, ids)),
+                StmtKind::Expr(e) | StmtKind::Return(Some(e)) => collect(e, ids),
+                StmtKind::Block(b) => b.stmts.iter().for_each(|s| walk_stmt(s, ids)),
+                StmtKind::For { init, cond, update, body } => {
+                    match init {
+                        Some(ForInit::Var(d)) => d.iter().filter_map(|d| d.init.as_ref()).for_each(|e| collect(e, ids)),
+                        Some(ForInit::Exprs(e)) => e.iter().for_each(|e| collect(e, ids)),
+                        None => {}
+                    }
+                    cond.iter().for_each(|e| collect(e, ids));
+                    update.iter().for_each(|e| collect(e, ids));
+                    walk_stmt(body, ids);
+                }
+                _ => {}
+            }
+        }
+        for member in &m.class.members {
+            match member {
+                Member::Var(v) => v.init.iter().for_each(|e| collect(e, &mut ids)),
+                Member::Function(f) => f.func.body.iter().flat_map(|b| &b.stmts).for_each(|s| walk_stmt(s, &mut ids)),
+            }
+        }
+        assert!(ids.len() > 50);
+        let expected: Vec<u32> = (0..ids.len() as u32).collect();
+        assert_eq!(ids, expected);
+    }
 }
