@@ -9,6 +9,16 @@ use crate::lexer::{tokenize, Keyword, Token, TokenKind};
 /// Parses a whole file: its imports and its one class or interface.
 pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
     let tokens = tokenize(file, text)?;
+    // Recursive descent needs stack in proportion to nesting, and debug builds use a lot
+    // per level; a thread of its own gives every caller the same headroom.
+    let worker = std::thread::Builder::new().stack_size(PARSER_STACK_BYTES).spawn(move || parse_tokens(tokens));
+    match worker {
+        Ok(handle) => handle.join().unwrap_or_else(|_| Err(Diagnostic::plain("internal error: the parser failed"))),
+        Err(_) => Err(Diagnostic::plain("internal error: cannot start the parser")),
+    }
+}
+
+fn parse_tokens(tokens: Vec<Token>) -> Result<Module, Diagnostic> {
     let mut module = Parser::new(tokens).module()?;
     number_nodes(&mut module);
     Ok(module)
@@ -16,6 +26,8 @@ pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
 
 /// Nesting deeper than this is refused with a diagnostic rather than risking the stack.
 const MAX_DEPTH: u32 = 256;
+/// Enough for `MAX_DEPTH` levels of the largest frames (blocks in a debug build, ~12 KB).
+const PARSER_STACK_BYTES: usize = 64 << 20;
 
 /// Binary operator levels, loosest first, as MTASC's `priority` ranks them.
 /// `||`, `&&` and the comparisons group to the right (MTASC never swaps equal
@@ -1847,5 +1859,133 @@ class Ch14_07 extends MovieClip
         assert!(ids.len() > 50);
         let expected: Vec<u32> = (0..ids.len() as u32).collect();
         assert_eq!(ids, expected);
+    }
+
+    fn member_error(members: &str) -> String {
+        error_line(&format!("class A {{\n{members}\n}}"))
+    }
+
+    fn body_error(body: &str) -> String {
+        error_line(&format!("class A {{\nfunction f() {{\n{body}\n}}\n}}"))
+    }
+
+    #[test]
+    fn unexpected_end_of_file() {
+        assert_eq!(error_line("class A {\n  var x = 1;\n"), "A.as:3: character 0 : parse error Unexpected <end of file>");
+        assert_eq!(error_line(""), "A.as:1: character 0 : parse error Unexpected <end of file>");
+        assert_eq!(error_line("import a.b.C;"), "A.as:1: character 13 : parse error Unexpected <end of file>");
+        assert_eq!(error_line("[Meta(\n"), "A.as:2: character 0 : parse error Unexpected <end of file>");
+        assert_eq!(error_line("class A {\nfunction f() {\nif (a"), "A.as:3: character 5 : parse error Unexpected <end of file>");
+    }
+
+    #[test]
+    fn unexpected_tokens_print_as_mtasc_spells_them() {
+        assert_eq!(member_error("\"x\""), "A.as:2: characters 0-3 : parse error Unexpected \"x\"");
+        assert_eq!(member_error("'a\tb'"), "A.as:2: characters 0-5 : parse error Unexpected \"a\\tb\"");
+        assert_eq!(member_error("1.5"), "A.as:2: characters 0-3 : parse error Unexpected 1.5");
+        assert_eq!(member_error("0x1F"), "A.as:2: characters 0-4 : parse error Unexpected 0x1F");
+        assert_eq!(member_error("static static var x;"), "A.as:2: characters 7-13 : parse error Unexpected static");
+        assert_eq!(member_error("public private var x;"), "A.as:2: characters 7-14 : parse error Unexpected private");
+        assert_eq!(member_error("x = 1;"), "A.as:2: characters 0-1 : parse error Unexpected x");
+        assert_eq!(member_error("var x:Number = >>>= 1;"), "A.as:2: characters 15-19 : parse error Unexpected >>>=");
+    }
+
+    #[test]
+    fn class_header_errors() {
+        assert_eq!(error_line("class {}"), "A.as:1: characters 6-7 : parse error Unexpected {");
+        assert_eq!(error_line("class A extends {}"), "A.as:1: characters 16-17 : parse error Unexpected {");
+        assert_eq!(error_line("intrinsic interface I {}"), "A.as:1: characters 10-19 : parse error Unexpected interface");
+        assert_eq!(error_line("class A {} class B {}"), "A.as:1: characters 11-16 : parse error Unexpected class");
+        assert_eq!(error_line("import a.;"), "A.as:1: characters 9-10 : parse error Unexpected ;");
+        assert_eq!(error_line("var x;"), "A.as:1: characters 0-3 : parse error Unexpected var");
+    }
+
+    #[test]
+    fn member_errors() {
+        assert_eq!(member_error("function f()\n}"), "A.as:3: characters 0-1 : parse error Unexpected }");
+        assert_eq!(member_error("function f(a,) {}"), "A.as:2: characters 13-14 : parse error Unexpected )");
+        assert_eq!(member_error("function f(a b) {}"), "A.as:2: characters 13-14 : parse error Unexpected b");
+        assert_eq!(member_error("function f():{}"), "A.as:2: characters 13-14 : parse error Unexpected {");
+        assert_eq!(member_error("function delete() {}"), "A.as:2: characters 9-15 : parse error Unexpected delete");
+        assert_eq!(
+            error_line("intrinsic class A {\nfunction f() {}\n}"),
+            "A.as:2: characters 13-14 : parse error Unexpected {"
+        );
+        assert_eq!(
+            error_line("interface I {\nfunction f() {}\n}"),
+            "A.as:2: characters 13-14 : parse error Unexpected {"
+        );
+    }
+
+    #[test]
+    fn statement_errors() {
+        assert_eq!(body_error("var class = 1;"), "A.as:3: characters 4-9 : parse error Unexpected class");
+        assert_eq!(body_error("function g() {}"), "A.as:3: characters 9-10 : parse error Unexpected g");
+        assert_eq!(body_error("do x++; while (a);"), "A.as:3: characters 6-7 : parse error Unexpected ;");
+        assert_eq!(body_error("if (a) b(); else ;"), "A.as:3: characters 17-18 : parse error Unexpected ;");
+        assert_eq!(body_error("with (o);"), "A.as:3: characters 8-9 : parse error Unexpected ;");
+        assert_eq!(body_error("for (a, b in c) {}"), "A.as:3: characters 10-12 : parse error Unexpected in");
+        assert_eq!(body_error("for (var a, b in c) {}"), "A.as:3: characters 14-16 : parse error Unexpected in");
+        assert_eq!(body_error("{a: 1}"), "A.as:3: characters 2-3 : parse error Unexpected :");
+        assert_eq!(body_error("else"), "A.as:3: characters 0-4 : parse error Unexpected else");
+        assert_eq!(body_error("switch (x) { case 1: else }"), "A.as:3: characters 21-25 : parse error Unexpected else");
+        assert_eq!(body_error("try {} catch e {}"), "A.as:3: characters 13-14 : parse error Unexpected e");
+        assert_eq!(body_error("#include x"), "A.as:3: characters 9-10 : parse error Unexpected x");
+    }
+
+    #[test]
+    fn expression_errors() {
+        assert_eq!(body_error("x = (a, b);"), "A.as:3: characters 6-7 : parse error Unexpected ,");
+        assert_eq!(body_error("f(a,);"), "A.as:3: characters 4-5 : parse error Unexpected )");
+        assert_eq!(body_error("o.delete();"), "A.as:3: characters 2-8 : parse error Unexpected delete");
+        assert_eq!(body_error("x = {a: 1,};"), "A.as:3: characters 10-11 : parse error Unexpected }");
+        assert_eq!(body_error("x = {\"a\": 1};"), "A.as:3: characters 5-8 : parse error Unexpected \"a\"");
+        assert_eq!(body_error("x = [1,];"), "A.as:3: characters 7-8 : parse error Unexpected ]");
+        assert_eq!(body_error("x = +1;"), "A.as:3: characters 4-5 : parse error Unexpected +");
+        assert_eq!(body_error("x = a ? b;"), "A.as:3: characters 9-10 : parse error Unexpected ;");
+        assert_eq!(body_error("x = a[1;"), "A.as:3: characters 7-8 : parse error Unexpected ;");
+        assert_eq!(body_error("x = \"a\" in o;"), "A.as:3: characters 8-10 : parse error Unexpected in");
+    }
+
+    #[test]
+    fn duplicate_default_names_the_last_extra_default() {
+        assert_eq!(
+            body_error("switch (x) {\ndefault: a();\ndefault: b();\ndefault: c();\n}"),
+            "A.as:6: characters 0-7 : parse error Duplicate default"
+        );
+    }
+
+    #[test]
+    fn syntax_errors_come_from_the_lexer() {
+        assert_eq!(body_error("x = 'abc"), "A.as:3: character 4 : syntax error Unterminated string");
+        assert_eq!(body_error("/* x"), "A.as:3: character 0 : syntax error Unclosed comment");
+        assert_eq!(body_error("x = a @ b;"), "A.as:3: character 6 : syntax error Invalid character '@'");
+    }
+
+    #[test]
+    fn deep_nesting_is_refused_without_overflowing() {
+        let open = "(".repeat(5000);
+        let close = ")".repeat(5000);
+        let line = body_error(&format!("x = {open}1{close};"));
+        assert!(line.ends_with("parse error Expression too deeply nested"), "{line}");
+        let unary = "!".repeat(5000);
+        let line = body_error(&format!("x = {unary}a;"));
+        assert!(line.ends_with("parse error Expression too deeply nested"), "{line}");
+        let blocks = "{".repeat(5000);
+        let line = body_error(&blocks);
+        assert!(line.ends_with("parse error Expression too deeply nested"), "{line}");
+    }
+
+    #[test]
+    fn moderate_nesting_is_fine() {
+        let open = "(".repeat(60);
+        let close = ")".repeat(60);
+        assert_eq!(stmts_of(&format!("x = {open}1{close};")).len(), 1);
+        assert_eq!(stmts_of(&format!("{}{}", "{".repeat(200), "}".repeat(200))).len(), 1);
+        // Long operator chains are not nesting: they parse in a loop, at any length.
+        let chain = vec!["a"; 3000].join(" || ");
+        assert_eq!(body_of(&format!("x = {chain};")).len(), 1);
+        let sum = vec!["a"; 3000].join(" + ");
+        assert_eq!(body_of(&format!("x = {sum};")).len(), 1);
     }
 }
