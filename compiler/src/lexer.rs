@@ -395,8 +395,8 @@ impl<'a> Lexer<'a> {
     /// Longest match over MTASC's number forms: `0x1F`, `12`, `1.`, `1.5`, `.5`, `1.5e-3`.
     fn number(&mut self) -> Token {
         let start = self.at;
-        let is_hex_prefix = self.rest().starts_with(b"0x") || self.rest().starts_with(b"0X");
-        if is_hex_prefix && self.peek_at(2).is_some_and(|b| b.is_ascii_hexdigit()) {
+        // Only a lower-case `0x` starts a hex number in MTASC.
+        if self.rest().starts_with(b"0x") && self.peek_at(2).is_some_and(|b| b.is_ascii_hexdigit()) {
             self.at += 2;
             self.skip_digits(true);
             return self.token(TokenKind::Int(self.text[start..self.at].to_string()), start);
@@ -561,7 +561,7 @@ mod tests {
     #[test]
     fn number_forms() {
         assert_eq!(
-            kinds("0xFF 12 1. 1.5 .5 1e3 2.5E-3 1e 0x"),
+            kinds("0xFF 12 1. 1.5 .5 1e3 2.5E-3 1e 0x 0X1"),
             vec![
                 TokenKind::Int("0xFF".into()),
                 TokenKind::Int("12".into()),
@@ -574,6 +574,8 @@ mod tests {
                 ident("e"),
                 TokenKind::Int("0".into()),
                 ident("x"),
+                TokenKind::Int("0".into()),
+                ident("X1"),
                 TokenKind::Eof,
             ]
         );

@@ -98,7 +98,7 @@ fn takes_postfix_update(e: &Expr) -> bool {
 
 /// An integer literal is an `Int` when it fits in 32 bits, else a `Float`.
 fn int_literal(text: &str) -> ExprKind {
-    let value = match text.strip_prefix("0x").or_else(|| text.strip_prefix("0X")) {
+    let value = match text.strip_prefix("0x") {
         Some(hex) => u128::from_str_radix(hex, 16).ok().map(|v| v as f64),
         None => text.parse::<u128>().ok().map(|v| v as f64),
     };
@@ -111,7 +111,7 @@ fn int_literal(text: &str) -> ExprKind {
 }
 
 fn float_literal(text: &str) -> ExprKind {
-    // Rust does not read "1." or ".5" forms with an exponent oddly: "1.e3" needs a zero.
+    // Rust's float syntax wants a digit between "." and an exponent ("1.e3").
     let normalized = text.replacen(".e", ".0e", 1).replacen(".E", ".0E", 1);
     ExprKind::Float(normalized.parse::<f64>().unwrap_or(0.0))
 }
