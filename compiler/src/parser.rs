@@ -77,14 +77,22 @@ fn named_constant(name: &str) -> Option<ExprKind> {
 /// MTASC's first tokens of `parse_eval`.
 fn starts_expr(token: &TokenKind) -> bool {
     use Keyword::*;
-    match token {
-        TokenKind::Ident(_) | TokenKind::Int(_) | TokenKind::Float(_) | TokenKind::Str { .. } => true,
-        TokenKind::Keyword(Function | Throw | Delete | Typeof | New | This) => true,
-        TokenKind::ParenOpen | TokenKind::BraceOpen | TokenKind::BracketOpen => true,
-        TokenKind::Increment | TokenKind::Decrement | TokenKind::Not | TokenKind::BitNot => true,
-        TokenKind::Binop(BinaryOp::Sub) => true,
-        _ => false,
-    }
+    matches!(
+        token,
+        TokenKind::Ident(_)
+            | TokenKind::Int(_)
+            | TokenKind::Float(_)
+            | TokenKind::Str { .. }
+            | TokenKind::Keyword(Function | Throw | Delete | Typeof | New | This)
+            | TokenKind::ParenOpen
+            | TokenKind::BraceOpen
+            | TokenKind::BracketOpen
+            | TokenKind::Increment
+            | TokenKind::Decrement
+            | TokenKind::Not
+            | TokenKind::BitNot
+            | TokenKind::Binop(BinaryOp::Sub)
+    )
 }
 
 /// MTASC lets `++`/`--` follow only names, fields, indexes and constants.
