@@ -1,0 +1,4 @@
+interface Scalable
+{
+	function scale(factor:Number):Void;
+}

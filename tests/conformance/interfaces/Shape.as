@@ -1,0 +1,5 @@
+interface Shape
+{
+	function area():Number;
+	function label():String;
+}

@@ -1,0 +1,9 @@
+class Point2
+{
+	var x:Number;
+
+	function Point2(x:Number)
+	{
+		this.x = x;
+	}
+}
