@@ -1,4 +1,6 @@
 // The root of every class. Dynamic: any field may be read or written.
+// No constructor is declared: every class inherits Object's statics, and a static named
+// Object would shadow the class name inside them.
 dynamic intrinsic class Object
 {
 	// Every class object has a prototype; declared here so that Foo.prototype types.
@@ -6,8 +8,6 @@ dynamic intrinsic class Object
 
 	var __proto__;
 	var constructor:Function;
-
-	function Object();
 
 	function addProperty(name:String, getter:Function, setter:Function):Boolean;
 	function hasOwnProperty(name:String):Boolean;

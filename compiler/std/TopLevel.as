@@ -29,6 +29,7 @@ intrinsic class TopLevel
 
 	private static function trace(expression):Void;
 	private static function getTimer():Number;
+	// The player's version string, as in /:$version ("WIN 8,0,22,0").
 	private static function getVersion():String;
 	private static function random(value:Number):Number;
 	private static function int(value):Number;
