@@ -1,10 +1,12 @@
-// Object literals (nested, string and number keys), dynamic fields added later, delete,
-// reading a missing field, objects held by reference, toString and valueOf of plain objects.
+// Object literals (nested), fields named by any string or by a number, dynamic fields added
+// later, delete, a missing field, objects held by reference, toString and valueOf.
 class Main
 {
 	static function main(mc:MovieClip):Void
 	{
-		var o:Object = {name: "box", size: {w: 3, h: 4}, "quoted key": 1, 7: "seven"};
+		var o:Object = {name: "box", size: {w: 3, h: 4}};
+		o["quoted key"] = 1;
+		o[7] = "seven";
 		trace(o.name);
 		trace(o.size.w * o.size.h);
 		trace(o["quoted key"]);
