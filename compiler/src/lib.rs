@@ -59,7 +59,8 @@ pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
     let version = swfgen::effective_version(opts.version, input.as_deref()).map_err(|e| CompileError::plain(e.to_string()))?;
 
     let mut sources = SourceMap::default();
-    let checked = pipeline::typecheck(opts, version, &mut sources);
+    let excluded = excluded_classes(opts);
+    let checked = pipeline::typecheck(opts, version, &excluded, &mut sources);
     let render = |d: &error::Diagnostic| sources.render(d, style);
     let (program, warnings) = match checked {
         Ok((program, warnings)) => (program, warnings.iter().map(render).collect::<Vec<_>>()),
@@ -73,7 +74,7 @@ pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
     }
 
     if let Some(path) = output_path {
-        let codegen_options = codegen::CodegenOptions::from_options(opts, version, excluded_classes(opts));
+        let codegen_options = codegen::CodegenOptions::from_options(opts, version, excluded);
         let generated = codegen::generate(&program, &sources, &codegen_options)
             .map_err(|e| CompileError { warnings: output.warnings.clone(), message: render(&e) })?;
         let plan = swfgen::SwfPlan {
@@ -130,18 +131,45 @@ fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
     }
 }
 
-/// The front half of the pipeline (class path and typer), kept apart from the back half.
+/// The front half of the pipeline: class path and typer (which parses).
 mod pipeline {
+    use crate::classpath::ClassPath;
     use crate::error::{Diagnostic, SourceMap};
     use crate::options::Options;
     use crate::tast::TypedProgram;
+    use crate::typer::{self, TyperOptions};
 
     pub type Checked = Result<(TypedProgram, Vec<Diagnostic>), (Diagnostic, Vec<Diagnostic>)>;
 
-    pub fn typecheck(opts: &Options, _version: u8, _sources: &mut SourceMap) -> Checked {
-        if opts.files.is_empty() && opts.packs.is_empty() {
-            return Ok((TypedProgram::default(), Vec::new()));
+    pub fn typecheck(opts: &Options, version: u8, excluded: &[String], sources: &mut SourceMap) -> Checked {
+        let cp = ClassPath::new(&opts.class_paths, version);
+        let mut warnings = Vec::new();
+        let mut roots: Vec<_> = opts.files.iter().map(|f| cp.class_of_file(f)).collect();
+        for pack in &opts.packs {
+            let (classes, warning) = cp.package_classes(pack);
+            roots.extend(classes);
+            warnings.extend(warning);
         }
-        Err((Diagnostic::plain("the typer is not part of this build yet"), Vec::new()))
+        if roots.is_empty() {
+            return Ok((TypedProgram::default(), warnings));
+        }
+        let typer_options = TyperOptions {
+            strict: opts.strict,
+            infer: opts.infer,
+            main: opts.main,
+            wimp: opts.wimp,
+            version,
+            excluded: excluded.iter().cloned().collect(),
+        };
+        match typer::type_program(&cp, &roots, &typer_options, sources) {
+            Ok(typed) => {
+                warnings.extend(typed.warnings);
+                Ok((typed.program, warnings))
+            }
+            Err(failure) => {
+                warnings.extend(failure.warnings);
+                Err((failure.error, warnings))
+            }
+        }
     }
 }

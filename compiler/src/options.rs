@@ -19,7 +19,7 @@ pub enum TraceMode {
 
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Options {
-    /// `-cp`, each `;`-separated entry, in command-line order.
+    /// `-cp` arguments as given (each may hold `;`-separated directories), in order.
     pub class_paths: Vec<String>,
     /// Class files named on the command line, as given (`Ch14_01.as`, `a/b/C.as`).
     pub files: Vec<String>,
@@ -95,7 +95,7 @@ impl Options {
                 rest.next().cloned().ok_or_else(|| UsageError(format!("option {name} needs an argument")))
             };
             match arg.as_str() {
-                "-cp" => options.class_paths.extend(split_paths(&value(arg)?)),
+                "-cp" => options.class_paths.push(value(arg)?),
                 "-pack" => options.packs.push(value(arg)?),
                 "-swf" => options.swf = Some(PathBuf::from(value(arg)?)),
                 "-out" => options.out = Some(PathBuf::from(value(arg)?)),
@@ -138,11 +138,6 @@ impl Options {
     pub fn output_path(&self) -> Option<&PathBuf> {
         self.out.as_ref().or(self.swf.as_ref())
     }
-}
-
-/// `-cp a;b` adds both; empty entries are ignored.
-fn split_paths(text: &str) -> impl Iterator<Item = String> + '_ {
-    text.split(';').filter(|p| !p.is_empty()).map(str::to_string)
 }
 
 fn parse_version(text: &str) -> Result<u8, UsageError> {
@@ -189,9 +184,9 @@ mod tests {
     }
 
     #[test]
-    fn class_paths_split_on_semicolons_and_repeat() {
+    fn class_paths_repeat() {
         let o = parse("-cp a;b -cp c X.as").unwrap();
-        assert_eq!(o.class_paths, ["a", "b", "c"]);
+        assert_eq!(o.class_paths, ["a;b", "c"]);
     }
 
     #[test]
