@@ -617,6 +617,34 @@ mod tests {
     }
 
     #[test]
+    fn symbol_class_registrations_move_after_the_classes() {
+        let header = Header {
+            compression: Compression::None,
+            version: 8,
+            stage_size: Rectangle::default(),
+            frame_rate: Fixed8::from_f64(12.0),
+            num_frames: 1,
+        };
+        // Object.registerClass("clip", Seg): names pushed as strings, then End.
+        let mut registration = vec![0x96, 15, 0, 0];
+        registration.extend_from_slice(b"registerClass\0");
+        registration.push(0);
+        let tags = vec![
+            Tag::DefineSprite(Sprite { id: 1, num_frames: 1, tags: vec![Tag::ShowFrame] }),
+            Tag::DoInitAction { id: 1, action_data: &registration },
+            Tag::ShowFrame,
+        ];
+        let mut input = Vec::new();
+        swf::write_swf(&header, &tags, &mut input).unwrap();
+        let classes = [class("__Packages.Seg", 1)];
+        let out = build(&plan(&classes, None, Some(&input))).unwrap();
+        assert_eq!(
+            tags_of(&out),
+            ["FileAttributes", "Sprite(1)", "Sprite(20480)", "Export(__Packages.Seg)", "Init(20480,1)", "Init(1,114)", "ShowFrame"]
+        );
+    }
+
+    #[test]
     fn garbage_is_reported_as_corrupt() {
         assert!(matches!(build(&plan(&[], None, Some(b"not a swf at all"))), Err(SwfError::Corrupt(_))));
     }

@@ -594,7 +594,7 @@ fn compound_assignment_evaluates_its_object_once() {
     let set_o = b.assign(glob_o, obj);
     let generated = compile(vec![class(b, "T", None, vec![method("run", true, function(&[], vec![expr_stmt(set_o), expr_stmt(add), tr]))])], &options());
     let mut machine = vm::Vm::default();
-    machine.native("getObject", |vm| {
+    machine.native("getObject", |vm, _, _| {
         vm.traces.push("get".into());
         vm.globals.get("o").cloned().unwrap_or(vm::V::Undefined)
     });
@@ -660,4 +660,133 @@ fn trace_modes() {
         &method_listing(&make(TraceMode::Function("log.Log.write".into())), "run")[1..],
         ["push 1, 'T.as', 'T::run', 'hi', 4, 'log'", "GetVariable", "push 'Log'", "GetMember", "push 'write'", "CallMethod", "Pop"]
     );
+}
+
+// ----- end to end: source text through the parser and typer, run on the VM -----
+
+/// Compiles `Main.as` (and helpers) with `-main`, runs every class block then the main call.
+fn run_program(files: &[(&str, &str)]) -> Vec<String> {
+    use std::borrow::Cow;
+    let mut cp = crate::classpath::ClassPath::empty();
+    cp.add_files("", files.iter().map(|(p, t)| (p.to_string(), Cow::Owned(t.to_string()))));
+    cp.add_embedded_std(8);
+    let mut sources = SourceMap::default();
+    let typer_options = crate::typer::TyperOptions { version: 8, main: true, ..Default::default() };
+    let typed = crate::typer::type_program(&cp, &[path("Main")], &typer_options, &mut sources)
+        .unwrap_or_else(|f| panic!("{}", sources.render(&f.error, crate::error::PosStyle::Java)));
+    let mut opts = options();
+    opts.main = true;
+    let generated = generate(&typed.program, &sources, &opts).expect("generates");
+    let mut machine = vm::Vm::default();
+    for block in &generated.classes {
+        machine.run_block(&block.actions).expect("class block runs");
+    }
+    machine.run_block(generated.main.as_ref().unwrap()).expect("main runs");
+    machine.traces
+}
+
+#[test]
+fn end_to_end_closures_share_captured_locals() {
+    let main = r#"
+class Main {
+    static function counter():Object {
+        var count:Number = 0;
+        var inc:Function = function():Number { count++; return count; };
+        var peek:Function = function():Number { return count; };
+        return {inc: inc, peek: peek};
+    }
+    static function main(mc:MovieClip):Void {
+        var c:Object = counter();
+        c.inc();
+        c.inc();
+        trace(c.peek());
+        var fs:Array = [];
+        for (var i:Number = 0; i < 3; i++) { fs.push(function():Number { return i; }); }
+        trace(fs[0]());
+    }
+}
+"#;
+    assert_eq!(run_program(&[("Main.as", main)]), ["2", "3"]);
+}
+
+#[test]
+fn end_to_end_classes_fields_statics_and_inheritance() {
+    let shape = r#"
+class geo.Shape {
+    static var made:Number = 0;
+    var name:String = "shape";
+    function Shape() { made++; }
+    function describe():String { return name + ":" + area(); }
+    function area():Number { return 0; }
+}
+"#;
+    let square = r#"
+class geo.Square extends geo.Shape {
+    var side:Number;
+    function Square(s:Number) { super(); side = s; name = "square"; }
+    function area():Number { return side * side; }
+}
+"#;
+    let main = r#"
+import geo.*;
+class Main {
+    static function main(mc:MovieClip):Void {
+        var a:Shape = new Shape();
+        var b:Shape = new Square(3);
+        var c:Shape = new Shape();
+        trace(a.describe());
+        trace(b.describe());
+        trace(Shape.made);
+    }
+}
+"#;
+    let traces = run_program(&[("geo/Shape.as", shape), ("geo/Square.as", square), ("Main.as", main)]);
+    // Two Shapes made directly (the VM does not model super objects, so Square's super() is not counted).
+    assert_eq!(traces, ["shape:0", "square:9", "2"]);
+}
+
+#[test]
+fn end_to_end_control_flow() {
+    let main = r#"
+class Main {
+    static function kind(s:String):String {
+        switch (s) {
+            case "a": return "letter a";
+            case "1":
+            case "2": return "digit";
+            default: return "other";
+        }
+    }
+    static function main(mc:MovieClip):Void {
+        trace(kind("a") + "," + kind("2") + "," + kind("z"));
+        var total:Number = 0;
+        var i:Number = 10;
+        do { total += i; i -= 3; } while (i > 0);
+        trace(total);
+        var keys:String = "";
+        var o:Object = {x: 1, y: 2};
+        for (var k:String in o) { keys += k; }
+        trace(keys.length);
+        var n:Number = 0;
+        while (true) { if (++n >= 5) break; }
+        trace(n);
+        trace(n > 3 ? "big" : "small");
+    }
+}
+"#;
+    assert_eq!(run_program(&[("Main.as", main)]), ["letter a,digit,other", "22", "2", "5", "big"]);
+}
+
+#[test]
+fn a_class_over_32k_is_refused() {
+    let mut b = Build::default();
+    let mut body = Vec::new();
+    for i in 0..3000 {
+        let s = b.str(&format!("line {i} of a long method"));
+        body.push(b.trace(s));
+    }
+    let members = vec![method("big", false, function(&[], body))];
+    let program = TypedProgram { classes: vec![class(b, "pkg.Big", None, members)], main_class: None };
+    let error = generate(&program, &sources(), &options()).unwrap_err();
+    assert_eq!(error.message, "Class pkg.Big excess 32K bytecode limit, please split it");
 }

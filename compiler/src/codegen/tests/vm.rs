@@ -17,7 +17,7 @@ pub enum V {
     Obj(usize),
 }
 
-type Native = fn(&mut Vm) -> V;
+type Native = fn(&mut Vm, &V, &[V]) -> V;
 
 #[derive(Clone)]
 enum Func {
@@ -36,12 +36,15 @@ pub struct Vm {
     pub stack: Vec<V>,
     pub traces: Vec<String>,
     pub globals: HashMap<String, V>,
+    array_prototype: usize,
 }
 
 impl Default for Vm {
     fn default() -> Vm {
-        let mut vm = Vm { heap: vec![Object::default()], stack: Vec::new(), traces: Vec::new(), globals: HashMap::new() };
-        vm.native("ASSetPropFlags", |_| V::Undefined);
+        let mut vm = Vm { heap: vec![Object::default()], stack: Vec::new(), traces: Vec::new(), globals: HashMap::new(), array_prototype: 0 };
+        vm.native("ASSetPropFlags", |_, _, _| V::Undefined);
+        let push = vm.alloc(Object { props: Vec::new(), func: Some(Func::Native(array_push)) });
+        vm.array_prototype = vm.alloc(Object { props: vec![("push".into(), V::Obj(push))], func: None });
         vm
     }
 }
@@ -72,7 +75,18 @@ impl Vm {
                 return v.clone();
             }
         }
-        self.heap[id].props.iter().find(|(k, _)| k == name).map(|(_, v)| v.clone()).unwrap_or(V::Undefined)
+        let mut object = id;
+        for _ in 0..64 {
+            let props = &self.heap[object].props;
+            if let Some((_, v)) = props.iter().find(|(k, _)| k == name) {
+                return v.clone();
+            }
+            match props.iter().find(|(k, _)| k == "__proto__") {
+                Some((_, V::Obj(next))) => object = *next,
+                _ => break,
+            }
+        }
+        V::Undefined
     }
 
     fn has_prop(&self, id: usize, name: &str) -> bool {
@@ -93,7 +107,8 @@ impl Vm {
 
     /// Runs a top-level action block (a DoInitAction body).
     pub fn run_block(&mut self, code: &[u8]) -> Result<(), String> {
-        let mut frame = Frame { registers: vec![V::Undefined; 4], scope: Vec::new(), this: V::Undefined };
+        let timeline = V::Obj(self.alloc(Object::default()));
+        let mut frame = Frame { registers: vec![V::Undefined; 4], scope: Vec::new(), this: timeline };
         self.exec(code, &mut Vec::new(), &mut frame).map(|_| ())
     }
 
@@ -107,9 +122,12 @@ impl Vm {
     }
 
     fn call(&mut self, f: &V, this: V, args: Vec<V>) -> Result<V, String> {
-        let V::Obj(id) = f else { return Err(format!("not a function: {f:?}")) };
+        let V::Obj(id) = f else {
+            // `super()` reaches here: the VM does not model super objects.
+            return if *f == V::Undefined { Ok(V::Undefined) } else { Err(format!("not a function: {f:?}")) };
+        };
         match self.heap[*id].func.clone() {
-            Some(Func::Native(native)) => Ok(native(self)),
+            Some(Func::Native(native)) => Ok(native(self, &this, &args)),
             Some(Func::Code { body, params, registers, flags, mut pool, scope }) => {
                 let activation = self.alloc(Object::default());
                 let mut scope = scope;
@@ -138,9 +156,17 @@ impl Vm {
         }
     }
 
+    fn construct(&mut self, constructor: &V, args: Vec<V>) -> Result<V, String> {
+        let prototype = self.member_of(constructor, "prototype");
+        let object = V::Obj(self.alloc(Object { props: vec![("__proto__".into(), prototype)], func: None }));
+        self.call(constructor, object.clone(), args)?;
+        Ok(object)
+    }
+
     fn array(&mut self, items: Vec<V>) -> V {
         let mut props: Vec<(String, V)> = items.iter().enumerate().map(|(i, v)| (i.to_string(), v.clone())).collect();
         props.push(("length".into(), V::Num(items.len() as f64)));
+        props.push(("__proto__".into(), V::Obj(self.array_prototype)));
         V::Obj(self.alloc(Object { props, func: None }))
     }
 
@@ -331,12 +357,25 @@ impl Vm {
                 }
                 Action::NewObject => {
                     let name = to_str(&self.pop());
-                    let _args = self.pop_args();
-                    if name != "Object" {
-                        return Err(format!("new {name} unsupported"));
-                    }
-                    let id = self.alloc(Object::default());
-                    self.stack.push(V::Obj(id));
+                    let args = self.pop_args();
+                    let object = if name == "Object" {
+                        V::Obj(self.alloc(Object::default()))
+                    } else {
+                        let constructor = self.lookup(frame, &name);
+                        self.construct(&constructor, args)?
+                    };
+                    self.stack.push(object);
+                }
+                Action::NewMethod => {
+                    let name = self.pop();
+                    let object = self.pop();
+                    let args = self.pop_args();
+                    let constructor = match &name {
+                        V::Undefined => object,
+                        other => self.member_of(&object, &to_str(other)),
+                    };
+                    let made = self.construct(&constructor, args)?;
+                    self.stack.push(made);
                 }
                 Action::DefineFunction2(f) => {
                     let params = f.params.iter().map(|p| (p.name.to_string_lossy(swf::UTF_8), p.register_index.map_or(0, |r| r.get()))).collect();
@@ -347,7 +386,7 @@ impl Vm {
                     self.stack.push(V::Obj(id));
                 }
                 Action::DefineFunction(_) => {
-                    let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(|_| V::Undefined)) });
+                    let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(|_, _, _| V::Undefined)) });
                     self.stack.push(V::Obj(id));
                 }
                 Action::CallFunction => {
@@ -374,15 +413,25 @@ impl Vm {
                     let object = self.pop();
                     self.stack.push(V::Null);
                     if let V::Obj(id) = object {
-                        let keys: Vec<String> = self.heap[id].props.iter().map(|(k, _)| k.clone()).collect();
+                        let keys: Vec<String> = self.heap[id].props.iter().map(|(k, _)| k.clone()).filter(|k| !k.starts_with("__")).collect();
                         for key in keys.into_iter().rev() {
                             self.stack.push(V::Str(key));
                         }
                     }
                 }
                 Action::Extends => {
+                    let superclass = self.pop();
+                    let V::Obj(subclass) = self.pop() else { return Err("extends a non-object".into()) };
+                    let super_prototype = self.member_of(&superclass, "prototype");
+                    let prototype = self.alloc(Object { props: vec![("__proto__".into(), super_prototype), ("__constructor__".into(), superclass)], func: None });
+                    self.set_prop(subclass, "prototype", V::Obj(prototype));
+                }
+                Action::ImplementsOp => {
                     self.pop();
-                    self.pop();
+                    let n = to_num(&self.pop()) as usize;
+                    for _ in 0..n {
+                        self.pop();
+                    }
                 }
                 other => return Err(format!("unsupported action {other:?}")),
             }
@@ -407,6 +456,17 @@ impl Vm {
         let (b, a) = (to_num(&self.pop()), to_num(&self.pop()));
         self.stack.push(V::Bool(f(a, b)));
     }
+}
+
+fn array_push(vm: &mut Vm, this: &V, args: &[V]) -> V {
+    let V::Obj(id) = this else { return V::Undefined };
+    let mut length = to_num(&vm.get_prop(*id, "length")) as usize;
+    for arg in args {
+        vm.set_prop(*id, &length.to_string(), arg.clone());
+        length += 1;
+    }
+    vm.set_prop(*id, "length", V::Num(length as f64));
+    V::Num(length as f64)
 }
 
 fn truthy(v: &V) -> bool {
