@@ -177,6 +177,7 @@ fn bad_usage_exits_2() {
         vec!["-header", "1:2", "A.as"],
         vec!["-nonsense", "A.as"],
         vec!["A.as", "-swf"],
+        vec!["-keep", "-header", "10:10:12", "-swf", "x.swf", "A.as"],
         vec![],
     ] {
         let run = as2c(&args);
