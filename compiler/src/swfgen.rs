@@ -253,9 +253,9 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
 }
 
 /// A class sprite from an earlier run: dropped, kept (`-keep`), or given the new code in place.
-fn handle_old_class<'p>(
+fn handle_old_class(
     kept_tags: &mut Vec<Vec<u8>>,
-    pending: &mut Vec<&'p ClassBlock>,
+    pending: &mut Vec<&ClassBlock>,
     plan: &SwfPlan,
     triple: &[RawTag],
     export_name: &str,
