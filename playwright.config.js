@@ -1,0 +1,53 @@
+// Browser tests: Ruffle plays the chapter's SWFs in Chromium, checked frame by
+// frame against tests/model/ik-model.js. See tests/README.md.
+//
+// One option: SWF_DIR (default "swf") is the directory whose SWFs are tested,
+// e.g. SWF_DIR=/tmp/mtasc-build npx playwright test
+import fs from "node:fs";
+import path from "node:path";
+import { defineConfig } from "@playwright/test";
+
+const SYSTEM_CHROMIUM = "/usr/bin/chromium";
+const PORT = 47331;
+const swfDir = path.resolve(process.env.SWF_DIR || "swf");
+
+// Flags Chromium needs to run as root here without reaching for the network.
+const CHROMIUM_ARGS = [
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
+
+const launchOptions = { args: CHROMIUM_ARGS };
+if (fs.existsSync(SYSTEM_CHROMIUM)) launchOptions.executablePath = SYSTEM_CHROMIUM;
+
+export default defineConfig({
+  testDir: "tests/browser",
+  // Two shared cores: one browser, tests one after another.
+  workers: 1,
+  fullyParallel: false,
+  timeout: 120_000,
+  reporter: process.env.CI ? [["list"]] : [["list"]],
+  snapshotPathTemplate: "{testDir}/__screenshots__/{arg}{ext}",
+  expect: {
+    toHaveScreenshot: { maxDiffPixelRatio: 0.01, animations: "allow" },
+  },
+  use: {
+    baseURL: `http://127.0.0.1:${PORT}/`,
+    viewport: { width: 700, height: 560 },
+    deviceScaleFactor: 1,
+    launchOptions,
+  },
+  projects: [{ name: "chromium", use: { browserName: "chromium" } }],
+  webServer: {
+    command: `node web/server.js --port ${PORT} --swf-dir ${JSON.stringify(swfDir)}`,
+    url: `http://127.0.0.1:${PORT}/web/test-harness.html`,
+    reuseExistingServer: false,
+    stdout: "ignore",
+    stderr: "pipe",
+  },
+});

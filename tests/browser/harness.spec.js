@@ -1,0 +1,97 @@
+// Tests of the harness itself (web/lib/clock.js, web/lib/movie.js,
+// web/test-harness.html) on a hand-assembled SWF (tests/fixtures/fixture-swf.js),
+// so they don't depend on the project's compiler.
+import { test, expect } from "@playwright/test";
+import { buildFixtureSwf } from "../fixtures/fixture-swf.js";
+import {
+  collectConsoleErrors,
+  expectNoConsoleErrors,
+  moveMouseOnStage,
+  openMovie,
+  readProbe,
+  stepFrame,
+  traces,
+} from "./helpers.js";
+
+const FIXTURE_URL = "/fixture/probe.swf";
+const fixture = buildFixtureSwf();
+
+async function serveFixture(page) {
+  await page.route(`**${FIXTURE_URL}`, (route) =>
+    route.fulfill({ status: 200, contentType: "application/x-shockwave-flash", body: fixture }),
+  );
+}
+
+test.describe("harness on a hand-made SWF", () => {
+  let errors;
+  test.beforeEach(async ({ page }) => {
+    errors = collectConsoleErrors(page);
+    await serveFixture(page);
+  });
+  test.afterEach(() => expectNoConsoleErrors(errors));
+
+  test("paused clock runs no frame by itself", async ({ page }) => {
+    const first = await openMovie(page, FIXTURE_URL);
+    await page.waitForTimeout(300);
+    expect((await readProbe(page)).frame).toBe(first.frame);
+  });
+
+  test("stepFrame moves exactly one frame, 100 times, and each frame traces once", async ({ page }) => {
+    const first = await openMovie(page, FIXTURE_URL);
+    const tracedBefore = (await traces(page)).length;
+    for (let i = 1; i <= 100; i++) {
+      const snapshot = await stepFrame(page);
+      expect(snapshot.frame, `step ${i}`).toBe(first.frame + i);
+    }
+    const traced = (await traces(page)).slice(tracedBefore);
+    expect(traced).toEqual(Array.from({ length: 100 }, (_, i) => `frame ${first.frame + i + 1}`));
+  });
+
+  test("snapshot shape: no segments, no ball", async ({ page }) => {
+    const first = await openMovie(page, FIXTURE_URL);
+    expect(first.segments).toEqual([]);
+    expect(first.ball).toBeNull();
+  });
+
+  test("_xmouse/_ymouse: whole pixels, ties to even; moves outside the player unseen", async ({ page }) => {
+    await openMovie(page, FIXTURE_URL);
+    const cases = [
+      { to: [100, 200], seen: [100, 200] },
+      { to: [100.5, 200.5], seen: [100, 200] },
+      { to: [101.5, 203.5], seen: [102, 204] },
+      { to: [10.25, 20.75], seen: [10, 21] },
+      { to: [-20, 100], seen: [10, 21] }, // left of the player
+      { to: [300, 450], seen: [10, 21] }, // below it
+      { to: [549, 399], seen: [549, 399] },
+    ];
+    for (const { to, seen } of cases) {
+      await moveMouseOnStage(page, to[0], to[1]);
+      const snapshot = await stepFrame(page);
+      expect([snapshot.mouseX, snapshot.mouseY], `mouse moved to ${to}`).toEqual(seen);
+    }
+  });
+
+  test("play() runs at the movie's frame rate, pause() stops it", async ({ page }) => {
+    const first = await openMovie(page, FIXTURE_URL);
+    const elapsedFrames = await page.evaluate(async () => {
+      const { clock } = window.harness;
+      clock.play();
+      await new Promise((resolve) => setTimeout(resolve, 1000));
+      clock.pause();
+      return window.harness.movie.readProbe().frame;
+    });
+    // 24 fps for about a second; generous bounds for a loaded machine.
+    expect(elapsedFrames - first.frame).toBeGreaterThan(8);
+    expect(elapsedFrames - first.frame).toBeLessThan(40);
+    await page.waitForTimeout(300);
+    expect((await readProbe(page)).frame).toBe(elapsedFrames);
+  });
+});
+
+test("a missing SWF fails with a message naming the file", async ({ page }) => {
+  await page.goto("/web/test-harness.html?swf=/swf/no_such_movie.swf");
+  const ready = await page.evaluate(() => window.harness.ready);
+  expect(ready.ok).toBe(false);
+  expect(ready.error).toContain("/swf/no_such_movie.swf");
+  expect(ready.error).toContain("404");
+});

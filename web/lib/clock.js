@@ -1,0 +1,124 @@
+// Manual clock for pages that play SWFs in Ruffle.
+//
+// Ruffle advances the movie from window.requestAnimationFrame callbacks using
+// the elapsed time it is given. Replacing requestAnimationFrame and
+// performance.now with a clock we drive ourselves lets a page (or a test)
+// run the movie one frame at a time, and run it at normal speed again.
+//
+// API (kept stable; the teach-along page and the tests depend on it):
+//
+//   import { installManualClock } from "/web/lib/clock.js";
+//   const clock = installManualClock({ fps: 24 });   // BEFORE Ruffle loads
+//
+//   clock.advance(ms)   moves time forward by ms and runs the animation-frame
+//                       callbacks queued so far with the new time; returns how
+//                       many ran. Callbacks they queue wait for the next call.
+//   clock.play()        runs on its own again: each real animation frame moves
+//                       the manual time forward by the real time elapsed
+//                       (at most maxStepMs), so Ruffle plays at the movie's own
+//                       frame rate.
+//   clock.pause()       stops that; from now on only advance() moves time.
+//   clock.playing       true while playing.
+//   clock.now()         the manual time in ms.
+//   clock.frameMs       duration of one movie frame (set by setFrameRate).
+//   clock.setFrameRate(fps)
+//   clock.uninstall()   puts the real functions back.
+//
+// The clock starts paused. Installing twice returns the installed clock.
+
+const DEFAULT_FPS = 24;
+// A tab that was hidden for a while must not make the movie jump many frames.
+const DEFAULT_MAX_STEP_MS = 100;
+
+export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_STEP_MS } = {}) {
+  if (window.__manualClock) return window.__manualClock;
+
+  const realRequestAnimationFrame = window.requestAnimationFrame.bind(window);
+  const realCancelAnimationFrame = window.cancelAnimationFrame.bind(window);
+  const realPerformanceNow = performance.now.bind(performance);
+
+  let now = realPerformanceNow();
+  let nextId = 1;
+  let queue = new Map(); // id -> callback, in request order
+  let playing = false;
+  let realFrameId = 0;
+  let lastRealTime = 0;
+
+  function requestAnimationFrame(callback) {
+    const id = nextId++;
+    queue.set(id, callback);
+    return id;
+  }
+
+  function cancelAnimationFrame(id) {
+    queue.delete(id);
+  }
+
+  function runQueued() {
+    const due = queue;
+    queue = new Map();
+    let ran = 0;
+    for (const callback of due.values()) {
+      ran++;
+      try {
+        callback(now);
+      } catch (error) {
+        // Same as the browser: one failing callback doesn't stop the others.
+        setTimeout(() => {
+          throw error;
+        });
+      }
+    }
+    return ran;
+  }
+
+  function advance(ms) {
+    if (!(ms >= 0)) throw new Error(`clock.advance needs a time >= 0 in ms, got ${ms}`);
+    now += ms;
+    return runQueued();
+  }
+
+  function onRealFrame(realTime) {
+    if (!playing) return;
+    const elapsed = Math.min(Math.max(realTime - lastRealTime, 0), maxStepMs);
+    lastRealTime = realTime;
+    advance(elapsed);
+    realFrameId = realRequestAnimationFrame(onRealFrame);
+  }
+
+  const clock = {
+    frameMs: 1000 / fps,
+    get playing() {
+      return playing;
+    },
+    now: () => now,
+    advance,
+    play() {
+      if (playing) return;
+      playing = true;
+      lastRealTime = realPerformanceNow();
+      realFrameId = realRequestAnimationFrame(onRealFrame);
+    },
+    pause() {
+      playing = false;
+      realCancelAnimationFrame(realFrameId);
+    },
+    setFrameRate(newFps) {
+      if (!(newFps > 0)) throw new Error(`frame rate must be > 0, got ${newFps}`);
+      clock.frameMs = 1000 / newFps;
+    },
+    uninstall() {
+      clock.pause();
+      window.requestAnimationFrame = realRequestAnimationFrame;
+      window.cancelAnimationFrame = realCancelAnimationFrame;
+      performance.now = realPerformanceNow;
+      delete window.__manualClock;
+    },
+  };
+
+  window.requestAnimationFrame = requestAnimationFrame;
+  window.cancelAnimationFrame = cancelAnimationFrame;
+  performance.now = () => now;
+  window.__manualClock = clock;
+  return clock;
+}

@@ -1,0 +1,241 @@
+// Loads a SWF into a self-hosted Ruffle player and reads the IkProbe that
+// every chapter-14 movie carries (as2/IkProbe.as).
+//
+// API (kept stable; the teach-along page and the tests depend on it):
+//
+//   import { loadMovie, parseProbe } from "/web/lib/movie.js";
+//   const movie = await loadMovie(container, "/swf/ch14_01.swf", {
+//     width: 550, height: 400,        // player size in CSS pixels
+//     flashvars: { numSegments: 5 },  // object or "a=1&b=2"; values reach _root as strings
+//     renderer: "canvas",             // Ruffle's preferredRenderer ("canvas" unless told)
+//     waitForProbe: true,             // false for SWFs without IkProbe
+//     onTrace: (line) => {},          // optional; set as soon as Ruffle allows, so
+//                                     // frame 1's traces are seen too
+//   });
+//   movie.player        the <ruffle-player> element
+//   movie.frameRate     the SWF's frame rate
+//   movie.hasProbe()    true once IkProbe has registered its callback
+//   movie.readProbe()   snapshot {frame, mouseX, mouseY,
+//                                 segments: [{x, y, rotation}, ...],
+//                                 ball: {x, y, vx, vy} | null}
+//   movie.stepFrame()   (needs installManualClock() before loading) advances the
+//                       manual clock until the probe's frame counter has moved by
+//                       exactly one and returns the new snapshot; throws if it
+//                       moved by more, or did not move after a bounded number of
+//                       tries.
+//   movie.stepTime(ms)  advances the manual clock without a probe (conformance
+//                       SWFs); returns the number of animation callbacks run.
+//   movie.onTrace(cb)   cb(line) for every trace() of the movie.
+//   movie.destroy()     removes the player.
+//
+// loadMovie rejects with a message naming the file when the file can't be
+// fetched, isn't a SWF, or Ruffle doesn't start it in time.
+//
+// Probe array (IkProbe.snapshot, via ExternalInterface callback "ikProbe"):
+//   [frame, _xmouse, _ymouse, n,
+//    seg0._x, seg0._y, seg0._rotation, ..., seg(n-1)._x, seg(n-1)._y, seg(n-1)._rotation,
+//    hasBall (0|1), ball._x, ball._y, vx, vy]           length 4 + 3n + 5
+
+export const RUFFLE_URL = "/node_modules/@ruffle-rs/ruffle/ruffle.js";
+export const PROBE_CALLBACK = "ikProbe";
+
+const LOAD_TIMEOUT_MS = 15000;
+// Ruffle runs a frame once the time it was given adds up to one frame. One
+// frame plus a hair makes each step land past the frame boundary despite
+// rounding in Ruffle's accumulator; the hair (1e-6 ms) would need millions of
+// frames to add up to a second frame.
+const STEP_MARGIN_MS = 1e-6;
+const STEP_NUDGES = 16;
+
+// Calls Ruffle with no splash screen, overlays or menus: the page must show
+// nothing but the movie, and tests must see every mouse event.
+function playerConfig(renderer) {
+  return {
+    allowScriptAccess: true,
+    autoplay: "on",
+    unmuteOverlay: "hidden",
+    splashScreen: false,
+    contextMenu: "off",
+    letterbox: "off",
+    warnOnUnsupportedContent: false,
+    showSwfDownload: false,
+    preferredRenderer: renderer,
+    logLevel: "warn",
+  };
+}
+
+let ruffleScriptLoading = null;
+
+export function loadRuffleScript(url = RUFFLE_URL) {
+  if (window.RufflePlayer && typeof window.RufflePlayer.newest === "function") {
+    return Promise.resolve(window.RufflePlayer);
+  }
+  if (!ruffleScriptLoading) {
+    window.RufflePlayer = window.RufflePlayer || {};
+    // Self-hosted: Ruffle fetches its wasm next to ruffle.js; never polyfill
+    // <object>/<embed> tags behind our back.
+    window.RufflePlayer.config = {
+      ...(window.RufflePlayer.config || {}),
+      publicPath: url.slice(0, url.lastIndexOf("/") + 1),
+      polyfills: false,
+    };
+    ruffleScriptLoading = new Promise((resolve, reject) => {
+      const script = document.createElement("script");
+      script.src = url;
+      script.onload = () => resolve(window.RufflePlayer);
+      script.onerror = () => reject(new Error(`could not load Ruffle from ${url}`));
+      document.head.appendChild(script);
+    });
+  }
+  return ruffleScriptLoading;
+}
+
+function flashvarsToObject(flashvars) {
+  if (!flashvars) return {};
+  if (typeof flashvars === "string") {
+    return Object.fromEntries(new URLSearchParams(flashvars));
+  }
+  return Object.fromEntries(Object.entries(flashvars).map(([k, v]) => [k, String(v)]));
+}
+
+async function checkSwfReachable(url) {
+  let response;
+  try {
+    response = await fetch(url, { cache: "no-store" });
+  } catch (error) {
+    throw new Error(`loadMovie: could not fetch ${url}: ${error.message}`);
+  }
+  if (!response.ok) {
+    throw new Error(`loadMovie: could not fetch ${url}: HTTP ${response.status}`);
+  }
+  const head = new Uint8Array(await response.arrayBuffer()).slice(0, 3);
+  const signature = String.fromCharCode(...head);
+  if (!["FWS", "CWS", "ZWS"].includes(signature)) {
+    throw new Error(`loadMovie: ${url} is not a SWF (starts with ${JSON.stringify(signature)})`);
+  }
+}
+
+function waitForEvent(target, name, timeoutMs, what) {
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(what)), timeoutMs);
+    target.addEventListener(
+      name,
+      () => {
+        clearTimeout(timer);
+        resolve();
+      },
+      { once: true },
+    );
+  });
+}
+
+const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
+
+export function parseProbe(values) {
+  if (!Array.isArray(values) || values.length < 9) {
+    throw new Error(`probe returned ${JSON.stringify(values)}, expected an array of at least 9 numbers`);
+  }
+  const [frame, mouseX, mouseY, count] = values;
+  const expectedLength = 4 + 3 * count + 5;
+  if (values.length !== expectedLength) {
+    throw new Error(`probe array has ${values.length} values, expected ${expectedLength} for ${count} segments`);
+  }
+  const segments = [];
+  for (let i = 0; i < count; i++) {
+    const at = 4 + 3 * i;
+    segments.push({ x: values[at], y: values[at + 1], rotation: values[at + 2] });
+  }
+  const tail = 4 + 3 * count;
+  const ball = values[tail]
+    ? { x: values[tail + 1], y: values[tail + 2], vx: values[tail + 3], vy: values[tail + 4] }
+    : null;
+  return { frame, mouseX, mouseY, segments, ball };
+}
+
+export async function loadMovie(container, url, options = {}) {
+  const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace } = options;
+  await checkSwfReachable(url);
+  const RufflePlayer = await loadRuffleScript();
+  const player = RufflePlayer.newest().createPlayer();
+  player.style.width = `${width}px`;
+  player.style.height = `${height}px`;
+  player.style.display = "block";
+  container.appendChild(player);
+
+  const metadataArrived = waitForEvent(
+    player,
+    "loadedmetadata",
+    LOAD_TIMEOUT_MS,
+    `loadMovie: Ruffle did not start ${url} within ${LOAD_TIMEOUT_MS} ms`,
+  );
+  await player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer) });
+  // Ruffle keeps a trace observer only once load() has resolved.
+  if (onTrace) player.ruffle().traceObserver = (line) => onTrace(String(line));
+  await metadataArrived;
+
+  const clock = window.__manualClock || null;
+  const frameRate = player.ruffle().metadata?.frameRate || 24;
+  if (clock) clock.setFrameRate(frameRate);
+
+  const movie = makeMovie(player, url, clock, frameRate);
+  if (waitForProbe) await movie.waitForProbe();
+  return movie;
+}
+
+function makeMovie(player, url, clock, frameRate) {
+  const hasProbe = () => typeof player[PROBE_CALLBACK] === "function";
+
+  function readProbe() {
+    if (!hasProbe()) throw new Error(`${url}: the movie has no IkProbe callback "${PROBE_CALLBACK}"`);
+    return parseProbe(player[PROBE_CALLBACK]());
+  }
+
+  function requireClock() {
+    if (!clock) throw new Error("stepping needs installManualClock() before the movie loads");
+    return clock;
+  }
+
+  // Runs frames until IkProbe has registered (it does so in frame 1).
+  async function waitForProbe() {
+    const started = Date.now();
+    while (!hasProbe()) {
+      if (Date.now() - started > LOAD_TIMEOUT_MS) {
+        throw new Error(`loadMovie: ${url} registered no IkProbe callback within ${LOAD_TIMEOUT_MS} ms`);
+      }
+      if (clock && !clock.playing) clock.advance(clock.frameMs / 4);
+      await nextTask();
+    }
+  }
+
+  function stepFrame() {
+    const c = requireClock();
+    const before = readProbe().frame;
+    c.advance(c.frameMs + STEP_MARGIN_MS);
+    for (let nudge = 0; ; nudge++) {
+      const snapshot = readProbe();
+      const moved = snapshot.frame - before;
+      if (moved === 1) return snapshot;
+      if (moved > 1 || moved < 0) {
+        throw new Error(`${url}: frame counter moved from ${before} to ${snapshot.frame} in one step`);
+      }
+      if (nudge === STEP_NUDGES) {
+        throw new Error(`${url}: frame counter stuck at ${before} after ${STEP_NUDGES} nudges`);
+      }
+      c.advance(c.frameMs / 8);
+    }
+  }
+
+  function stepTime(ms) {
+    return requireClock().advance(ms);
+  }
+
+  function onTrace(callback) {
+    player.ruffle().traceObserver = (line) => callback(String(line));
+  }
+
+  function destroy() {
+    player.remove();
+  }
+
+  return { player, url, frameRate, hasProbe, readProbe, waitForProbe, stepFrame, stepTime, onTrace, destroy };
+}
