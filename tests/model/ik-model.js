@@ -1,0 +1,414 @@
+// Independent model of Chapter 14's movies, written from the book text
+// (/work/shared/book/chapter14-inverse-kinematics.txt), not from the compiled
+// code. For each example, step(state, mouse, options) returns the state one
+// frame later: what the example's onEnterFrame leaves in the display list.
+//
+// state  = { segments: [{x, y, rotation}, ...], ball: {x, y, vx, vy} | null }
+//          (the same shape as a probe snapshot; seg0 first)
+// mouse  = { x, y }: _xmouse/_ymouse as the movie sees them (see mousePixel)
+// options.params  = the example's variables (segLength, numSegments, grav,
+//                   bounce, vx/vy start values; defaults from the book)
+// options.kick(vxBefore) → vxAfter: stands in for checkHit's
+//                   `vx += Math.random() * 2 - 1` (ch14_08); the tests pass
+//                   the observed vx and check it separately (checkKick).
+//
+// The result of step also carries `events` ({hit, vxBeforeKick, vyBeforeKick})
+// for ch14_08.
+//
+// How the player stores values (measured on Ruffle 0.6.0; see tests/README.md):
+//   _x, _y      whole twips (1/20 px), truncated toward zero; a non-finite
+//               value is ignored (the property keeps its value).
+//   _rotation   stored as given, wrapped into [-180, 180] with the remainder
+//               of a division by 360; reading returns the stored value;
+//               non-finite values are ignored.
+//   _xmouse     the pointer position rounded to whole pixels, ties to even;
+//               moves outside the player are not seen.
+// The examples read back what they just set (seg0._x in the next line), so the
+// model stores through the same rules before anything reads the value.
+
+// ---- the player's storage rules ------------------------------------------
+
+export const TWIPS_PER_PIXEL = 20;
+
+const I32_MIN = -(2 ** 31);
+const I32_MAX = 2 ** 31 - 1;
+
+// Twips are a 32-bit integer in the player: no -0, saturating at the ends.
+export function storeTwips(value, previous) {
+  if (!Number.isFinite(value)) return previous;
+  const twips = Math.min(I32_MAX, Math.max(I32_MIN, Math.trunc(value * TWIPS_PER_PIXEL))) + 0;
+  return twips / TWIPS_PER_PIXEL;
+}
+
+export function storeRotation(degrees, previous) {
+  if (!Number.isFinite(degrees)) return previous;
+  let wrapped = degrees % 360;
+  if (wrapped < -180) wrapped += 360;
+  else if (wrapped > 180) wrapped -= 360;
+  return wrapped;
+}
+
+export function roundHalfEven(value) {
+  const floor = Math.floor(value);
+  const fraction = value - floor;
+  if (fraction < 0.5) return floor;
+  if (fraction > 0.5) return floor + 1;
+  return floor % 2 === 0 ? floor : floor + 1;
+}
+
+// The movie's _xmouse/_ymouse after the pointer moved to (x, y) in stage
+// pixels, given what it saw before: a move outside the player isn't seen.
+export function mousePixel(previous, x, y, stage = { width: 550, height: 400 }) {
+  const inside = x >= 0 && y >= 0 && x < stage.width && y < stage.height;
+  if (!inside) return previous;
+  return { x: roundHalfEven(x), y: roundHalfEven(y) };
+}
+
+// A movie clip as the examples see it: setting a property stores it the way
+// the player does, so later reads see the stored value.
+class Clip {
+  constructor({ x, y, rotation }) {
+    this.x = x;
+    this.y = y;
+    this.rotation = rotation;
+  }
+  set _x(v) {
+    this.x = storeTwips(v, this.x);
+  }
+  get _x() {
+    return this.x;
+  }
+  set _y(v) {
+    this.y = storeTwips(v, this.y);
+  }
+  get _y() {
+    return this.y;
+  }
+  set _rotation(v) {
+    this.rotation = storeRotation(v, this.rotation);
+  }
+  get _rotation() {
+    return this.rotation;
+  }
+  plain() {
+    return { x: this.x, y: this.y, rotation: this.rotation };
+  }
+}
+
+function clipsOf(state) {
+  return state.segments.map((s) => new Clip(s));
+}
+
+function withSegments(state, clips, extra = {}) {
+  return { ...state, segments: clips.map((c) => c.plain()), ...extra };
+}
+
+// ---- the chapter's functions ---------------------------------------------
+
+// "Reaching with a single segment": turn toward (x, y).
+function rotateToward(seg, x, y) {
+  const dx = x - seg._x;
+  const dy = y - seg._y;
+  const angle = Math.atan2(dy, dx);
+  seg._rotation = (angle * 180) / Math.PI;
+  return angle;
+}
+
+// drag(seg, x, y) from ch14_03.
+function drag(seg, x, y, segLength) {
+  const dx = x - seg._x;
+  const dy = y - seg._y;
+  const angle = Math.atan2(dy, dx);
+  seg._rotation = (angle * 180) / Math.PI;
+  seg._x = x - Math.cos(angle) * segLength;
+  seg._y = y - Math.sin(angle) * segLength;
+}
+
+// reach(seg, x, y) from ch14_07: rotate, return where seg would have to be.
+function reach(seg, x, y, segLength) {
+  const dx = x - seg._x;
+  const dy = y - seg._y;
+  const angle = Math.atan2(dy, dx);
+  seg._rotation = (angle * 180) / Math.PI;
+  const tx = x - Math.cos(angle) * segLength;
+  const ty = y - Math.sin(angle) * segLength;
+  return { tx, ty };
+}
+
+// position(segA, segB) from ch14_07: put segB on segA's free end.
+function position(segA, segB, segLength) {
+  const angle = (segA._rotation * Math.PI) / 180;
+  segB._x = segA._x + Math.cos(angle) * segLength;
+  segB._y = segA._y + Math.sin(angle) * segLength;
+}
+
+function dragChain(clips, mouse, count, segLength) {
+  drag(clips[0], mouse.x, mouse.y, segLength);
+  for (let i = 0; i < count - 1; i++) drag(clips[i + 1], clips[i]._x, clips[i]._y, segLength);
+}
+
+function reachAll(clips, x, y, numSegments, segLength) {
+  let target = reach(clips[0], x, y, segLength);
+  for (let i = 1; i < numSegments; i++) target = reach(clips[i], target.tx, target.ty, segLength);
+}
+
+function positionAll(clips, numSegments, segLength) {
+  for (let i = numSegments - 1; i >= 1; i--) position(clips[i], clips[i - 1], segLength);
+}
+
+// moveBall() from ch14_08. ball is a Clip-like object with vx, vy beside it.
+function moveBall(ball, motion, p) {
+  const halfWidth = p.ballWidth / 2;
+  const halfHeight = p.ballHeight / 2;
+  const top = 0;
+  const bottom = p.stageHeight;
+  const left = 0;
+  const right = p.stageWidth;
+  motion.vy += p.grav;
+  ball._x = ball._x + motion.vx;
+  ball._y = ball._y + motion.vy;
+  if (ball._x > right - halfWidth) {
+    ball._x = right - halfWidth;
+    motion.vx *= p.bounce;
+  } else if (ball._x < left + halfWidth) {
+    ball._x = left + halfWidth;
+    motion.vx *= p.bounce;
+  }
+  if (ball._y > bottom - halfHeight) {
+    ball._y = bottom - halfHeight;
+    motion.vy *= p.bounce;
+  } else if (ball._y < top + halfHeight) {
+    ball._y = top + halfHeight;
+    motion.vy *= p.bounce;
+  }
+}
+
+// checkHit() from ch14_08, except that the random kick comes from kick().
+function checkHit(seg0, ball, motion, p, kick) {
+  const angle = (seg0._rotation * Math.PI) / 180;
+  const tx = seg0._x + Math.cos(angle) * p.segLength;
+  const ty = seg0._y + Math.sin(angle) * p.segLength;
+  const dx = tx - ball._x;
+  const dy = ty - ball._y;
+  const dist = Math.sqrt(dx * dx + dy * dy);
+  if (dist < p.ballWidth / 2) {
+    const vxBeforeKick = motion.vx;
+    const vyBeforeKick = motion.vy;
+    motion.vx = kick(motion.vx);
+    motion.vy -= 1;
+    return { hit: true, vxBeforeKick, vyBeforeKick, dist };
+  }
+  return { hit: false, dist };
+}
+
+// Law of cosines (ch14_09); sign +1 bends as in the book, -1 the other way.
+function lawOfCosines(seg0, seg1, mouse, segLength, sign) {
+  const dx = mouse.x - seg1._x;
+  const dy = mouse.y - seg1._y;
+  const dist = Math.sqrt(dx * dx + dy * dy);
+  const a = segLength;
+  const b = segLength;
+  const c = Math.min(dist, a + b);
+  const B = Math.acos((b * b - a * a - c * c) / (-2 * a * c));
+  const C = Math.acos((c * c - a * a - b * b) / (-2 * a * b));
+  const D = Math.atan2(dy, dx);
+  const E = sign > 0 ? D + B + Math.PI + C : D - B + Math.PI - C;
+  const upper = sign > 0 ? D + B : D - B;
+  seg1._rotation = (upper * 180) / Math.PI;
+  seg0._x = seg1._x + Math.cos(upper) * segLength;
+  seg0._y = seg1._y + Math.sin(upper) * segLength;
+  seg0._rotation = (E * 180) / Math.PI;
+}
+
+// ---- the examples ----------------------------------------------------------
+
+const defaultKick = (vx) => vx + Math.random() * 2 - 1;
+
+const STAGE = { stageWidth: 550, stageHeight: 400 };
+
+// params: the book's values; `segments` is how many clips the movie needs
+// (the stage has them, or IkProbe/the example attaches them).
+export const EXAMPLES = {
+  ch14_01: {
+    className: "Ch14_01",
+    kind: "reach",
+    params: { segments: 1 },
+    step(state, mouse) {
+      const clips = clipsOf(state);
+      rotateToward(clips[0], mouse.x, mouse.y);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_02: {
+    className: "Ch14_02",
+    kind: "drag",
+    params: { segLength: 120, segments: 1 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      drag(clips[0], mouse.x, mouse.y, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  drag_two_segments_inline: {
+    className: "DragTwoSegmentsInline",
+    kind: "drag",
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      dragChain(clips, mouse, 2, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_03: {
+    className: "Ch14_03",
+    kind: "drag",
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      dragChain(clips, mouse, 2, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_04: {
+    className: "Ch14_04",
+    kind: "drag",
+    params: { segLength: 60, segments: 6 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      dragChain(clips, mouse, 6, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_05: {
+    className: "Ch14_05",
+    kind: "drag",
+    params: { segLength: 24, numSegments: 50, segments: 50 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      dragChain(clips, mouse, params.numSegments, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_06: {
+    className: "Ch14_06",
+    kind: "reach",
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      reachAll(clips, mouse.x, mouse.y, 2, params.segLength);
+      position(clips[1], clips[0], params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  reach_with_reach_function: {
+    className: "ReachWithReachFunction",
+    kind: "reach",
+    params: { segLength: 60, numSegments: 2, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
+      // This version only puts seg0 back on seg1's end.
+      position(clips[1], clips[0], params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_07: {
+    className: "Ch14_07",
+    kind: "reach",
+    params: { segLength: 60, numSegments: 2, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
+      positionAll(clips, params.numSegments, params.segLength);
+      return withSegments(state, clips);
+    },
+  },
+  ch14_08: {
+    className: "Ch14_08",
+    kind: "ball",
+    params: {
+      segLength: 60,
+      numSegments: 2,
+      segments: 2,
+      vx: 5,
+      vy: 0,
+      grav: 0.5,
+      bounce: -0.9,
+      ballWidth: 40,
+      ballHeight: 40,
+      ...STAGE,
+    },
+    step(state, mouse, { params, kick = defaultKick }) {
+      const clips = clipsOf(state);
+      const ball = new Clip({ x: state.ball.x, y: state.ball.y, rotation: 0 });
+      const motion = { vx: state.ball.vx, vy: state.ball.vy };
+      moveBall(ball, motion, params);
+      reachAll(clips, ball._x, ball._y, params.numSegments, params.segLength);
+      positionAll(clips, params.numSegments, params.segLength);
+      const events = checkHit(clips[0], ball, motion, params, kick);
+      return withSegments(state, clips, {
+        ball: { x: ball.x, y: ball.y, vx: motion.vx, vy: motion.vy },
+        events,
+      });
+    },
+  },
+  ch14_09: {
+    className: "Ch14_09",
+    kind: "cosines",
+    bend: +1,
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      lawOfCosines(clips[0], clips[1], mouse, params.segLength, +1);
+      return withSegments(state, clips);
+    },
+  },
+  law_of_cosines_bend_other: {
+    className: "LawOfCosinesBendOther",
+    kind: "cosines",
+    bend: -1,
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, { params }) {
+      const clips = clipsOf(state);
+      lawOfCosines(clips[0], clips[1], mouse, params.segLength, -1);
+      return withSegments(state, clips);
+    },
+  },
+};
+
+// Runs one frame of example `name`; params override the book's values.
+export function step(name, state, mouse, { params = {}, kick } = {}) {
+  const example = EXAMPLES[name];
+  if (!example) throw new Error(`no model for example ${name}`);
+  return example.step(state, mouse, { params: { ...example.params, ...params }, kick });
+}
+
+// ---- checks beside the frame-by-frame comparison -------------------------
+
+// checkHit's kick: vx changes by Math.random() * 2 - 1, so by [-1, 1).
+// The difference is taken in floating point, hence the 1e-12 allowance.
+export function checkKick(vxBefore, vxAfter) {
+  const change = vxAfter - vxBefore;
+  return change >= -1 - 1e-12 && change < 1 + 1e-12;
+}
+
+// Geometry of the two-segment law-of-cosines arm, from the chapter's
+// procedure: seg1 is the fixed base, seg0 sits on seg1's end and reaches.
+// Returns the measurements the tests hold against their tolerances.
+export function cosinesGeometry(state, mouse, segLength) {
+  const [seg0, seg1] = state.segments;
+  const tipAngle = (seg0.rotation * Math.PI) / 180;
+  const tip = { x: seg0.x + Math.cos(tipAngle) * segLength, y: seg0.y + Math.sin(tipAngle) * segLength };
+  const upperLength = Math.hypot(seg0.x - seg1.x, seg0.y - seg1.y);
+  const toMouse = { x: mouse.x - seg1.x, y: mouse.y - seg1.y };
+  const dist = Math.hypot(toMouse.x, toMouse.y);
+  const reachable = dist <= 2 * segLength;
+  // Where the tip should be: on the mouse, or as far along the line as it goes.
+  const scale = reachable ? 1 : (2 * segLength) / dist;
+  const wanted = { x: seg1.x + toMouse.x * scale, y: seg1.y + toMouse.y * scale };
+  const tipError = Math.hypot(tip.x - wanted.x, tip.y - wanted.y);
+  // Which side of the base→mouse line the elbow is on: > 0 is clockwise on
+  // screen (y grows downward), the book's bend; < 0 the other way.
+  const elbowSide = (toMouse.x * (seg0.y - seg1.y) - toMouse.y * (seg0.x - seg1.x)) / (dist || 1);
+  return { tip, upperLength, dist, reachable, tipError, elbowSide };
+}
