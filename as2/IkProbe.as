@@ -1,0 +1,147 @@
+/**
+ * IkProbe lets a web page steer a chapter-14 movie and watch it, frame by
+ * frame, without changing a line of the example's code. Each example's main()
+ * calls IkProbe.watch(mc) right after making the root timeline an instance of
+ * its class. watch(mc):
+ *
+ * 1. Turns parameters into Numbers. FlashVars (numSegments=5, segLength=80,
+ *    grav, bounce, vx, vy, ...) arrive on the root timeline as strings; every
+ *    string property that reads as a number becomes that Number, so the
+ *    example's arithmetic works on it as on its own variables.
+ *
+ * 2. Adds segments. If mc.numSegments is larger than the number of clips
+ *    seg0, seg1, ... on stage, it attaches the missing ones from the library
+ *    symbol exported as "segment", named seg<i>, each at the next free depth,
+ *    at the position and scale (_x, _y, _xscale, _yscale) of the last segment
+ *    present, rotation 0: the new segments start folded onto the arm's end and
+ *    the example's code pulls them into place. If no segment is on stage
+ *    (ch14_05 attaches its own), it attaches none.
+ *
+ * 3. Counts frames with an empty clip of its own, "ikProbeClock" at depth
+ *    CLOCK_DEPTH (far above the examples' depths, so attachMovie calls never
+ *    replace it); mc.onEnterFrame stays the example's.
+ *
+ * 4. Registers the ExternalInterface callback "ikProbe", which returns one
+ *    flat Array of Numbers:
+ *
+ *      [0]         frame       frames counted since watch()
+ *      [1], [2]    _xmouse, _ymouse of the root timeline
+ *      [3]         n           number of clips seg0 .. seg(n-1) (counting
+ *                              stops at the first name that is missing)
+ *      [4+3i]      seg<i>._x
+ *      [5+3i]      seg<i>._y
+ *      [6+3i]      seg<i>._rotation          for i = 0 .. n-1
+ *      [4+3n]      1 if the timeline has a clip named ball, else 0
+ *      [5+3n]      ball._x     (0 without a ball)
+ *      [6+3n]      ball._y     (0 without a ball)
+ *      [7+3n]      vx          the timeline's vx (0 without a ball)
+ *      [8+3n]      vy          the timeline's vy (0 without a ball)
+ *
+ *    The page's reader is parseProbe() in web/lib/movie.js.
+ */
+class IkProbe
+{
+    static var CALLBACK_NAME:String = "ikProbe";
+    static var CLOCK_DEPTH:Number = 1048000;
+
+    static var timeline:MovieClip;
+    static var frame:Number = 0;
+
+    static function watch(mc:MovieClip):Void
+    {
+        IkProbe.timeline = mc;
+        numbersFromFlashVars(mc);
+        attachMissingSegments(mc);
+        startFrameCounter(mc);
+        flash.external.ExternalInterface.addCallback(CALLBACK_NAME, null, IkProbe.snapshot);
+    }
+
+    static function numbersFromFlashVars(mc:MovieClip):Void
+    {
+        for (var name in mc)
+        {
+            if (typeof(mc[name]) == "string")
+            {
+                var text:String = mc[name];
+                if (text.length > 0 && !isNaN(Number(text)))
+                {
+                    mc[name] = Number(text);
+                }
+            }
+        }
+    }
+
+    static function countSegments(mc:MovieClip):Number
+    {
+        var n:Number = 0;
+        while (mc["seg" + n] != undefined)
+        {
+            n++;
+        }
+        return n;
+    }
+
+    static function attachMissingSegments(mc:MovieClip):Void
+    {
+        var wanted:Number = mc["numSegments"];
+        var present:Number = countSegments(mc);
+        if (present == 0 || !(wanted > present))
+        {
+            return;
+        }
+        var last:MovieClip = mc["seg" + (present - 1)];
+        for (var i:Number = present; i < wanted; i++)
+        {
+            var seg:MovieClip = mc.attachMovie("segment", "seg" + i, mc.getNextHighestDepth());
+            seg._x = last._x;
+            seg._y = last._y;
+            seg._xscale = last._xscale;
+            seg._yscale = last._yscale;
+        }
+    }
+
+    static function startFrameCounter(mc:MovieClip):Void
+    {
+        var clock:MovieClip = mc.createEmptyMovieClip("ikProbeClock", CLOCK_DEPTH);
+        clock.onEnterFrame = function():Void
+        {
+            IkProbe.frame++;
+        };
+    }
+
+    static function snapshot():Array
+    {
+        var mc:MovieClip = IkProbe.timeline;
+        var values:Array = new Array();
+        values.push(IkProbe.frame);
+        values.push(mc._xmouse);
+        values.push(mc._ymouse);
+        var n:Number = countSegments(mc);
+        values.push(n);
+        for (var i:Number = 0; i < n; i++)
+        {
+            var seg:MovieClip = mc["seg" + i];
+            values.push(seg._x);
+            values.push(seg._y);
+            values.push(seg._rotation);
+        }
+        var ball:MovieClip = mc["ball"];
+        if (ball == undefined)
+        {
+            values.push(0);
+            values.push(0);
+            values.push(0);
+            values.push(0);
+            values.push(0);
+        }
+        else
+        {
+            values.push(1);
+            values.push(ball._x);
+            values.push(ball._y);
+            values.push(Number(mc["vx"]));
+            values.push(Number(mc["vy"]));
+        }
+        return values;
+    }
+}
