@@ -12,8 +12,11 @@
 //                   `vx += Math.random() * 2 - 1` (ch14_08); the tests pass
 //                   the observed vx and check it separately (checkKick).
 //
-// The result of step also carries `events` ({hit, vxBeforeKick, vyBeforeKick})
-// for ch14_08.
+// options.resolve(where, candidates) → value: picks one of two twips where
+//                   the last ulp of a libm function could decide (see Clip).
+//
+// The result of step also carries `ambiguities` (those picks) and, for
+// ch14_08, `events` ({hit, vxBeforeKick, vyBeforeKick, dist}).
 //
 // How the player stores values (measured on Ruffle 0.6.0; see tests/README.md):
 //   _x, _y      whole twips (1/20 px), truncated toward zero; a non-finite
@@ -64,22 +67,52 @@ export function mousePixel(previous, x, y, stage = { width: 550, height: 400 }) 
   return { x: roundHalfEven(x), y: roundHalfEven(y) };
 }
 
+// How close (in twips) a value may come to a twip boundary before the last
+// bit of a sine or an arctangent could put it on the other side. The player's
+// maths (Rust's libm in wasm) and JavaScript's may differ in the last ulp,
+// about 1e-12 px here; 1e-6 twip leaves a wide margin and is still far below
+// anything a wrong formula would produce.
+export const AMBIGUOUS_TWIPS = 1e-6;
+
+// The values _x/_y could end up as: one, or two neighbouring twips when the
+// value lies within AMBIGUOUS_TWIPS of a boundary.
+export function twipCandidates(value) {
+  const low = storeTwips(value - AMBIGUOUS_TWIPS / TWIPS_PER_PIXEL, NaN);
+  const high = storeTwips(value + AMBIGUOUS_TWIPS / TWIPS_PER_PIXEL, NaN);
+  return low === high ? [low] : [low, high];
+}
+
 // A movie clip as the examples see it: setting a property stores it the way
-// the player does, so later reads see the stored value.
+// the player does, so later reads see the stored value. When a stored
+// position could be either of two twips (see twipCandidates), resolve(path,
+// candidates) picks one (the tests pick the one the movie shows) and the
+// choice is recorded in `ambiguities`.
 class Clip {
-  constructor({ x, y, rotation }) {
+  constructor({ x, y, rotation }, path = "clip", resolve = null, ambiguities = []) {
     this.x = x;
     this.y = y;
     this.rotation = rotation;
+    this.path = path;
+    this.resolve = resolve;
+    this.ambiguities = ambiguities;
+  }
+  storePosition(property, value) {
+    if (!Number.isFinite(value)) return this[property];
+    const candidates = twipCandidates(value);
+    if (candidates.length === 1) return candidates[0];
+    const where = `${this.path}.${property}`;
+    const chosen = this.resolve ? this.resolve(where, candidates) : storeTwips(value);
+    this.ambiguities.push({ where, value, candidates, chosen });
+    return chosen;
   }
   set _x(v) {
-    this.x = storeTwips(v, this.x);
+    this.x = this.storePosition("x", v);
   }
   get _x() {
     return this.x;
   }
   set _y(v) {
-    this.y = storeTwips(v, this.y);
+    this.y = this.storePosition("y", v);
   }
   get _y() {
     return this.y;
@@ -95,12 +128,14 @@ class Clip {
   }
 }
 
-function clipsOf(state) {
-  return state.segments.map((s) => new Clip(s));
+function clipsOf(state, options) {
+  const ambiguities = [];
+  options.ambiguities = ambiguities;
+  return state.segments.map((s, i) => new Clip(s, `segments[${i}]`, options.resolve, ambiguities));
 }
 
-function withSegments(state, clips, extra = {}) {
-  return { ...state, segments: clips.map((c) => c.plain()), ...extra };
+function withSegments(state, clips, options, extra = {}) {
+  return { ...state, segments: clips.map((c) => c.plain()), ambiguities: options.ambiguities, ...extra };
 }
 
 // ---- the chapter's functions ---------------------------------------------
@@ -233,94 +268,102 @@ export const EXAMPLES = {
     className: "Ch14_01",
     kind: "reach",
     params: { segments: 1 },
-    step(state, mouse) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const clips = clipsOf(state, options);
       rotateToward(clips[0], mouse.x, mouse.y);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_02: {
     className: "Ch14_02",
     kind: "drag",
     params: { segLength: 120, segments: 1 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       drag(clips[0], mouse.x, mouse.y, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   drag_two_segments_inline: {
     className: "DragTwoSegmentsInline",
     kind: "drag",
     params: { segLength: 60, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       dragChain(clips, mouse, 2, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_03: {
     className: "Ch14_03",
     kind: "drag",
     params: { segLength: 60, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       dragChain(clips, mouse, 2, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_04: {
     className: "Ch14_04",
     kind: "drag",
     params: { segLength: 60, segments: 6 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       dragChain(clips, mouse, 6, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_05: {
     className: "Ch14_05",
     kind: "drag",
     params: { segLength: 24, numSegments: 50, segments: 50 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       dragChain(clips, mouse, params.numSegments, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_06: {
     className: "Ch14_06",
     kind: "reach",
     params: { segLength: 60, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       reachAll(clips, mouse.x, mouse.y, 2, params.segLength);
       position(clips[1], clips[0], params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   reach_with_reach_function: {
     className: "ReachWithReachFunction",
     kind: "reach",
     params: { segLength: 60, numSegments: 2, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
       // This version only puts seg0 back on seg1's end.
       position(clips[1], clips[0], params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_07: {
     className: "Ch14_07",
     kind: "reach",
     params: { segLength: 60, numSegments: 2, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
       positionAll(clips, params.numSegments, params.segLength);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   ch14_08: {
@@ -338,15 +381,16 @@ export const EXAMPLES = {
       ballHeight: 40,
       ...STAGE,
     },
-    step(state, mouse, { params, kick = defaultKick }) {
-      const clips = clipsOf(state);
-      const ball = new Clip({ x: state.ball.x, y: state.ball.y, rotation: 0 });
+    step(state, mouse, options) {
+      const { params, kick = defaultKick } = options;
+      const clips = clipsOf(state, options);
+      const ball = new Clip({ x: state.ball.x, y: state.ball.y, rotation: 0 }, "ball", options.resolve, options.ambiguities);
       const motion = { vx: state.ball.vx, vy: state.ball.vy };
       moveBall(ball, motion, params);
       reachAll(clips, ball._x, ball._y, params.numSegments, params.segLength);
       positionAll(clips, params.numSegments, params.segLength);
       const events = checkHit(clips[0], ball, motion, params, kick);
-      return withSegments(state, clips, {
+      return withSegments(state, clips, options, {
         ball: { x: ball.x, y: ball.y, vx: motion.vx, vy: motion.vy },
         events,
       });
@@ -357,10 +401,11 @@ export const EXAMPLES = {
     kind: "cosines",
     bend: +1,
     params: { segLength: 60, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       lawOfCosines(clips[0], clips[1], mouse, params.segLength, +1);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
   law_of_cosines_bend_other: {
@@ -368,19 +413,22 @@ export const EXAMPLES = {
     kind: "cosines",
     bend: -1,
     params: { segLength: 60, segments: 2 },
-    step(state, mouse, { params }) {
-      const clips = clipsOf(state);
+    step(state, mouse, options) {
+      const { params } = options;
+      const clips = clipsOf(state, options);
       lawOfCosines(clips[0], clips[1], mouse, params.segLength, -1);
-      return withSegments(state, clips);
+      return withSegments(state, clips, options);
     },
   },
 };
 
 // Runs one frame of example `name`; params override the book's values.
-export function step(name, state, mouse, { params = {}, kick } = {}) {
+// options.resolve(where, candidates): see Clip. The result lists the
+// ambiguous stores in `ambiguities`.
+export function step(name, state, mouse, { params = {}, kick, resolve } = {}) {
   const example = EXAMPLES[name];
   if (!example) throw new Error(`no model for example ${name}`);
-  return example.step(state, mouse, { params: { ...example.params, ...params }, kick });
+  return example.step(state, mouse, { params: { ...example.params, ...params }, kick, resolve });
 }
 
 // ---- checks beside the frame-by-frame comparison -------------------------

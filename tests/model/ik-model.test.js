@@ -185,3 +185,11 @@ test("every example has a model, a class name and a segment count", () => {
     assert.ok(example.params.segments >= 1, name);
   }
 });
+
+test("twipCandidates: two neighbouring twips only right at a boundary", async () => {
+  const { twipCandidates } = await import("./ik-model.js");
+  assert.deepEqual(twipCandidates(100.123), [100.1]);
+  assert.deepEqual(twipCandidates(0.35 * 3), [1, 1.05]);
+  assert.deepEqual(twipCandidates(-0.35 * 3), [-1.05, -1]);
+  assert.deepEqual(twipCandidates(1.05 + 1e-6), [1.05]);
+});

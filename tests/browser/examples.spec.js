@@ -1,0 +1,156 @@
+// Every example, every frame, every segment against tests/model/ik-model.js.
+// The SWFs come from SWF_DIR (default swf/), served at /swf/.
+import { test, expect } from "@playwright/test";
+import { EXAMPLES, cosinesGeometry } from "../model/ik-model.js";
+import { FrameChecker, runPath } from "./compare.js";
+import { collectConsoleErrors, expectNoConsoleErrors, openMovie } from "./helpers.js";
+import { standardPath, STAGE } from "./paths.js";
+
+// Geometry checks of the law-of-cosines arm, beside the model comparison.
+// Positions are whole twips (up to 0.05 px off the exact value per axis), so
+// lengths and the tip may be off by up to about 0.05 * sqrt(2) per segment.
+const GEOMETRY_TOLERANCE = 0.15;
+const FRAMES_FOR_THE_BALL = 720;
+
+// What the tests run: each example with the book's values, and some with
+// FlashVars that IkProbe turns into the example's variables.
+const RUNS = [
+  ...Object.keys(EXAMPLES).map((name) => ({ name })),
+  { name: "ch14_02", flashvars: { segLength: 80 } },
+  { name: "ch14_05", flashvars: { numSegments: 20 } },
+  { name: "ch14_07", flashvars: { numSegments: 5 } },
+  { name: "reach_with_reach_function", flashvars: { numSegments: 3 } },
+  { name: "ch14_08", flashvars: { vx: -3, vy: -4, grav: 0.3, bounce: -0.7 } },
+];
+
+function paramsOf(example, flashvars = {}) {
+  const params = { ...example.params };
+  for (const [key, value] of Object.entries(flashvars)) params[key] = Number(value);
+  if (flashvars.numSegments !== undefined) params.segments = Number(flashvars.numSegments);
+  return params;
+}
+
+function segmentsUsed(params) {
+  return params.numSegments ?? params.segments;
+}
+
+// Where the mouse path is centred and how far it reaches.
+function pathFrame(example, params, first) {
+  const n = segmentsUsed(params);
+  const length = params.segLength ?? 120;
+  if (example.kind === "reach" || example.kind === "cosines" || example.kind === "ball") {
+    const base = first.segments[n - 1];
+    return { base: { x: base.x, y: base.y }, reach: length * n };
+  }
+  return { base: { x: STAGE.width / 2, y: STAGE.height / 2 }, reach: Math.min(length * n, 150) };
+}
+
+function runTitle({ name, flashvars }) {
+  return flashvars ? `${name} with ${new URLSearchParams(flashvars)}` : name;
+}
+
+// The base of a reaching arm stays where the stage put it.
+function baseStaysPut(checker, first, n) {
+  const base = first.segments[n - 1];
+  return (observed, mouse, context) => {
+    const now = observed.segments[n - 1];
+    if (now.x !== base.x || now.y !== base.y) {
+      checker.fail(observed.frame, `seg${n - 1} (the base) position`, `${base.x},${base.y}`, `${now.x},${now.y}`, context);
+    }
+  };
+}
+
+// A dragged chain's seg0 hangs with its far pivot on the mouse.
+function seg0OnTheMouse(checker, segLength) {
+  return (observed, mouse, context) => {
+    const seg0 = observed.segments[0];
+    const angle = (seg0.rotation * Math.PI) / 180;
+    const endX = seg0.x + Math.cos(angle) * segLength;
+    const endY = seg0.y + Math.sin(angle) * segLength;
+    const off = Math.hypot(endX - mouse.x, endY - mouse.y);
+    if (off > GEOMETRY_TOLERANCE) checker.fail(observed.frame, "seg0's end to the mouse (px)", `<= ${GEOMETRY_TOLERANCE}`, off, context);
+  };
+}
+
+function lawOfCosinesHolds(checker, example, segLength, first) {
+  const base = first.segments[1];
+  return (observed, mouse, context) => {
+    const frame = observed.frame;
+    const g = cosinesGeometry(observed, mouse, segLength);
+    if (g.dist === 0) return; // the mouse on the base: no triangle, nothing moves
+    if (Math.abs(g.upperLength - segLength) > GEOMETRY_TOLERANCE) {
+      checker.fail(frame, "seg1 length (seg1 to seg0)", segLength, g.upperLength, context);
+    }
+    if (observed.segments[1].x !== base.x || observed.segments[1].y !== base.y) {
+      checker.fail(frame, "seg1 (the base) position", `${base.x},${base.y}`, `${observed.segments[1].x},${observed.segments[1].y}`, context);
+    }
+    if (g.tipError > GEOMETRY_TOLERANCE) {
+      const where = g.reachable ? "on the mouse" : "on the line to the mouse, 2 segments out";
+      checker.fail(frame, `tip ${where} (px off)`, `<= ${GEOMETRY_TOLERANCE}`, g.tipError, context);
+    }
+    // The bend only shows where the arm is clearly bent.
+    if (g.dist < 2 * segLength - 1 && Math.abs(g.elbowSide) > 1) {
+      const side = Math.sign(g.elbowSide);
+      if (side !== example.bend) {
+        const name = (s) => (s > 0 ? "clockwise of base→mouse" : "counter-clockwise of base→mouse");
+        checker.fail(frame, "elbow side", name(example.bend), name(side), context);
+      }
+    }
+  };
+}
+
+function extraChecksFor(example, checker, params, first) {
+  const n = segmentsUsed(params);
+  if (example.kind === "reach") return baseStaysPut(checker, first, n);
+  if (example.kind === "drag") return seg0OnTheMouse(checker, params.segLength);
+  if (example.kind === "cosines") return lawOfCosinesHolds(checker, example, params.segLength, first);
+  if (example.kind === "ball") return baseStaysPut(checker, first, n);
+  return () => {};
+}
+
+function pathFor(example, params, first) {
+  const { base, reach } = pathFrame(example, params, first);
+  const path = standardPath(base, reach);
+  if (example.kind !== "ball") return path;
+  // The ball movie ignores the mouse; it gets moved anyway, for long enough
+  // that the arm hits the ball.
+  const long = [];
+  while (long.length < FRAMES_FOR_THE_BALL) long.push(...path);
+  return long.slice(0, FRAMES_FOR_THE_BALL);
+}
+
+test.describe("every segment, every frame, against the model", () => {
+  for (const run of RUNS) {
+    test(runTitle(run), async ({ page }, testInfo) => {
+      const example = EXAMPLES[run.name];
+      const params = paramsOf(example, run.flashvars);
+      const errors = collectConsoleErrors(page);
+      const first = await openMovie(page, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
+
+      const wanted = params.segments;
+      expect(first.segments.length, `${run.name}: segments on stage after frame 1`).toBe(wanted);
+      expect(first.ball === null, `${run.name}: ball present`).toBe(example.kind !== "ball");
+      if (run.flashvars?.vx !== undefined) {
+        expect(first.ball.vx, "vx from FlashVars, as a Number").toBeCloseTo(Number(run.flashvars.vx), 0);
+      }
+
+      const checker = new FrameChecker(run.name, params);
+      const path = pathFor(example, params, first);
+      await runPath(page, checker, first, path, extraChecksFor(example, checker, params, first));
+
+      const s = checker.stats;
+      const summary =
+        `${runTitle(run)}: ${s.frames} frames x ${first.segments.length} segments, ` +
+        `${s.segmentValues} segment values, ${s.exactRotations}/${s.segmentValues / 3} rotations bit-exact, ` +
+        `${s.ambiguousTwips} twip-boundary cases` +
+        (example.kind === "ball" ? `, ${s.hits} hits` : "");
+      testInfo.annotations.push({ type: "checked", description: summary });
+      console.log(summary);
+      expect(checker.failureCount, checker.report()).toBe(0);
+      if (example.kind === "ball") {
+        expect(s.hits, `${run.name}: the arm never hit the ball in ${s.frames} frames`).toBeGreaterThan(0);
+      }
+      expectNoConsoleErrors(errors);
+    });
+  }
+});

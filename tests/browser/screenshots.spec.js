@@ -1,0 +1,45 @@
+// One picture per example: a fixed mouse path, a fixed frame, compared with
+// the reference in tests/browser/__screenshots__/<name>.png.
+//
+// Tolerance: maxDiffPixelRatio 0.01 (1% of the 550 x 400 pixels may differ,
+// with Playwright's default per-pixel colour threshold 0.2). Ruffle's canvas
+// renderer draws the same frame the same way each time; the allowance covers
+// anti-aliasing differences between Chromium builds, not a misplaced segment
+// (a 120 x 20 px segment off by a few pixels changes well over 1%).
+//
+// Regenerate after a deliberate change: npx playwright test screenshots --update-snapshots
+import { test, expect } from "@playwright/test";
+import { EXAMPLES, step } from "../model/ik-model.js";
+import { collectConsoleErrors, expectNoConsoleErrors, moveMouseOnStage, openMovie, stepFrame } from "./helpers.js";
+
+const SHOT_FRAMES = 36;
+// ch14_08's arm kicks the ball at random once it hits it: its picture is
+// taken before the model's first possible hit.
+const BALL_SHOT_FRAMES = 10;
+
+// Up to the right, then down to the left of the stage centre, then still.
+function shotPath(frames) {
+  return Array.from({ length: frames }, (_, i) => {
+    const t = Math.min(1, i / (frames * 0.6));
+    return { x: 400 - 230 * t, y: 90 + 200 * t };
+  });
+}
+
+test.describe("screenshots", () => {
+  for (const name of Object.keys(EXAMPLES)) {
+    test(name, async ({ page }) => {
+      const errors = collectConsoleErrors(page);
+      let state = await openMovie(page, `/swf/${name}.swf`);
+      const isBall = EXAMPLES[name].kind === "ball";
+      for (const point of shotPath(isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES)) {
+        await moveMouseOnStage(page, point.x, point.y);
+        const hit = isBall && step(name, state, null, { kick: (vx) => vx }).events.hit;
+        test.skip(hit, "the arm reached the ball before the picture's frame: the picture would depend on Math.random");
+        state = await stepFrame(page);
+      }
+      await page.mouse.move(0, 0); // off the player: no cursor or hover in the picture
+      await expect(page.locator("#stage")).toHaveScreenshot(`${name}.png`);
+      expectNoConsoleErrors(errors);
+    });
+  }
+});
