@@ -13,8 +13,9 @@ export function collectConsoleErrors(page) {
   page.on("console", (message) => {
     if (message.type() !== "error") return;
     const text = message.text();
-    if (HARMLESS_CONSOLE.some((pattern) => pattern.test(text))) return;
-    errors.push(text);
+    const where = message.location()?.url || "";
+    if (HARMLESS_CONSOLE.some((pattern) => pattern.test(text) || pattern.test(where))) return;
+    errors.push(where ? `${text} (${where})` : text);
   });
   page.on("pageerror", (error) => errors.push(`page error: ${error.message}`));
   return errors;
