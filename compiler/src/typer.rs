@@ -75,6 +75,50 @@ pub fn type_program(
     }
 }
 
+/// What MTASC's command line says about the classes to compile.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CommandLine<'a> {
+    /// `-cp` arguments, in command-line order.
+    pub class_paths: &'a [String],
+    /// The `.as` files named on the command line.
+    pub files: &'a [String],
+    /// `-pack` arguments (package directories such as `flash/geom`).
+    pub packs: &'a [String],
+    /// `-exclude` arguments (files listing classes not to generate).
+    pub exclude_files: &'a [String],
+}
+
+/// The front half of the compiler for a command line: the class path for
+/// `opts.version`, the files and packages as root classes, the exclude lists added to
+/// `opts.excluded`, then [`type_program`]. A `-pack` naming no package is a warning.
+pub fn type_command_line(line: &CommandLine, opts: &TyperOptions, sources: &mut SourceMap) -> Result<Typed, Failure> {
+    let cp = ClassPath::new(line.class_paths, opts.version);
+    let mut opts = opts.clone();
+    let mut warnings = Vec::new();
+    for file in line.exclude_files {
+        match crate::classpath::read_exclude_file(file) {
+            Ok(set) => opts.excluded.extend(set),
+            Err(error) => return Err(Failure { error, warnings }),
+        }
+    }
+    let mut roots: Vec<TypePath> = line.files.iter().map(|f| cp.class_of_file(f)).collect();
+    for pack in line.packs {
+        let (classes, warning) = cp.package_classes(pack);
+        roots.extend(classes);
+        warnings.extend(warning);
+    }
+    match type_program(&cp, &roots, &opts, sources) {
+        Ok(mut typed) => {
+            warnings.append(&mut typed.warnings);
+            Ok(Typed { program: typed.program, warnings })
+        }
+        Err(mut failure) => {
+            warnings.append(&mut failure.warnings);
+            Err(Failure { error: failure.error, warnings })
+        }
+    }
+}
+
 /// Queued work, run after the roots are loaded.
 enum Pending {
     /// Type the body of member `member` of the class.

@@ -103,3 +103,28 @@ fn user_classes_shadow_the_embedded_std() {
     let typed = type_program(&cp, &[TypePath::simple("Main")], &TyperOptions::default(), &mut sources);
     assert!(typed.is_ok());
 }
+
+#[test]
+fn command_line_with_files_packs_and_excludes() {
+    use as2c::typer::{type_command_line, CommandLine};
+    let dir = TempDir::new("cmdline");
+    dir.write("src/Main.as", "class Main {\n    static function main():Void { var s = new shapes.Square(); }\n}\n");
+    dir.write("src/shapes/Square.as", "class shapes.Square {\n}\n");
+    dir.write("src/shapes/Circle.as", "class shapes.Circle {\n}\n");
+    dir.write("exclude.txt", "shapes.Circle\r\n");
+    let cps = [format!("{}/src", dir.path())];
+    let files = [format!("{}/src/Main.as", dir.path())];
+    let packs = ["shapes".to_string(), "nothing".to_string()];
+    let excludes = [format!("{}/exclude.txt", dir.path())];
+    let line = CommandLine { class_paths: &cps, files: &files, packs: &packs, exclude_files: &excludes };
+    let mut sources = SourceMap::default();
+    let typed = type_command_line(&line, &opts(), &mut sources).unwrap();
+    let names: Vec<String> = typed.program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["Main".to_string(), "shapes.Square".to_string()]);
+    let warnings: Vec<String> = typed.warnings.iter().map(|w| sources.render(w, PosStyle::Java)).collect();
+    assert_eq!(warnings, vec!["Warning : package nothing not found".to_string()]);
+    let missing = [format!("{}/none.txt", dir.path())];
+    let line = CommandLine { exclude_files: &missing, ..line };
+    let failure = type_command_line(&line, &opts(), &mut SourceMap::default()).unwrap_err();
+    assert_eq!(failure.error.message, format!("File not found {}/none.txt", dir.path()));
+}
