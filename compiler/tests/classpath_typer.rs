@@ -128,3 +128,31 @@ fn command_line_with_files_packs_and_excludes() {
     let failure = type_command_line(&line, &opts(), &mut SourceMap::default()).unwrap_err();
     assert_eq!(failure.error.message, format!("File not found {}/none.txt", dir.path()));
 }
+
+/// The conformance programs are valid AS2: each must pass the typer as MTASC would run it
+/// (`-main -version 8 -cp tests/conformance/<name> Main.as`).
+#[test]
+fn every_conformance_program_passes_the_typer() {
+    use as2c::typer::{type_command_line, CommandLine};
+    let root = format!("{}/../tests/conformance", env!("CARGO_MANIFEST_DIR"));
+    let mut dirs: Vec<String> = fs::read_dir(&root)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().join("Main.as").is_file())
+        .map(|e| e.path().to_string_lossy().into_owned())
+        .collect();
+    dirs.sort();
+    assert!(!dirs.is_empty());
+    let mut failures = Vec::new();
+    for dir in dirs {
+        let cps = [dir.clone()];
+        let files = ["Main.as".to_string()];
+        let line = CommandLine { class_paths: &cps, files: &files, ..CommandLine::default() };
+        let mut sources = SourceMap::default();
+        match type_command_line(&line, &opts(), &mut sources) {
+            Err(f) => failures.push(sources.render(&f.error, PosStyle::Java)),
+            Ok(t) => t.warnings.iter().for_each(|w| eprintln!("{}", sources.render(w, PosStyle::Java))),
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
