@@ -265,8 +265,10 @@ const FLASH8_CALLS: &str = r#"
 		var box:String = System.security.sandboxType;
 "#;
 
-fn type_library_program(version: u8, calls: &str) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("as2c-std-api-{version}-{}", std::process::id()));
+/// Types `program_using(...)` in a directory of its own: `tag` keeps tests running at the
+/// same time out of each other's way.
+fn type_library_program(tag: &str, version: u8, calls: &str) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!("as2c-std-api-{tag}-{version}-{}", std::process::id()));
     let _ = fs::remove_dir_all(&dir);
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let program = program_using(&library_classes(version), calls);
@@ -283,18 +285,18 @@ fn type_library_program(version: u8, calls: &str) -> Result<(), String> {
 
 #[test]
 fn every_flash7_class_loads_and_its_api_types_as_documented() {
-    type_library_program(7, FLASH7_CALLS).unwrap_or_else(|e| panic!("{e}"));
+    type_library_program("flash7", 7, FLASH7_CALLS).unwrap_or_else(|e| panic!("{e}"));
 }
 
 #[test]
 fn every_flash8_class_loads_and_its_api_types_as_documented() {
     let calls = format!("{FLASH7_CALLS}{FLASH8_CALLS}");
-    type_library_program(8, &calls).unwrap_or_else(|e| panic!("{e}"));
+    type_library_program("flash8", 8, &calls).unwrap_or_else(|e| panic!("{e}"));
 }
 
 /// The typer must really look at the library: a call the player does not have is refused.
 #[test]
 fn a_method_the_player_lacks_is_refused() {
-    let err = type_library_program(8, "\t\tMath.cube(2);\n").expect_err("Math.cube is not in the player");
+    let err = type_library_program("refused", 8, "\t\tMath.cube(2);\n").expect_err("Math.cube is not in the player");
     assert!(err.contains("cube"), "{err}");
 }
