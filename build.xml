@@ -5,7 +5,10 @@
   the compiler adds the AS2 classes to it:
 
     mtasc -swf build/stage/ch14_01.swf -out swf/ch14_01.swf -main -version 8
-          -header 550:400:24 -cp as2 Ch14_01.as
+          -cp as2 Ch14_01.as
+
+  The stage SWF carries the size and frame rate (MTASC's -header would make a
+  new SWF and drop the stage, so it is not given).
 
   Targets: build (default), test, play, clean.
   Use the real MTASC instead of the project's own compiler:
@@ -15,8 +18,6 @@
 
   <property name="mtasc" location="target/release/as2c"/>
   <property name="fla2swf" location="target/release/fla2swf"/>
-  <!-- Every FLA equivalent is a 550x400 stage at 24 fps (see fla_equivalents/README.md). -->
-  <property name="stage.header" value="550:400:24"/>
   <property name="swf.dir" location="swf"/>
   <property name="stage.dir" location="build/stage"/>
   <property name="check.dir" location="build/check"/>
@@ -46,7 +47,6 @@
         <arg value="-out"/><arg file="@{out}/@{name}.swf"/>
         <arg value="-main"/>
         <arg value="-version"/><arg value="8"/>
-        <arg value="-header"/><arg value="${stage.header}"/>
         <arg value="-cp"/><arg file="as2"/>
         <arg value="@{class}.as"/>
       </exec>

@@ -110,19 +110,20 @@ fn excluded_classes(opts: &Options) -> Vec<String> {
     entries
 }
 
-/// The `-swf` file's bytes when it is to be updated. With `-header` a missing file means
-/// "make a new SWF" (MTASC never reads it then); an existing one is updated, its size and
-/// frame rate replaced by the header's.
+/// The `-swf` file's bytes when it is to be updated. With `-header` MTASC makes a new
+/// SWF and never reads the `-swf` file (it only names the output then), so neither do we.
 fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
+    if opts.header.is_some() {
+        return Ok(None);
+    }
     let Some(path) = &opts.swf else {
-        if opts.out.is_some() && opts.header.is_none() {
+        if opts.out.is_some() {
             return Err(CompileError::plain("-out needs an input SWF (-swf <file>) or -header to create one"));
         }
         return Ok(None);
     };
     match std::fs::read(path) {
         Ok(bytes) => Ok(Some(bytes)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound && opts.header.is_some() => Ok(None),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(CompileError::plain(format!(
             "Input SWF not found: {} (give -header w:h:fps to create a new SWF)",
             path.display()

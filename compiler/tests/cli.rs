@@ -367,7 +367,8 @@ fn frame_option_and_missing_frame() {
 }
 
 #[test]
-fn header_with_an_existing_stage_overrides_size_and_rate() {
+fn header_makes_a_new_swf_even_when_the_swf_file_exists() {
+    // MTASC's rule: -header means "create", the -swf file is not read.
     let dir = TempDir::new("override");
     dir.write("Main.as", MAIN);
     let stage = dir.join("stage.swf");
@@ -377,7 +378,7 @@ fn header_with_an_existing_stage_overrides_size_and_rate() {
     assert!(run.status.success(), "{}", stderr(&run));
     let swf = parse(Path::new(&out));
     assert_eq!(swf.width_twips, 11000);
-    assert!(swf.tags.contains(&"Shape".to_string()) && swf.tags.contains(&"Place".to_string()), "stage kept");
+    assert!(!swf.tags.contains(&"Shape".to_string()) && !swf.tags.contains(&"Place".to_string()), "stage not read");
 }
 
 #[test]
