@@ -302,3 +302,30 @@ pub enum ExprKind {
     /// `a, b`
     Sequence(Vec<Expr>),
 }
+
+impl Expr {
+    /// The direct sub-expressions, in source order. A function expression has none:
+    /// its body runs later, not when the expression is evaluated.
+    pub fn children(&self) -> Vec<&Expr> {
+        match &self.kind {
+            ExprKind::Int(_)
+            | ExprKind::Float(_)
+            | ExprKind::String(_)
+            | ExprKind::Bool(_)
+            | ExprKind::Null
+            | ExprKind::Undefined
+            | ExprKind::This
+            | ExprKind::Super
+            | ExprKind::Ident(_)
+            | ExprKind::Function(_) => Vec::new(),
+            ExprKind::Field(o, _) | ExprKind::Unary(_, o) | ExprKind::Paren(o) => vec![o],
+            ExprKind::Update { target, .. } => vec![target],
+            ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => vec![a, b],
+            ExprKind::Assign { target, value, .. } => vec![target, value],
+            ExprKind::Call(c, args) | ExprKind::New(c, args) => std::iter::once(&**c).chain(args.iter()).collect(),
+            ExprKind::Conditional(a, b, c) => vec![a, b, c],
+            ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter().collect(),
+            ExprKind::Object(fields) => fields.iter().map(|(_, v)| v).collect(),
+        }
+    }
+}

@@ -168,38 +168,15 @@ impl<'a> Walker<'a, '_> {
 
     fn expr(&mut self, expr: &'a Expr) {
         match &expr.kind {
-            ExprKind::Int(_)
-            | ExprKind::Float(_)
-            | ExprKind::String(_)
-            | ExprKind::Bool(_)
-            | ExprKind::Null
-            | ExprKind::Undefined => {}
             ExprKind::This => self.own(|f| f.uses_this = true),
             ExprKind::Super => self.own(|f| f.uses_super = true),
             ExprKind::Ident(name) => self.ident(expr.id, name),
-            ExprKind::Field(object, _) => self.expr(object),
-            ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
-                self.expr(a);
-                self.expr(b);
-            }
-            ExprKind::Assign { target, value, .. } => {
-                self.expr(target);
-                self.expr(value);
-            }
-            ExprKind::Call(callee, args) | ExprKind::New(callee, args) => {
-                self.expr(callee);
-                args.iter().for_each(|a| self.expr(a));
-            }
-            ExprKind::Unary(_, e) | ExprKind::Paren(e) => self.expr(e),
-            ExprKind::Update { target, .. } => self.expr(target),
-            ExprKind::Conditional(c, a, b) => {
-                self.expr(c);
-                self.expr(a);
-                self.expr(b);
-            }
-            ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter().for_each(|e| self.expr(e)),
-            ExprKind::Object(fields) => fields.iter().for_each(|(_, e)| self.expr(e)),
-            ExprKind::Function(f) => self.nested(f),
+            // Its body runs later, in a function of its own.
+            ExprKind::Function(f) => return self.nested(f),
+            _ => {}
+        }
+        for child in expr.children() {
+            self.expr(child);
         }
     }
 
