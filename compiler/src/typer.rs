@@ -376,3 +376,6 @@ fn is_excluded(excluded: &BTreeSet<String>, path: &TypePath) -> bool {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod corpus_tests;

@@ -21,5 +21,5 @@ dynamic intrinsic class Object
 	// Called with the missing name when an undefined property is read.
 	function __resolve(name:String);
 
-	static function registerClass(name:String, theClass:Function):Boolean;
+	static function registerClass(name:String, theClass:Object):Boolean;
 }
