@@ -2,7 +2,7 @@
 //! given that one file, and prints MTASC's first error for each class that fails.
 //!
 //! ```text
-//! cargo run --example typecheck_dir -- [-version N] [-strict] [-cp extra_dir]... DIR
+//! cargo run --example typecheck_dir -- [-version N] [-strict] [-mx] [-cp extra_dir]... DIR
 //! ```
 //!
 //! DIR is the first class path entry; every `.as` file under it (sorted) is a root. The
@@ -34,6 +34,7 @@ fn parse_args() -> Result<Args, String> {
             }
             "-strict" => opts.strict = true,
             "-infer" => opts.infer = true,
+            "-mx" => opts.components = true,
             "-cp" => class_paths.push(args.next().ok_or("-cp needs a directory")?),
             _ if dir.is_none() => dir = Some(arg),
             _ => return Err(format!("unexpected argument {arg}")),

@@ -158,6 +158,7 @@ mod pipeline {
             infer: opts.infer,
             main: opts.main,
             wimp: opts.wimp,
+            components: opts.mx,
             version,
             excluded: excluded.iter().cloned().collect(),
         };

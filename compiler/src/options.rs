@@ -41,6 +41,8 @@ pub struct Options {
     pub verbose: bool,
     pub msvc: bool,
     pub wimp: bool,
+    /// `-mx`: the mx components are precompiled (typed for signatures only, not generated).
+    pub mx: bool,
     pub help: bool,
 }
 
@@ -63,6 +65,7 @@ const OPTION_HELP: &[(&str, &str, &str)] = &[
     ("-infer", "", "turn on local variables inference"),
     ("-wimp", "", "turn on warnings for unused imports"),
     ("-msvc", "", "use MSVC style errors"),
+    ("-mx", "", "use precompiled mx package"),
     ("-swf", "<file>", "swf file to update"),
     ("-out", "<file>", "swf output file"),
     ("-keep", "", "does not remove AS2 classes from input SWF"),
@@ -115,6 +118,7 @@ impl Options {
                 "-v" => options.verbose = true,
                 "-msvc" => options.msvc = true,
                 "-wimp" => options.wimp = true,
+                "-mx" => options.mx = true,
                 "-help" | "--help" => options.help = true,
                 other if other.starts_with('-') && other.len() > 1 => {
                     return Err(UsageError(format!("unknown option {other}")));
@@ -224,5 +228,12 @@ mod tests {
         for (name, _, _) in OPTION_HELP {
             assert!(text.contains(name));
         }
+    }
+
+    #[test]
+    fn mx_asks_for_precompiled_components() {
+        assert!(parse("-mx App.as").unwrap().mx);
+        assert!(!parse("App.as").unwrap().mx);
+        assert!(usage().contains("-mx"));
     }
 }

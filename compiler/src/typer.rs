@@ -38,6 +38,10 @@ pub struct TyperOptions {
     pub main: bool,
     /// `-wimp`: warn about imports that are never used.
     pub wimp: bool,
+    /// `-mx`: the `mx` package is precompiled (MTASC's "use precompiled mx package"):
+    /// its classes are loaded for their signatures only, as intrinsic ones, and are not
+    /// generated; a getter and setter whose types disagree keep the first one's type.
+    pub components: bool,
     /// Target SWF version.
     pub version: u8,
     /// `-exclude`: full dotted names of classes to check but not generate.

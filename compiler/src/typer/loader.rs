@@ -81,7 +81,7 @@ impl<'a> Typer<'a> {
         let info = ClassInfo {
             path: decl.path.clone(),
             file,
-            intrinsic: decl.is_intrinsic,
+            intrinsic: decl.is_intrinsic || self.is_component(&decl.path),
             interface: decl.is_interface,
             dynamic: decl.is_dynamic,
             superclass: None,
@@ -101,6 +101,11 @@ impl<'a> Typer<'a> {
         result.map(|()| id)
     }
 
+    /// With `-mx`, MTASC takes every class of the `mx` package as precompiled.
+    pub(super) fn is_component(&self, path: &TypePath) -> bool {
+        self.opts.components && path.package.first().is_some_and(|p| p == "mx")
+    }
+
     fn build_class(&mut self, id: ClassId) -> R<()> {
         let module = self.classes.get(id).module.clone();
         let decl = &module.class;
@@ -109,7 +114,7 @@ impl<'a> Typer<'a> {
         for (index, member) in decl.members.iter().enumerate() {
             self.add_member(id, decl, index, member)?;
         }
-        if self.opts.wimp {
+        if self.opts.wimp && !self.is_component(&decl.path) {
             self.pending.push(Pending::ImportCheck { class: id });
         }
         Ok(())
@@ -171,6 +176,8 @@ impl<'a> Typer<'a> {
     }
 
     fn add_member(&mut self, id: ClassId, decl: &ClassDecl, index: usize, member: &Member) -> R<()> {
+        // A precompiled component's code is neither typed nor generated.
+        let typed = !self.is_component(&decl.path);
         match member {
             Member::Var(v) => {
                 if decl.is_interface {
@@ -179,7 +186,7 @@ impl<'a> Typer<'a> {
                 let t = self.type_opt(v.ty.as_ref(), v.pos)?;
                 let private = v.visibility == Visibility::Private;
                 self.add_field(id, &v.name, v.is_static, private, AccessorKind::Normal, t, v.pos)?;
-                if v.init.is_some() {
+                if v.init.is_some() && typed {
                     self.pending.push(Pending::VarInit { class: id, member: index });
                 }
             }
@@ -191,7 +198,7 @@ impl<'a> Typer<'a> {
                 } else {
                     self.add_field(id, &f.name, f.is_static, private, f.kind, t, f.pos)?;
                 }
-                if f.func.body.is_some() {
+                if f.func.body.is_some() && typed {
                     self.pending.push(Pending::Method { class: id, member: index });
                 }
             }
@@ -279,9 +286,15 @@ impl<'a> Typer<'a> {
     fn add_property(&mut self, id: ClassId, name: &str, is_static: bool, private: bool, t: Ty, pos: Pos) -> R<()> {
         let c = self.classes.get(id);
         let existing = if is_static { c.statics.get(name) } else { c.fields.get(name) }.cloned();
+        let mut t = t;
         if let Some(other) = &existing {
-            self.unify(&other.ty, &t, other.pos)?;
-            self.unify(&t, &other.ty, pos)?;
+            let agreed = self.unify(&other.ty, &t, other.pos).and_then(|()| self.unify(&t, &other.ty, pos));
+            match agreed {
+                Ok(()) => {}
+                // MTASC with -mx forgives the disagreement and keeps the first type.
+                Err(_) if self.opts.components => t = other.ty.clone(),
+                Err(e) => return Err(e),
+            }
             if other.is_private != private {
                 return Err(self.error(pos, "Getter and setter have different public/private visibility"));
             }
@@ -325,7 +338,8 @@ impl<'a> Typer<'a> {
     pub(super) fn type_opt(&mut self, t: Option<&TypeRef>, pos: Pos) -> R<Ty> {
         match t {
             None => {
-                if self.opts.strict && !self.classes.get(self.current).intrinsic {
+                // The class as declared: -mx components stay subject to -strict, as in MTASC.
+                if self.opts.strict && !self.classes.get(self.current).module.class.is_intrinsic {
                     return Err(self.error(pos, "Type required in strict mode"));
                 }
                 Ok(Ty::Dyn)
