@@ -106,12 +106,15 @@
           description="Fails when swf/ is stale: a rebuild must be byte-identical">
     <delete dir="${check.dir}"/>
     <all-examples out="${check.dir}"/>
-    <apply executable="cmp" failonerror="true" parallel="false" relative="true" dir="${basedir}">
+    <apply executable="cmp" failonerror="false" resultproperty="stale" parallel="false" relative="true" dir="${basedir}">
       <fileset dir="${check.dir}" includes="*.swf"/>
       <srcfile prefix="${check.dir}/"/>
       <targetfile/>
       <mapper type="glob" from="*.swf" to="swf/*.swf"/>
     </apply>
+    <fail message="swf/ is stale: the movie cmp names above differs from a fresh build. Run ./ch14 build and commit swf/.">
+      <condition><not><equals arg1="${stale}" arg2="0"/></not></condition>
+    </fail>
     <echo message="swf/ is current: every rebuilt movie is byte-identical."/>
   </target>
 
