@@ -63,6 +63,14 @@
         <not><equals arg1="${rc}" arg2="0"/></not>
       </condition>
       <echo message="${rejected.msg}" level="warning" if:set="rejected.msg" xmlns:if="ant:if"/>
+      <fail message="swf/@{name}.swf is stale: a fresh build differs from it. Run ./ch14 build and commit swf/.">
+        <condition>
+          <and>
+            <not><equals arg1="@{out}" arg2="${swf.dir}"/></not>
+            <not><filesmatch file1="@{out}/@{name}.swf" file2="${swf.dir}/@{name}.swf"/></not>
+          </and>
+        </condition>
+      </fail>
     </sequential>
   </macrodef>
 
@@ -106,15 +114,6 @@
           description="Fails when swf/ is stale: a rebuild must be byte-identical">
     <delete dir="${check.dir}"/>
     <all-examples out="${check.dir}"/>
-    <apply executable="cmp" failonerror="false" resultproperty="stale" parallel="false" relative="true" dir="${basedir}">
-      <fileset dir="${check.dir}" includes="*.swf"/>
-      <srcfile prefix="${check.dir}/"/>
-      <targetfile/>
-      <mapper type="glob" from="*.swf" to="swf/*.swf"/>
-    </apply>
-    <fail message="swf/ is stale: the movie cmp names above differs from a fresh build. Run ./ch14 build and commit swf/.">
-      <condition><not><equals arg1="${stale}" arg2="0"/></not></condition>
-    </fail>
     <echo message="swf/ is current: every rebuilt movie is byte-identical."/>
   </target>
 
