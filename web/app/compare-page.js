@@ -1,0 +1,99 @@
+// Two examples side by side, one pointer, one clock.
+
+import { EXAMPLES, bookSegLength, compareUrl, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
+import { el, query, showFailure } from "./dom.js";
+import { createControls } from "./controls.js";
+import { segmentEnd } from "./geometry.js";
+import { createMovieView } from "./movie-view.js";
+import { mirrorPointer } from "./pointer-mirror.js";
+import { formatNumber } from "./segment-table.js";
+import { createTransport, pageClock } from "./transport.js";
+
+const DEFAULT_PAIR = { a: "ch14_07", b: "ch14_09" };
+
+function picker(id, selected, onChange) {
+  const select = el("select", { id }, EXAMPLES.map((example) =>
+    el("option", { value: example.name, selected: example.name === selected }, `${example.name} — ${exampleTitle(example)}`)));
+  select.addEventListener("change", () => onChange(select.value));
+  return select;
+}
+
+// How close each chain's tip comes to the pointer: the number that tells the two methods apart.
+function tipReadout(probe, length) {
+  const first = probe?.segments?.[0];
+  if (!first) return "";
+  const tip = segmentEnd(first, length);
+  const miss = Math.hypot(tip.x - probe.mouseX, tip.y - probe.mouseY);
+  return `tip (${formatNumber(tip.x, 1)}, ${formatNumber(tip.y, 1)}) · ${formatNumber(miss, 1)} px from the pointer`;
+}
+
+function column(example, side) {
+  const tableSlot = el("div", { class: "table-scroll" });
+  const view = createMovieView(example, { tableContainer: tableSlot, capturePointer: true, segLength: bookSegLength(example) });
+  const frame = el("output", { class: "frame", id: `frame-${side}`, text: "frame –" });
+  const tip = el("p", { class: "tip muted", id: `tip-${side}` });
+  const node = el("section", { class: "compare-column", id: `column-${side}` },
+    el("h2", {}, el("a", { href: exampleUrl(example.name) }, exampleTitle(example))),
+    el("p", { class: "meta" }, el("span", { class: "tag", text: example.name }), ` ${figureLabel(example)} · `, frame),
+    view.stage, tip,
+    el("details", { class: "panel" }, el("summary", { text: "Segments" }), tableSlot));
+  view.onProbe((probe) => {
+    frame.textContent = `frame ${probe.frame}`;
+    tip.textContent = tipReadout(probe, bookSegLength(example));
+  });
+  return { view, node };
+}
+
+function renderToggles(container, views) {
+  const layers = [["joints", "joints"], ["targets", "targets"], ["circle", "reach circle"], ["pointer", "pointer"]];
+  container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...layers.map(([name, label]) => {
+    const box = el("input", { type: "checkbox", id: `overlay-${name}`, checked: name !== "targets" });
+    const apply = () => views.forEach((view) => view.overlay.setLayer(name, box.checked));
+    box.addEventListener("change", apply);
+    apply();
+    return el("label", {}, box, label);
+  }));
+}
+
+async function main() {
+  const names = { a: query("a") ?? DEFAULT_PAIR.a, b: query("b") ?? DEFAULT_PAIR.b };
+  const examples = [findExample(names.a), findExample(names.b)];
+  const app = document.getElementById("app");
+  const unknown = [names.a, names.b].filter((name, index) => !examples[index]);
+  if (unknown.length) {
+    showFailure(app, `No example named ${unknown.map((name) => `"${name}"`).join(" or ")}`,
+      `Known examples: ${EXAMPLES.map((example) => example.name).join(", ")}.`);
+    return;
+  }
+  pageClock();
+  document.title = `${names.a} ↔ ${names.b} · Chapter 14`;
+  document.getElementById("pickers").replaceChildren(
+    picker("pick-a", names.a, (a) => { location.href = compareUrl(a, names.b); }),
+    el("span", { text: "↔" }),
+    picker("pick-b", names.b, (b) => { location.href = compareUrl(names.a, b); }));
+  const columns = [column(examples[0], "a"), column(examples[1], "b")];
+  const views = columns.map(({ view }) => view);
+  document.getElementById("columns").replaceChildren(...columns.map(({ node }) => node));
+  renderToggles(document.getElementById("overlay-toggles"), views);
+  mirrorPointer(views, () => { if (!transport.playing) transport.refreshAll(); });
+
+  const transport = createTransport(views);
+  const controls = createControls(document.getElementById("controls"), {
+    onToggle: () => controls.setPlaying(transport.toggle()),
+    onStep: async () => { await transport.step(); controls.setPlaying(false); },
+    onRestart: () => start(),
+  });
+  const frameCounter = document.getElementById("frame-counter");
+  frameCounter.hidden = true;
+
+  async function start() {
+    controls.setEnabled(false);
+    transport.play();
+    const results = await Promise.allSettled(views.map((view) => view.load()));
+    controls.setEnabled(results.some((result) => result.status === "fulfilled"));
+    controls.setPlaying(transport.playing);
+  }
+  await start();
+}
+
+main();

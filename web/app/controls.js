@@ -1,0 +1,34 @@
+// Transport controls: play/pause, step one frame, restart, and the frame counter.
+
+import { el } from "./dom.js";
+
+export function createControls(container, { onToggle, onStep, onRestart }) {
+  const toggle = el("button", { type: "button", id: "play-pause", onclick: () => onToggle() });
+  const step = el("button", { type: "button", id: "step", title: "Step one frame (→)", text: "Step ▸|", onclick: () => onStep() });
+  const restart = el("button", { type: "button", id: "restart", title: "Restart (R)", text: "Restart ↺", onclick: () => onRestart() });
+  const counter = el("output", { id: "frame-counter", "aria-live": "off", text: "frame –" });
+  container.replaceChildren(toggle, step, restart, counter);
+
+  document.addEventListener("keydown", (event) => {
+    if (event.target.closest?.("input, textarea, select")) return;
+    if (event.key === " ") { event.preventDefault(); onToggle(); }
+    else if (event.key === "ArrowRight") { event.preventDefault(); onStep(); }
+    else if (event.key === "r" || event.key === "R") onRestart();
+  });
+
+  function setPlaying(playing) {
+    toggle.textContent = playing ? "Pause ❚❚" : "Play ▶";
+    toggle.title = "Play / pause (space)";
+    toggle.setAttribute("aria-pressed", String(playing));
+  }
+
+  function setFrame(text) {
+    counter.textContent = text;
+  }
+
+  function setEnabled(enabled) {
+    for (const button of [toggle, step, restart]) button.disabled = !enabled;
+  }
+
+  return { setPlaying, setFrame, setEnabled };
+}

@@ -1,0 +1,30 @@
+// Tiny DOM helpers, so the page modules read as what they build.
+
+export function el(tag, attributes = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [key, value] of Object.entries(attributes)) {
+    if (value === null || value === undefined || value === false) continue;
+    if (key === "class") node.className = value;
+    else if (key === "text") node.textContent = value;
+    else if (key.startsWith("on")) node.addEventListener(key.slice(2), value);
+    else node.setAttribute(key, value === true ? "" : value);
+  }
+  for (const child of children.flat()) {
+    if (child === null || child === undefined || child === false) continue;
+    node.append(child instanceof Node ? child : document.createTextNode(String(child)));
+  }
+  return node;
+}
+
+export function query(name, search = location.search) {
+  return new URLSearchParams(search).get(name);
+}
+
+// A visible, specific failure: which file, what went wrong. Never a blank panel.
+export function showFailure(container, what, detail) {
+  container.replaceChildren(
+    el("div", { class: "failure", role: "alert" },
+      el("strong", { text: what }),
+      el("p", { text: detail })),
+  );
+}

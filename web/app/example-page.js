@@ -1,0 +1,108 @@
+// The teach-along page for one example: movie, controls, overlays, parameters, live table, code.
+
+import { EXAMPLES, bookSegLength, exampleIndex, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
+import { el, query, showFailure } from "./dom.js";
+import { createControls } from "./controls.js";
+import { overlaysFor } from "./geometry.js";
+import { createMovieView } from "./movie-view.js";
+import { createParamsForm, flashvarsFor, paramsFromSearch, searchWith } from "./params.js";
+import { showSource } from "./source.js";
+import { createTransport, pageClock } from "./transport.js";
+
+const OVERLAY_LAYERS = [
+  { name: "joints", label: "joints" },
+  { name: "targets", label: "target points (tx, ty)" },
+  { name: "circle", label: "reach circle of the base" },
+  { name: "pointer", label: "pointer as the movie sees it" },
+];
+
+function renderHeader(example) {
+  const index = exampleIndex(example.name);
+  const previous = EXAMPLES[index - 1];
+  const next = EXAMPLES[index + 1];
+  document.title = `${exampleTitle(example)} · ${example.name} · Chapter 14`;
+  document.getElementById("nav").replaceChildren(
+    previous ? el("a", { href: exampleUrl(previous.name), rel: "prev", text: `← ${previous.name}` }) : el("span"),
+    el("span", { class: "muted", text: `${index + 1} / ${EXAMPLES.length}` }),
+    next ? el("a", { href: exampleUrl(next.name), rel: "next", text: `${next.name} →` }) : el("span"),
+  );
+  document.getElementById("heading").replaceChildren(
+    el("h1", {}, exampleTitle(example)),
+    el("p", { class: "meta" },
+      el("span", { class: "tag", text: example.name }), " ",
+      el("span", { text: `${example.part} · ${figureLabel(example)}` })),
+    el("p", { class: "description", text: example.description }),
+  );
+}
+
+function renderOverlayToggles(container, example, view) {
+  const meaningful = overlaysFor(example.kind);
+  const boxes = OVERLAY_LAYERS.map(({ name, label }) => {
+    const available = meaningful[name] ?? true;
+    const box = el("input", { type: "checkbox", id: `overlay-${name}`, "data-layer": name,
+      checked: available && view.overlay.layers[name], disabled: !available });
+    view.overlay.setLayer(name, box.checked);
+    box.addEventListener("change", () => view.overlay.setLayer(name, box.checked));
+    return el("label", { class: available ? "" : "unavailable",
+      title: available ? "" : "a dragged chain has no fixed base and no tx, ty" }, box, label);
+  });
+  container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...boxes);
+}
+
+function lengthFor(example, values) {
+  return values.segLength ?? bookSegLength(example);
+}
+
+function timeoutFromQuery() {
+  const ms = Number(query("timeout"));
+  return Number.isFinite(ms) && ms > 0 ? ms : undefined;
+}
+
+async function main() {
+  const example = findExample(query("name"));
+  const app = document.getElementById("app");
+  if (!example) {
+    const names = EXAMPLES.map((entry) => entry.name).join(", ");
+    showFailure(app, `No example named "${query("name") ?? ""}"`, `Known examples: ${names}.`);
+    return;
+  }
+  pageClock();
+  renderHeader(example);
+  const view = createMovieView(example, { tableContainer: document.getElementById("segment-table") });
+  document.getElementById("stage-slot").replaceChildren(view.stage);
+  renderOverlayToggles(document.getElementById("overlay-toggles"), example, view);
+  showSource(document.getElementById("source"), example.className);
+
+  let values = paramsFromSearch(example.params, location.search);
+  const transport = createTransport([view], {
+    onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
+  });
+  const controls = createControls(document.getElementById("controls"), {
+    onToggle: () => controls.setPlaying(transport.toggle()),
+    onStep: async () => { await transport.step(); controls.setPlaying(false); },
+    onRestart: () => start(),
+  });
+
+  async function start() {
+    controls.setEnabled(false);
+    controls.setFrame("frame –");
+    transport.play();
+    try {
+      await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: timeoutFromQuery(),
+        length: lengthFor(example, values) });
+      controls.setEnabled(true);
+      controls.setPlaying(transport.playing);
+    } catch {
+      controls.setFrame("not loaded");
+    }
+  }
+
+  createParamsForm(document.getElementById("params-slot"), example.params, values, (next) => {
+    values = next;
+    history.replaceState(null, "", searchWith(example.params, values, location.search));
+    start();
+  });
+  await start();
+}
+
+main();

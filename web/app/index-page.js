@@ -1,0 +1,34 @@
+// The index: all examples in the book's order, grouped by the chapter's parts.
+
+import { COMPARISONS, EXAMPLES, PARTS, compareUrl, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
+import { el } from "./dom.js";
+
+function exampleRow(example, number) {
+  return el("tr", { "data-example": example.name },
+    el("td", { class: "num", text: number }),
+    el("td", {}, el("a", { href: exampleUrl(example.name) }, exampleTitle(example)),
+      el("div", { class: "muted small" }, el("code", { text: `${example.className}.as` }), ` · swf/${example.name}.swf`)),
+    el("td", { class: "figure", text: figureLabel(example) }),
+    el("td", { text: example.description }));
+}
+
+function renderCatalogue(container) {
+  let number = 0;
+  const groups = PARTS.map((part) => {
+    const rows = EXAMPLES.filter((example) => example.part === part).map((example) => exampleRow(example, ++number));
+    return [el("tr", { class: "part" }, el("th", { colspan: 4, scope: "colgroup", text: part })), ...rows];
+  });
+  container.replaceChildren(el("table", { class: "catalogue" },
+    el("thead", {}, el("tr", {},
+      el("th", { text: "#" }), el("th", { text: "Section" }), el("th", { text: "Figure" }), el("th", { text: "What it shows" }))),
+    el("tbody", {}, groups)));
+}
+
+function renderComparisons(list) {
+  list.replaceChildren(...COMPARISONS.map(({ a, b, why }) => el("li", {},
+    el("a", { href: compareUrl(a, b) }, `${findExample(a).name} ↔ ${findExample(b).name}`),
+    el("span", { class: "muted", text: ` — ${why}` }))));
+}
+
+renderCatalogue(document.getElementById("catalogue"));
+renderComparisons(document.getElementById("comparisons"));

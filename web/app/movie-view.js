@@ -1,0 +1,84 @@
+// One example's live view: the movie at 1:1 in its stage box, the overlay canvas above it, the
+// segment table, and the reading of the probe that feeds them. Used by the example and compare pages.
+
+import { el, showFailure } from "./dom.js";
+import { STAGE } from "/web/examples.js";
+import { createOverlay } from "./overlay.js";
+import { createSegmentTable } from "./segment-table.js";
+import { openMovie, readProbeSafely } from "./stage.js";
+
+export function createMovieView(example, { tableContainer = null, capturePointer = false, segLength: length = 60 } = {}) {
+  const host = el("div", { class: "player-host" });
+  const canvas = el("canvas", { class: "overlay", "aria-hidden": "true" });
+  const message = el("div", { class: "stage-message", hidden: true });
+  const layer = capturePointer ? el("div", { class: "pointer-layer", title: "Pointer drives both movies" }) : null;
+  const stage = el("div", {
+    class: "stage", "data-example": example.name,
+    style: `width:${STAGE.width}px;height:${STAGE.height}px`,
+  }, host, canvas, layer, message);
+  const overlay = createOverlay(canvas, STAGE);
+  const table = tableContainer ? createSegmentTable(tableContainer) : null;
+  const listeners = new Set();
+  let movie = null;
+  let probe = null;
+  let segLength = length;
+  let loadCount = 0;
+
+  function say(text, kind = "info") {
+    message.hidden = !text;
+    message.className = `stage-message ${kind}`;
+    message.replaceChildren(text ? el("p", { text }) : "");
+  }
+
+  function unload() {
+    movie = null;
+    probe = null;
+    host.replaceChildren();
+    overlay.draw(example.kind, null, segLength);
+  }
+
+  async function load({ flashvars = {}, timeoutMs, length } = {}) {
+    const generation = ++loadCount;
+    unload();
+    if (length !== undefined) segLength = length;
+    stage.dataset.state = "loading";
+    say(`Loading swf/${example.name}.swf…`);
+    try {
+      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs });
+      if (generation !== loadCount) return null;
+      movie = loaded;
+      stage.dataset.state = "ready";
+      say("");
+      await refresh();
+      return movie;
+    } catch (error) {
+      if (generation !== loadCount) return null;
+      host.replaceChildren();
+      stage.dataset.state = "failed";
+      message.hidden = false;
+      message.className = "stage-message error";
+      showFailure(message, `Could not play swf/${example.name}.swf`, error.message);
+      throw error;
+    }
+  }
+
+  // Reads the running movie once and redraws everything that depends on it.
+  async function refresh() {
+    if (!movie) return null;
+    const reading = await readProbeSafely(movie);
+    if (!reading) return probe;
+    probe = reading;
+    overlay.draw(example.kind, probe, segLength, example.target);
+    table?.update(probe);
+    for (const listener of listeners) listener(probe);
+    return probe;
+  }
+
+  return {
+    example, stage, host, canvas, overlay, load, refresh, unload, say,
+    get movie() { return movie; },
+    get probe() { return probe; },
+    get pointerLayer() { return layer; },
+    onProbe(listener) { listeners.add(listener); },
+  };
+}

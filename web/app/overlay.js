@@ -1,0 +1,108 @@
+// The overlay layer: a canvas exactly over the movie, in movie pixels, that never takes the pointer.
+// It draws what geometry.js computes from the probe; each layer can be switched on and off.
+
+import { overlayModel } from "./geometry.js";
+
+const STYLE = {
+  bone: "rgba(40, 40, 40, 0.55)",
+  joint: "#e8590c",
+  tip: "#c2255c",
+  target: "#1971c2",
+  circle: "rgba(47, 158, 68, 0.9)",
+  pointer: "rgba(0, 0, 0, 0.6)",
+};
+
+export function createOverlay(canvas, { width, height }) {
+  const ratio = window.devicePixelRatio || 1;
+  canvas.width = Math.round(width * ratio);
+  canvas.height = Math.round(height * ratio);
+  canvas.style.width = `${width}px`;
+  canvas.style.height = `${height}px`;
+  const context = canvas.getContext("2d");
+  context.setTransform(ratio, 0, 0, ratio, 0, 0);
+  const layers = { joints: true, targets: true, circle: true, pointer: false };
+  let last = null;
+
+  function draw(kind, probe, length, targetSource) {
+    last = { kind, probe, length, targetSource };
+    context.clearRect(0, 0, width, height);
+    if (!probe) return null;
+    const model = overlayModel(kind, probe, length, targetSource);
+    if (layers.circle && model.circle) drawCircle(context, model.circle);
+    if (layers.joints) drawJoints(context, model);
+    if (layers.targets) drawTargets(context, model.targets);
+    if (layers.pointer) drawPointer(context, { x: probe.mouseX, y: probe.mouseY });
+    canvas.dataset.drawnFrame = String(probe.frame);
+    return model;
+  }
+
+  function setLayer(name, on) {
+    layers[name] = on;
+    if (last) draw(last.kind, last.probe, last.length, last.targetSource);
+  }
+
+  return { draw, setLayer, layers };
+}
+
+function drawCircle(context, circle) {
+  context.save();
+  context.strokeStyle = STYLE.circle;
+  context.lineWidth = 1.5;
+  context.setLineDash([6, 5]);
+  context.beginPath();
+  context.arc(circle.x, circle.y, circle.r, 0, 2 * Math.PI);
+  context.stroke();
+  context.setLineDash([]);
+  context.fillStyle = STYLE.circle;
+  context.fillRect(circle.x - 2, circle.y - 2, 4, 4);
+  context.restore();
+}
+
+function drawJoints(context, model) {
+  context.save();
+  context.strokeStyle = STYLE.bone;
+  context.lineWidth = 1;
+  for (const bone of model.bones) {
+    context.beginPath();
+    context.moveTo(bone.from.x, bone.from.y);
+    context.lineTo(bone.to.x, bone.to.y);
+    context.stroke();
+  }
+  model.joints.forEach((joint, index) => {
+    context.fillStyle = index === 0 ? STYLE.tip : STYLE.joint;
+    context.beginPath();
+    context.arc(joint.x, joint.y, index === 0 ? 3.5 : 4, 0, 2 * Math.PI);
+    context.fill();
+  });
+  context.restore();
+}
+
+function drawTargets(context, targets) {
+  context.save();
+  context.strokeStyle = STYLE.target;
+  context.fillStyle = STYLE.target;
+  context.lineWidth = 1.5;
+  context.font = "11px system-ui, sans-serif";
+  targets.forEach(({ point }, index) => {
+    cross(context, point, 5);
+    context.fillText(targets.length > 1 ? `t${index}` : "tx, ty", point.x + 6, point.y - 6);
+  });
+  context.restore();
+}
+
+function drawPointer(context, point) {
+  context.save();
+  context.strokeStyle = STYLE.pointer;
+  context.lineWidth = 1;
+  cross(context, point, 9);
+  context.restore();
+}
+
+function cross(context, { x, y }, size) {
+  context.beginPath();
+  context.moveTo(x - size, y - size);
+  context.lineTo(x + size, y + size);
+  context.moveTo(x + size, y - size);
+  context.lineTo(x - size, y + size);
+  context.stroke();
+}

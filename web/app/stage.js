@@ -1,0 +1,78 @@
+// Loads one example's SWF into its stage box and fails loudly: a missing file, a file that is not a
+// SWF, a player that never comes up or a probe that never answers all end in a message on the page
+// naming the file and what went wrong, after at most timeoutMs.
+
+import { loadMovie } from "/web/lib/movie.js";
+import { STAGE } from "/web/examples.js";
+
+export const DEFAULT_TIMEOUT_MS = 20000;
+
+export function swfUrl(name) {
+  return `/swf/${name}.swf`;
+}
+
+export class MovieLoadError extends Error {
+  constructor(url, detail) {
+    super(`${url.replace(/^\//, "")}: ${detail}`);
+    this.url = url;
+    this.detail = detail;
+  }
+}
+
+function withTimeout(promise, ms, onTimeout) {
+  let timer;
+  const timeout = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(onTimeout()), ms);
+  });
+  return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
+}
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+// Checks the file before handing it to Ruffle, whose own failures are less specific.
+async function checkSwf(url) {
+  let response;
+  try {
+    response = await fetch(url, { cache: "no-store" });
+  } catch (error) {
+    throw new MovieLoadError(url, `could not be fetched (${error.message})`);
+  }
+  if (!response.ok) throw new MovieLoadError(url, `HTTP ${response.status} ${response.statusText}`.trim());
+  const bytes = new Uint8Array(await response.arrayBuffer());
+  const signature = String.fromCharCode(...bytes.slice(0, 3));
+  if (!["FWS", "CWS", "ZWS"].includes(signature)) {
+    throw new MovieLoadError(url, `is not a SWF file (${bytes.length} bytes, starts with ${JSON.stringify(signature)})`);
+  }
+}
+
+async function readProbeSafely(movie) {
+  try {
+    const probe = await movie.readProbe();
+    return probe && typeof probe.frame === "number" ? probe : null;
+  } catch {
+    return null;
+  }
+}
+
+async function waitForProbe(movie) {
+  for (;;) {
+    const probe = await readProbeSafely(movie);
+    if (probe) return probe;
+    await sleep(50);
+  }
+}
+
+export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS } = {}) {
+  const url = swfUrl(name);
+  await withTimeout(checkSwf(url), timeoutMs, () => new MovieLoadError(url, `no answer from the server in ${timeoutMs / 1000} s`));
+  const loading = Promise.resolve()
+    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas" }))
+    .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
+  const movie = await withTimeout(loading, timeoutMs,
+    () => new MovieLoadError(url, `the player did not start within ${timeoutMs / 1000} s`));
+  await withTimeout(waitForProbe(movie), timeoutMs,
+    () => new MovieLoadError(url, `the movie loaded but its probe (IkProbe) did not answer within ${timeoutMs / 1000} s`));
+  return movie;
+}
+
+export { readProbeSafely };

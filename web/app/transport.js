@@ -1,0 +1,47 @@
+// Drives one or more movie views from the page's manual clock: play, pause, step one frame, and a
+// steady refresh of the probe readings while playing. One clock for the page keeps compared movies
+// in lockstep.
+
+import { installManualClock } from "/web/lib/clock.js";
+
+const REFRESH_MS = 1000 / 60;
+
+let clock = null;
+export function pageClock() {
+  clock ??= installManualClock();
+  return clock;
+}
+
+export function createTransport(views, { onFrame = () => {} } = {}) {
+  const manual = pageClock();
+  let stepping = false;
+
+  async function refreshAll() {
+    const probes = await Promise.all(views.map((view) => view.refresh()));
+    onFrame(probes);
+    return probes;
+  }
+
+  setInterval(() => { if (manual.playing && !stepping) refreshAll(); }, REFRESH_MS);
+
+  function play() { manual.play(); }
+  function pause() { manual.pause(); }
+  function toggle() { if (manual.playing) pause(); else play(); return manual.playing; }
+
+  // One frame for every loaded movie. movie.stepFrame() advances the shared clock by one frame,
+  // so it is called once, on the first loaded movie; the others ride the same clock.
+  async function step() {
+    if (stepping) return null;
+    stepping = true;
+    try {
+      if (manual.playing) manual.pause();
+      const driver = views.find((view) => view.movie);
+      if (driver) await driver.movie.stepFrame();
+      return await refreshAll();
+    } finally {
+      stepping = false;
+    }
+  }
+
+  return { play, pause, toggle, step, refreshAll, get playing() { return manual.playing; } };
+}
