@@ -55,13 +55,13 @@ export const EXAMPLES = [
     name: "ch14_05", className: "Ch14_05", part: PARTS[1],
     section: "Dragging more segments", figure: "14-3", variant: "50 segments",
     description: "The same drag loop over fifty small segments attached at run time: a long, supple chain.",
-    kind: "drag", params: [numSegmentsParam(50, 200), segLengthParam(20)],
+    kind: "drag", params: [numSegmentsParam(50, 200), segLengthParam(24)],
   },
   {
     name: "ch14_06", className: "Ch14_06", part: PARTS[2],
     section: "Reaching for the mouse", figure: "14-4",
     description: "seg0 turns to the mouse, its wished-for position tx, ty becomes seg1's target, then seg0 is put back on seg1's end.",
-    kind: "reach", params: [segLengthParam(60)], numSegments: 2,
+    kind: "reach", params: [segLengthParam(60)],
   },
   {
     name: "reach_with_reach_function", className: "ReachWithReachFunction", part: PARTS[2],
@@ -77,7 +77,7 @@ export const EXAMPLES = [
   },
   {
     name: "ch14_08", className: "Ch14_08", part: PARTS[2],
-    section: "Reaching for an object", figure: "14-6", variant: "with Adding some interaction",
+    section: "Reaching for an object · Adding some interaction", figure: "14-6",
     description: "The arm reaches for a bouncing ball instead of the mouse and flicks it upward whenever its tip touches it.",
     kind: "reach", target: "ball",
     params: [

@@ -2,7 +2,7 @@
 
 import { el, showFailure } from "./dom.js";
 import { loadHighlighter } from "./hljs.js";
-import { classifyLines, countBookLines } from "./book-lines.js";
+import { classifyLines, countLines } from "./book-lines.js";
 import { splitHighlightedLines } from "./highlight-lines.js";
 
 export function sourceUrl(className) {
@@ -33,6 +33,15 @@ function renderLines(htmlLines, classes) {
   return el("pre", { class: "hljs source-lines" }, rows);
 }
 
+// Opens the panel on the book's lines rather than on the file's header comment.
+function scrollToFirstMarked(container) {
+  const first = container.querySelector(".line-book, .line-from");
+  const head = container.querySelector(".source-head");
+  if (!first) return;
+  const lineHeight = first.getBoundingClientRect().height || 20;
+  container.scrollTop = Math.max(0, first.offsetTop - (head?.offsetHeight ?? 0) - 3 * lineHeight);
+}
+
 export async function showSource(container, className) {
   const url = sourceUrl(className);
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
@@ -41,17 +50,20 @@ export async function showSource(container, className) {
     const normalized = text.replace(/\r\n?/g, "\n").replace(/\n$/, "");
     const { value } = hljs.highlight(normalized, { language: "actionscript" });
     const classes = classifyLines(normalized.split("\n"));
-    const bookLines = countBookLines(classes);
-    const note = bookLines > 0
-      ? `${bookLines} lines marked as the book's listing`
-      : "no book markers in this file: nothing marked";
+    const bookLines = countLines(classes, "book");
+    const carried = countLines(classes, "from");
+    const note = bookLines > 0 ? `${bookLines} lines of the book's listing` : "no book listing marked in this file";
     container.replaceChildren(
       el("div", { class: "source-head" },
         el("a", { href: url, text: url.slice(1) }),
-        el("span", { class: "muted", text: note })),
+        el("span", { class: "legend" },
+          el("span", { class: "swatch book" }), note,
+          carried > 0 ? [el("span", { class: "swatch from" }), "carried over from an earlier file"] : null)),
       renderLines(splitHighlightedLines(value), classes),
     );
     container.dataset.bookLines = String(bookLines);
+    scrollToFirstMarked(container);
+    container.dataset.carriedLines = String(carried);
   } catch (error) {
     showFailure(container, `Could not show ${url.slice(1)}`, error.message);
   }
