@@ -93,6 +93,7 @@ async function main() {
     controls.setEnabled(results.some((result) => result.status === "fulfilled"));
     controls.setPlaying(transport.playing);
   }
+  window.teachAlong = { examples, views, transport };
   await start();
 }
 

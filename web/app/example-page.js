@@ -102,6 +102,8 @@ async function main() {
     history.replaceState(null, "", searchWith(example.params, values, location.search));
     start();
   });
+  // A handle for the browser console and the page's tests: the live views and the transport.
+  window.teachAlong = { example, views: [view], transport };
   await start();
 }
 

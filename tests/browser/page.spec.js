@@ -1,0 +1,437 @@
+// The teach-along pages, driven in Chromium: every page loads and plays, the controls do what they
+// say, parameters reach the movie, overlays sit on the segments, failures are reported on the page,
+// and nothing is fetched from anywhere but the local server.
+//
+// Expected values come from the book (order, figures, segLength, numSegments, grav) and from the
+// test's own arithmetic on the movie's readings, never from the page's code.
+
+import { test, expect } from "@playwright/test";
+import { mkdirSync, readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
+
+// The chapter's examples in the book's order, with the figure each goes with (null: no figure).
+const BOOK = [
+  ["ch14_01", "Ch14_01", "14-1"],
+  ["ch14_02", "Ch14_02", null],
+  ["drag_two_segments_inline", "DragTwoSegmentsInline", null],
+  ["ch14_03", "Ch14_03", null],
+  ["ch14_04", "Ch14_04", "14-2"],
+  ["ch14_05", "Ch14_05", "14-3"],
+  ["ch14_06", "Ch14_06", "14-4"],
+  ["reach_with_reach_function", "ReachWithReachFunction", null],
+  ["ch14_07", "Ch14_07", "14-5"],
+  ["ch14_08", "Ch14_08", "14-6"],
+  ["ch14_09", "Ch14_09", "14-7"],
+  ["law_of_cosines_bend_other", "LawOfCosinesBendOther", null],
+];
+
+// ---------- helpers ----------
+
+// Console errors, uncaught exceptions and any request that leaves the local server.
+function watchProblems(page, { allowFailedLoads = false } = {}) {
+  const problems = [];
+  page.on("console", (message) => {
+    if (message.type() !== "error") return;
+    if (allowFailedLoads && /Failed to load resource/.test(message.text())) return;
+    problems.push(`console error: ${message.text()}`);
+  });
+  page.on("pageerror", (error) => problems.push(`page error: ${error.message}`));
+  page.on("request", (request) => {
+    const url = new URL(request.url());
+    if (!/^https?:$/.test(url.protocol)) return;
+    if (!["127.0.0.1", "localhost", "[::1]"].includes(url.hostname)) problems.push(`network: ${request.url()}`);
+  });
+  return problems;
+}
+
+async function openExample(page, name, search = "") {
+  await page.goto(`/web/example.html?name=${name}${search}`);
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await expect(page.locator("#frame-counter")).toHaveText(/^frame \d+$/);
+}
+
+async function frameCount(page, selector = "#frame-counter") {
+  const text = await page.locator(selector).textContent();
+  const match = /frame (\d+)/.exec(text);
+  if (!match) throw new Error(`no frame number in ${JSON.stringify(text)}`);
+  return Number(match[1]);
+}
+
+async function pause(page) {
+  const toggle = page.locator("#play-pause");
+  if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();
+  await expect(toggle).toHaveAttribute("aria-pressed", "false");
+}
+
+async function step(page, times = 1) {
+  for (let i = 0; i < times; i++) {
+    const before = await frameCount(page);
+    await page.locator("#step").click();
+    await expect.poll(() => frameCount(page)).toBeGreaterThan(before);
+  }
+}
+
+// A fresh reading of the movie through the page's own probe connection.
+function probe(page, index = 0) {
+  return page.evaluate((i) => window.teachAlong.views[i].refresh(), index);
+}
+
+async function stageBox(page, index = 0) {
+  return page.locator(".stage").nth(index).boundingBox();
+}
+
+// Moves the real pointer to movie coordinates (x, y) of the index-th stage.
+async function pointAt(page, x, y, index = 0) {
+  const box = await stageBox(page, index);
+  await page.mouse.move(box.x + x, box.y + y, { steps: 4 });
+}
+
+// The largest overlay alpha within radius r of movie point (x, y) of the index-th stage.
+function overlayAlphaNear(page, x, y, r = 2, index = 0) {
+  return page.evaluate(({ x, y, r, index }) => {
+    const canvas = document.querySelectorAll(".stage .overlay")[index];
+    const ratio = canvas.width / canvas.clientWidth;
+    const context = canvas.getContext("2d");
+    const size = Math.ceil((2 * r + 1) * ratio);
+    const left = Math.round((x - r) * ratio);
+    const top = Math.round((y - r) * ratio);
+    const data = context.getImageData(left, top, size, size).data;
+    let max = 0;
+    for (let i = 3; i < data.length; i += 4) max = Math.max(max, data[i]);
+    return max;
+  }, { x, y, r, index });
+}
+
+const RAD = Math.PI / 180;
+const tipOf = (segment, length) => ({
+  x: segment.x + Math.cos(segment.rotation * RAD) * length,
+  y: segment.y + Math.sin(segment.rotation * RAD) * length,
+});
+const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+
+// The book's lines of an AS2 file, counted here from the file itself.
+function bookLineCount(className) {
+  const lines = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8").split(/\r?\n/);
+  let inside = false;
+  let count = 0;
+  for (const line of lines) {
+    if (/^\s*\/\/ book: begin/.test(line)) inside = true;
+    else if (/^\s*\/\/ book: end/.test(line)) inside = false;
+    else if (inside) count++;
+  }
+  return count;
+}
+
+// ---------- index ----------
+
+test("the index lists every example in the book's order, with its figure, and links to it", async ({ page }) => {
+  const problems = watchProblems(page);
+  await page.goto("/web/index.html");
+  const rows = page.locator("table.catalogue tr[data-example]");
+  await expect(rows).toHaveCount(BOOK.length);
+  expect(await rows.evaluateAll((nodes) => nodes.map((node) => node.dataset.example))).toEqual(BOOK.map(([name]) => name));
+  for (const [index, [, className, figure]] of BOOK.entries()) {
+    const row = rows.nth(index);
+    await expect(row).toContainText(`${className}.as`);
+    if (figure) await expect(row.locator(".figure")).toContainText(figure);
+    else await expect(row.locator(".figure")).toHaveText("—");
+    await expect(row.locator("td").nth(3)).not.toBeEmpty();
+  }
+  await rows.nth(8).locator("a").first().click();
+  await expect(page).toHaveURL(/example\.html\?name=ch14_07$/);
+  await expect(page.locator("h1")).toContainText("Reaching for the mouse");
+  expect(problems).toEqual([]);
+});
+
+// ---------- every example ----------
+
+for (const [name, className] of BOOK) {
+  test(`${name}: the movie plays beside its highlighted source with the book's lines marked`, async ({ page }) => {
+    const problems = watchProblems(page);
+    await openExample(page, name);
+    const size = await page.locator(".stage ruffle-player, .stage ruffle-embed, .stage ruffle-object").first().boundingBox();
+    expect([Math.round(size.width), Math.round(size.height)]).toEqual([550, 400]);
+
+    const first = await frameCount(page);
+    await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 5);
+    const reading = await probe(page);
+    expect(reading.segments.length).toBeGreaterThan(0);
+    await expect(page.locator("table.segments tbody tr")).toHaveCount(reading.segments.length);
+
+    const source = page.locator("#source");
+    await expect(source.locator(".source-lines .line").first()).toBeVisible();
+    expect(await source.locator(".hljs-keyword").count()).toBeGreaterThan(3);
+    await expect(source.locator(".line-book")).toHaveCount(bookLineCount(className));
+    expect(problems).toEqual([]);
+  });
+}
+
+test("the book's listing is what is marked: ch14_01's four lines of onEnterFrame are inside the marks", async ({ page }) => {
+  await openExample(page, "ch14_01");
+  const marked = await page.locator("#source .line-book code").allTextContents();
+  const text = marked.map((line) => line.trim());
+  for (const line of [
+    "var dx:Number = _xmouse - seg0._x;",
+    "var dy:Number = _ymouse - seg0._y;",
+    "var angle:Number = Math.atan2(dy, dx);",
+    "seg0._rotation = angle * 180 / Math.PI;",
+  ]) expect(text).toContain(line);
+  expect(text).not.toContain("static function main(mc:MovieClip):Void");
+});
+
+// ---------- transport ----------
+
+test("pause holds the movie, step advances exactly one frame, play resumes, restart starts over", async ({ page }) => {
+  const problems = watchProblems(page);
+  await openExample(page, "ch14_07");
+  await pointAt(page, 420, 120);
+  await pause(page);
+
+  const held = await frameCount(page);
+  const heldReading = await probe(page);
+  await page.waitForTimeout(800);
+  expect(await frameCount(page)).toBe(held);
+  expect((await probe(page)).frame).toBe(heldReading.frame);
+
+  for (let i = 1; i <= 6; i++) {
+    await page.locator("#step").click();
+    await expect(page.locator("#frame-counter")).toHaveText(`frame ${held + i}`);
+    expect((await probe(page)).frame).toBe(heldReading.frame + i);
+  }
+  await page.waitForTimeout(400);
+  expect(await frameCount(page)).toBe(held + 6);
+
+  await page.locator("#play-pause").click();
+  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(held + 12);
+
+  await page.waitForTimeout(500);
+  const beforeRestart = await frameCount(page);
+  await page.locator("#restart").click();
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  expect(await frameCount(page)).toBeLessThan(beforeRestart);
+  expect(problems).toEqual([]);
+});
+
+test("the keyboard drives the transport: space pauses, → steps one frame", async ({ page }) => {
+  await openExample(page, "ch14_03");
+  await page.locator("h1").click();
+  await page.keyboard.press(" ");
+  await expect(page.locator("#play-pause")).toHaveAttribute("aria-pressed", "false");
+  const held = await frameCount(page);
+  await page.keyboard.press("ArrowRight");
+  await expect(page.locator("#frame-counter")).toHaveText(`frame ${held + 1}`);
+});
+
+// ---------- overlays and the live table ----------
+
+test("overlays sit on the joints, the target points and the reach circle, and switch off", async ({ page }) => {
+  const problems = watchProblems(page);
+  await openExample(page, "ch14_07");
+  const length = 60; // the book's segLength
+  for (const [x, y] of [[430, 110], [150, 320]]) {
+    await pointAt(page, x, y);
+    await pause(page);
+    await step(page, 3);
+    const reading = await probe(page);
+    expect([reading.mouseX, reading.mouseY]).toEqual([x, y]);
+    const [seg0, seg1] = reading.segments;
+
+    // Joints: both pivots and the tip of seg0.
+    for (const point of [seg0, seg1, tipOf(seg0, length)]) {
+      expect(await overlayAlphaNear(page, point.x, point.y)).toBeGreaterThan(150);
+    }
+    // tx, ty as the chapter defines them: t0 from the mouse, t1 from t0.
+    const t0 = { x: x - Math.cos(seg0.rotation * RAD) * length, y: y - Math.sin(seg0.rotation * RAD) * length };
+    const t1 = { x: t0.x - Math.cos(seg1.rotation * RAD) * length, y: t0.y - Math.sin(seg1.rotation * RAD) * length };
+    expect(await overlayAlphaNear(page, t0.x, t0.y, 1)).toBeGreaterThan(150);
+    expect(await overlayAlphaNear(page, t1.x, t1.y, 1)).toBeGreaterThan(150);
+    // The base seg1 reaches 2 × 60 px: the dashed circle shows on most of its points.
+    let onCircle = 0;
+    for (let k = 0; k < 36; k++) {
+      const angle = (k * 10) * RAD;
+      const alpha = await overlayAlphaNear(page, seg1.x + Math.cos(angle) * 120, seg1.y + Math.sin(angle) * 120, 1.5);
+      if (alpha > 100) onCircle++;
+    }
+    expect(onCircle).toBeGreaterThan(18);
+
+    // The table shows the same reading.
+    const cells = await page.locator("table.segments tbody tr").first().locator("td").allTextContents();
+    expect(Number(cells[1])).toBeCloseTo(seg0.x, 2);
+    expect(Number(cells[2])).toBeCloseTo(seg0.y, 2);
+    expect(Number(cells[3])).toBeCloseTo(seg0.rotation, 3);
+    await page.locator("#play-pause").click();
+  }
+
+  await pause(page);
+  const reading = await probe(page);
+  for (const layer of ["joints", "targets", "circle"]) await page.locator(`#overlay-${layer}`).uncheck();
+  for (const point of [reading.segments[0], reading.segments[1], tipOf(reading.segments[0], length)]) {
+    expect(await overlayAlphaNear(page, point.x, point.y)).toBe(0);
+  }
+  await page.locator("#overlay-joints").check();
+  expect(await overlayAlphaNear(page, reading.segments[1].x, reading.segments[1].y)).toBeGreaterThan(150);
+  expect(problems).toEqual([]);
+});
+
+test("a dragged chain offers joints only: no fixed base, no tx, ty", async ({ page }) => {
+  await openExample(page, "ch14_04");
+  await expect(page.locator("#overlay-joints")).toBeEnabled();
+  await expect(page.locator("#overlay-targets")).toBeDisabled();
+  await expect(page.locator("#overlay-circle")).toBeDisabled();
+  await pointAt(page, 300, 150);
+  await pause(page);
+  await step(page, 2);
+  const reading = await probe(page);
+  expect(reading.segments).toHaveLength(6);
+  for (const segment of reading.segments) expect(await overlayAlphaNear(page, segment.x, segment.y)).toBeGreaterThan(150);
+});
+
+// ---------- parameters ----------
+
+test("numSegments and segLength reach ch14_07 through FlashVars and show in the URL", async ({ page }) => {
+  const problems = watchProblems(page);
+  await openExample(page, "ch14_07");
+  expect((await probe(page)).segments).toHaveLength(2);
+
+  await page.locator("#param-numSegments").fill("4");
+  await page.locator("#param-segLength").fill("40");
+  await page.locator("#apply-params").click();
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await expect(page).toHaveURL(/numSegments=4/);
+  await expect(page).toHaveURL(/segLength=40/);
+
+  await pointAt(page, 470, 60);
+  await pause(page);
+  await step(page, 4);
+  const reading = await probe(page);
+  expect(reading.segments).toHaveLength(4);
+  await expect(page.locator("table.segments tbody tr")).toHaveCount(4);
+  // position() puts each pivot segLength from the next one up the chain (twips: ±0.1 px).
+  for (let i = 0; i < 3; i++) {
+    expect(Math.abs(distance(reading.segments[i], reading.segments[i + 1]) - 40)).toBeLessThan(0.15);
+  }
+
+  await page.locator("#book-params").click();
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await expect(page).not.toHaveURL(/numSegments=/);
+  expect((await probe(page)).segments).toHaveLength(2);
+  expect(problems).toEqual([]);
+});
+
+test("ch14_05 attaches as many segments as numSegments asks, 50 by the book", async ({ page }) => {
+  await openExample(page, "ch14_05");
+  expect((await probe(page)).segments).toHaveLength(50);
+  await openExample(page, "ch14_05", "&numSegments=12");
+  await expect(page.locator("#param-numSegments")).toHaveValue("12");
+  expect((await probe(page)).segments).toHaveLength(12);
+});
+
+// The ball gains grav in vertical speed every frame until it bounces or the arm flicks it:
+// the second difference of its _y is grav (give or take the twip truncation of _y).
+async function ballAcceleration(page) {
+  await pause(page);
+  const ys = [];
+  for (let i = 0; i < 4; i++) {
+    await step(page);
+    ys.push((await probe(page)).ball.y);
+  }
+  return [ys[2] - 2 * ys[1] + ys[0], ys[3] - 2 * ys[2] + ys[1]];
+}
+
+test("grav reaches ch14_08's ball through FlashVars", async ({ page }) => {
+  await openExample(page, "ch14_08");
+  for (const a of await ballAcceleration(page)) expect(Math.abs(a - 0.5)).toBeLessThan(0.15);
+  await openExample(page, "ch14_08", "&grav=2");
+  for (const a of await ballAcceleration(page)) expect(Math.abs(a - 2)).toBeLessThan(0.15);
+});
+
+// ---------- failures are reported on the page ----------
+
+test("a missing SWF is named on the page with the HTTP status", async ({ page }) => {
+  watchProblems(page, { allowFailedLoads: true });
+  await page.route("**/swf/ch14_02.swf", (route) => route.fulfill({ status: 404, body: "not here" }));
+  await page.goto("/web/example.html?name=ch14_02");
+  const message = page.locator(".stage .stage-message");
+  await expect(message).toContainText("swf/ch14_02.swf", { timeout: 10000 });
+  await expect(message).toContainText("404");
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "failed");
+  await expect(page.locator("#frame-counter")).toHaveText("not loaded");
+});
+
+test("a file that is not a SWF is reported as such", async ({ page }) => {
+  await page.route("**/swf/ch14_03.swf", (route) => route.fulfill({ status: 200, body: "<html>oops</html>" }));
+  await page.goto("/web/example.html?name=ch14_03");
+  await expect(page.locator(".stage .stage-message")).toContainText("is not a SWF file", { timeout: 10000 });
+});
+
+test("a SWF that never arrives ends in a timeout message, not a blank page", async ({ page }) => {
+  await page.route("**/swf/ch14_04.swf", () => { /* never answered */ });
+  await page.goto("/web/example.html?name=ch14_04&timeout=1500");
+  const message = page.locator(".stage .stage-message");
+  await expect(message).toContainText("swf/ch14_04.swf", { timeout: 10000 });
+  await expect(message).toContainText("1.5 s");
+});
+
+test("a missing AS2 file is named in the code panel while the movie still plays", async ({ page }) => {
+  watchProblems(page, { allowFailedLoads: true });
+  await page.route("**/as2/Ch14_06.as", (route) => route.fulfill({ status: 404, body: "" }));
+  await openExample(page, "ch14_06");
+  await expect(page.locator("#source .failure")).toContainText("as2/Ch14_06.as");
+  await expect(page.locator("#source .failure")).toContainText("404");
+});
+
+test("an unknown example name says which names exist", async ({ page }) => {
+  await page.goto("/web/example.html?name=ch14_99");
+  await expect(page.locator(".failure")).toContainText('No example named "ch14_99"');
+  await expect(page.locator(".failure")).toContainText("law_of_cosines_bend_other");
+});
+
+// ---------- comparison ----------
+
+test("the comparison view feeds one pointer to both movies at the same stage coordinates", async ({ page }) => {
+  const problems = watchProblems(page);
+  await page.goto("/web/compare.html?a=ch14_07&b=ch14_09");
+  await expect(page.locator(".stage[data-state=ready]")).toHaveCount(2, { timeout: 30000 });
+  await expect(page.locator("#frame-a")).toHaveText(/frame \d+/);
+
+  for (const [side, x, y] of [[0, 120, 90], [1, 430, 310], [0, 275, 200]]) {
+    await pointAt(page, x, y, side);
+    await pause(page);
+    const before = await probe(page, 0);
+    await page.locator("#step").click();
+    await expect.poll(async () => (await probe(page, 0)).frame).toBe(before.frame + 1);
+    const [a, b] = [await probe(page, 0), await probe(page, 1)];
+    expect([a.mouseX, a.mouseY]).toEqual([x, y]);
+    expect([b.mouseX, b.mouseY]).toEqual([x, y]);
+    await page.locator("#play-pause").click();
+  }
+
+  // Both bases sit at the same place, so a reachable point is touched by both tips; the two methods
+  // pick different elbows, which the seg0 pivots show.
+  await pointAt(page, 330, 150, 0);
+  await pause(page);
+  for (let i = 0; i < 30; i++) await page.locator("#step").click();
+  const [a, b] = [await probe(page, 0), await probe(page, 1)];
+  const cursor = { x: 330, y: 150 };
+  if (distance(a.segments[1], cursor) < 110 && distance(b.segments[1], cursor) < 110) {
+    expect(distance(tipOf(b.segments[0], 60), cursor)).toBeLessThan(1);
+  }
+  expect(problems).toEqual([]);
+});
+
+// ---------- screenshot for the README ----------
+
+test("screenshot for the README (TEACH_ALONG_SCREENSHOT=1)", async ({ page }) => {
+  test.skip(!process.env.TEACH_ALONG_SCREENSHOT, "set TEACH_ALONG_SCREENSHOT=1 to write docs/teach-along.png");
+  await page.setViewportSize({ width: 1280, height: 860 });
+  await openExample(page, "ch14_07", "&numSegments=3");
+  await pointAt(page, 450, 130);
+  await page.waitForTimeout(1500);
+  await pause(page);
+  mkdirSync(join(ROOT, "docs"), { recursive: true });
+  await page.mouse.move(5, 5);
+  await page.screenshot({ path: join(ROOT, "docs", "teach-along.png") });
+});
