@@ -28,6 +28,9 @@ const BOOK = [
   ["law_of_cosines_bend_other", "LawOfCosinesBendOther", null],
 ];
 
+// The pages are laid out for a desktop window: the movie and the code side by side.
+test.use({ viewport: { width: 1280, height: 900 } });
+
 // ---------- helpers ----------
 
 // Console errors, uncaught exceptions and any request that leaves the local server.

@@ -31,6 +31,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   }
 
   function unload() {
+    movie?.destroy?.();
     movie = null;
     probe = null;
     host.replaceChildren();

@@ -1,6 +1,6 @@
 // Loads one example's SWF into its stage box and fails loudly: a missing file, a file that is not a
 // SWF, a player that never comes up or a probe that never answers all end in a message on the page
-// naming the file and what went wrong, after at most timeoutMs.
+// naming the file and what went wrong, after at most timeoutMs (per stage: fetch, then start).
 
 import { loadMovie } from "/web/lib/movie.js";
 import { STAGE } from "/web/examples.js";
@@ -27,8 +27,6 @@ function withTimeout(promise, ms, onTimeout) {
   return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
 }
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
-
 // Checks the file before handing it to Ruffle, whose own failures are less specific.
 async function checkSwf(url) {
   let response;
@@ -54,24 +52,16 @@ async function readProbeSafely(movie) {
   }
 }
 
-async function waitForProbe(movie) {
-  for (;;) {
-    const probe = await readProbeSafely(movie);
-    if (probe) return probe;
-    await sleep(50);
-  }
-}
-
 export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS } = {}) {
   const url = swfUrl(name);
   await withTimeout(checkSwf(url), timeoutMs, () => new MovieLoadError(url, `no answer from the server in ${timeoutMs / 1000} s`));
   const loading = Promise.resolve()
     .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas" }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
+  // loadMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,
-    () => new MovieLoadError(url, `the player did not start within ${timeoutMs / 1000} s`));
-  await withTimeout(waitForProbe(movie), timeoutMs,
-    () => new MovieLoadError(url, `the movie loaded but its probe (IkProbe) did not answer within ${timeoutMs / 1000} s`));
+    () => new MovieLoadError(url, `the player or its probe (IkProbe) did not start within ${timeoutMs / 1000} s`));
+  if (!(await readProbeSafely(movie))) throw new MovieLoadError(url, "the movie's probe (IkProbe) gives no reading");
   return movie;
 }
 
