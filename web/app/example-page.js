@@ -4,16 +4,17 @@ import { EXAMPLES, bookSegLength, exampleIndex, exampleTitle, exampleUrl, figure
 import { el, query, showFailure } from "./dom.js";
 import { createControls } from "./controls.js";
 import { overlaysFor } from "./geometry.js";
+import { STYLE } from "./overlay.js";
 import { createMovieView } from "./movie-view.js";
 import { createParamsForm, flashvarsFor, paramsFromSearch, searchWith } from "./params.js";
 import { showSource } from "./source.js";
 import { createTransport, pageClock } from "./transport.js";
 
 const OVERLAY_LAYERS = [
-  { name: "joints", label: "joints" },
-  { name: "targets", label: "target points (tx, ty)" },
-  { name: "circle", label: "reach circle of the base" },
-  { name: "pointer", label: "pointer as the movie sees it" },
+  { name: "joints", label: "joints", color: STYLE.joint },
+  { name: "targets", label: "target points (tx, ty)", color: STYLE.target },
+  { name: "circle", label: "reach circle of the base", color: STYLE.circle },
+  { name: "pointer", label: "pointer as the movie sees it", color: STYLE.pointer },
 ];
 
 function renderHeader(example) {
@@ -37,14 +38,16 @@ function renderHeader(example) {
 
 function renderOverlayToggles(container, example, view) {
   const meaningful = overlaysFor(example.kind);
-  const boxes = OVERLAY_LAYERS.map(({ name, label }) => {
+  const boxes = OVERLAY_LAYERS.map(({ name, label: plain, color }) => {
+    const label = name === "targets" && example.kind === "cosines" ? "target point and side c" : plain;
     const available = meaningful[name] ?? true;
     const box = el("input", { type: "checkbox", id: `overlay-${name}`, "data-layer": name,
       checked: available && view.overlay.layers[name], disabled: !available });
     view.overlay.setLayer(name, box.checked);
     box.addEventListener("change", () => view.overlay.setLayer(name, box.checked));
     return el("label", { class: available ? "" : "unavailable",
-      title: available ? "" : "a dragged chain has no fixed base and no tx, ty" }, box, label);
+      title: available ? "" : "a dragged chain has no fixed base and no tx, ty" },
+    box, el("span", { class: "dot", style: `background:${color}` }), label);
   });
   container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...boxes);
 }

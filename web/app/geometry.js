@@ -24,7 +24,7 @@ export function reachTargets(segments, target, length) {
   for (const segment of segments) {
     const angle = segment.rotation * RAD;
     const point = { x: aim.x - Math.cos(angle) * length, y: aim.y - Math.sin(angle) * length };
-    targets.push({ aim, point });
+    targets.push({ aim, point, label: segments.length > 1 ? `t${targets.length}` : "tx, ty" });
     aim = point;
   }
   return targets;
@@ -37,7 +37,7 @@ export function cosinesTarget(base, target, length) {
   const dist = Math.sqrt(dx * dx + dy * dy);
   const c = Math.min(dist, 2 * length);
   const scale = dist === 0 ? 0 : c / dist;
-  return { aim: target, point: { x: base.x + dx * scale, y: base.y + dy * scale } };
+  return { aim: target, point: { x: base.x + dx * scale, y: base.y + dy * scale }, label: "target" };
 }
 
 // A fixed base can only reach as far as the whole chain is long.
@@ -52,7 +52,7 @@ export function overlayModel(kind, probe, length, targetSource = "mouse") {
   const segments = probe.segments ?? [];
   const mouse = { x: probe.mouseX, y: probe.mouseY };
   const target = targetSource === "ball" && probe.ball ? { x: probe.ball.x, y: probe.ball.y } : mouse;
-  const model = { joints: joints(segments, length), bones: [], targets: [], circle: null };
+  const model = { joints: joints(segments, length), bones: [], targets: [], circle: null, side: null };
   model.bones = segments.map((segment) => ({ from: segment, to: segmentEnd(segment, length) }));
   if (kind === "rotate") {
     model.targets = reachTargets(segments.slice(0, 1), target, length);
@@ -62,6 +62,7 @@ export function overlayModel(kind, probe, length, targetSource = "mouse") {
     model.circle = reachCircle(segments, length);
   } else if (kind === "cosines" && segments.length >= 2) {
     model.targets = [cosinesTarget(segments[1], target, length)];
+    model.side = { from: segments[1], to: model.targets[0].point };
     model.circle = reachCircle(segments.slice(0, 2), length);
   }
   return model;

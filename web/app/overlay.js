@@ -3,7 +3,7 @@
 
 import { overlayModel } from "./geometry.js";
 
-const STYLE = {
+export const STYLE = {
   bone: "rgba(40, 40, 40, 0.55)",
   joint: "#e8590c",
   tip: "#c2255c",
@@ -30,6 +30,7 @@ export function createOverlay(canvas, { width, height }) {
     const model = overlayModel(kind, probe, length, targetSource);
     if (layers.circle && model.circle) drawCircle(context, model.circle);
     if (layers.joints) drawJoints(context, model);
+    if (layers.targets && model.side) drawSide(context, model.side);
     if (layers.targets) drawTargets(context, model.targets);
     if (layers.pointer) drawPointer(context, { x: probe.mouseX, y: probe.mouseY });
     canvas.dataset.drawnFrame = String(probe.frame);
@@ -58,6 +59,22 @@ function drawCircle(context, circle) {
   context.restore();
 }
 
+// Side c of the law-of-cosines triangle: from the fixed base to where the free end is sent.
+function drawSide(context, { from, to }) {
+  context.save();
+  context.strokeStyle = STYLE.target;
+  context.lineWidth = 1;
+  context.setLineDash([3, 4]);
+  context.beginPath();
+  context.moveTo(from.x, from.y);
+  context.lineTo(to.x, to.y);
+  context.stroke();
+  context.fillStyle = STYLE.target;
+  context.font = "italic 12px Georgia, serif";
+  context.fillText("c", (from.x + to.x) / 2 + 5, (from.y + to.y) / 2 + 12);
+  context.restore();
+}
+
 function drawJoints(context, model) {
   context.save();
   context.strokeStyle = STYLE.bone;
@@ -83,10 +100,10 @@ function drawTargets(context, targets) {
   context.fillStyle = STYLE.target;
   context.lineWidth = 1.5;
   context.font = "11px system-ui, sans-serif";
-  targets.forEach(({ point }, index) => {
+  for (const { point, label } of targets) {
     cross(context, point, 5);
-    context.fillText(targets.length > 1 ? `t${index}` : "tx, ty", point.x + 6, point.y - 6);
-  });
+    context.fillText(label, point.x + 6, point.y - 6);
+  }
   context.restore();
 }
 
