@@ -82,6 +82,7 @@ export const EXAMPLES = [
     kind: "reach", target: "ball",
     params: [
       numSegmentsParam(2), segLengthParam(60),
+      { name: "vx", label: "vx", default: 5, min: -30, max: 30, step: 0.5 },
       { name: "grav", label: "grav", default: 0.5, min: -2, max: 2, step: 0.05 },
       { name: "bounce", label: "bounce", default: -0.9, min: -1.5, max: 0, step: 0.05 },
     ],

@@ -332,23 +332,24 @@ test("ch14_05 attaches as many segments as numSegments asks, 50 by the book", as
   expect((await probe(page)).segments).toHaveLength(12);
 });
 
-// The ball gains grav in vertical speed every frame until it bounces or the arm flicks it:
-// the second difference of its _y is grav (give or take the twip truncation of _y).
-async function ballAcceleration(page) {
+// Until it bounces or the arm flicks it, the ball's vy grows by exactly grav each frame (vy is the
+// timeline's own Number, not rounded like _y). The ball starts high on the left, far from the arm.
+async function vyGains(page) {
   await pause(page);
-  const ys = [];
+  const vys = [];
   for (let i = 0; i < 4; i++) {
     await step(page);
-    ys.push((await probe(page)).ball.y);
+    vys.push((await probe(page)).ball.vy);
   }
-  return [ys[2] - 2 * ys[1] + ys[0], ys[3] - 2 * ys[2] + ys[1]];
+  return vys.slice(1).map((vy, i) => vy - vys[i]);
 }
 
 test("grav reaches ch14_08's ball through FlashVars", async ({ page }) => {
   await openExample(page, "ch14_08");
-  for (const a of await ballAcceleration(page)) expect(Math.abs(a - 0.5)).toBeLessThan(0.15);
+  for (const gain of await vyGains(page)) expect(gain).toBeCloseTo(0.5, 9);
   await openExample(page, "ch14_08", "&grav=2");
-  for (const a of await ballAcceleration(page)) expect(Math.abs(a - 2)).toBeLessThan(0.15);
+  await expect(page.locator("#param-grav")).toHaveValue("2");
+  for (const gain of await vyGains(page)) expect(gain).toBeCloseTo(2, 9);
 });
 
 // ---------- failures are reported on the page ----------
@@ -418,10 +419,12 @@ test("the comparison view feeds one pointer to both movies at the same stage coo
   await pause(page);
   for (let i = 0; i < 30; i++) await page.locator("#step").click();
   const [a, b] = [await probe(page, 0), await probe(page, 1)];
+  // (330, 150) is 74 px from ch14_09's base at (275, 200), inside its 120 px reach: the law of cosines
+  // puts the tip on the pointer (to the twip rounding of seg0's _x, _y).
   const cursor = { x: 330, y: 150 };
-  if (distance(a.segments[1], cursor) < 110 && distance(b.segments[1], cursor) < 110) {
-    expect(distance(tipOf(b.segments[0], 60), cursor)).toBeLessThan(1);
-  }
+  expect(distance(b.segments[1], cursor)).toBeLessThan(120);
+  expect(distance(tipOf(b.segments[0], 60), cursor)).toBeLessThan(0.2);
+  expect(a.segments).toHaveLength(2);
   expect(problems).toEqual([]);
 });
 

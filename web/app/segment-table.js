@@ -37,7 +37,7 @@ export function createSegmentTable(container) {
       cells[3].textContent = formatNumber(segment.rotation, 3);
     });
     ball.textContent = probe?.ball
-      ? `ball: _x ${formatNumber(probe.ball.x, 2)}, _y ${formatNumber(probe.ball.y, 2)}`
+      ? `ball: _x ${formatNumber(probe.ball.x, 2)}, _y ${formatNumber(probe.ball.y, 2)}, vx ${formatNumber(probe.ball.vx, 3)}, vy ${formatNumber(probe.ball.vy, 3)}`
       : "";
   }
 
