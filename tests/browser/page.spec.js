@@ -9,6 +9,9 @@ import { test, expect } from "@playwright/test";
 import { mkdirSync, readFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
+import { classifyLines } from "../../web/app/book-lines.js";
+import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
+import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 
@@ -127,6 +130,38 @@ function bookLineCount(className) {
   }
   return count;
 }
+
+// ---------- the page's pure parts, without a browser ----------
+
+test("book markers: regions, carried-over code, and files without or with broken markers", () => {
+  const lines = [
+    "class A {", "// book: begin", "x", "y", "// book: end", "  // from ch14_03: begin", "z", "  // from ch14_03: end", "}",
+  ];
+  expect(classifyLines(lines)).toEqual([null, "marker", "book", "book", "marker", "marker", "from", "marker", null]);
+  expect(classifyLines(["a", "b"])).toEqual([null, null]);
+  expect(classifyLines(["//BOOK:Begin", "a", "b"])).toEqual(["marker", "book", "book"]);
+  expect(classifyLines(["// book: end", "a"])).toEqual([null, null]);
+});
+
+test("highlighted HTML splits into lines that each close the spans they open", () => {
+  const html = '<span class="c">/* one\ntwo */</span> x\n<span class="k">var</span> y';
+  expect(splitHighlightedLines(html)).toEqual([
+    '<span class="c">/* one</span>',
+    '<span class="c">two */</span> x',
+    '<span class="k">var</span> y',
+  ]);
+});
+
+test("tx, ty climb the chain as the chapter computes them", () => {
+  // seg0 at (100, 0) pointing right at the target (160, 0); seg1 at (40, 0), also pointing right.
+  const segments = [{ x: 100, y: 0, rotation: 0 }, { x: 40, y: 0, rotation: 0 }];
+  const targets = reachTargets(segments, { x: 160, y: 0 }, 60);
+  expect(targets.map(({ point }) => [point.x, point.y])).toEqual([[100, 0], [40, 0]]);
+  const turned = reachTargets([{ x: 0, y: 0, rotation: 90 }], { x: 0, y: 100 }, 60);
+  expect(turned[0].point.x).toBeCloseTo(0, 9);
+  expect(turned[0].point.y).toBeCloseTo(40, 9);
+  expect(reachCircle(segments, 60)).toEqual({ x: 40, y: 0, r: 120 });
+});
 
 // ---------- index ----------
 
