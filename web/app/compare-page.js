@@ -90,7 +90,8 @@ async function main() {
     controls.setEnabled(false);
     transport.play();
     const results = await Promise.allSettled(views.map((view) => view.load()));
-    controls.setEnabled(results.some((result) => result.status === "fulfilled"));
+    if (results.some((result) => result.status === "fulfilled")) controls.setEnabled(true);
+    else controls.setRetryOnly();
     controls.setPlaying(transport.playing);
   }
   window.teachAlong = { examples, views, transport };

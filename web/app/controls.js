@@ -30,5 +30,12 @@ export function createControls(container, { onToggle, onStep, onRestart }) {
     for (const button of [toggle, step, restart]) button.disabled = !enabled;
   }
 
-  return { setPlaying, setFrame, setEnabled };
+  // After a failed load only a retry makes sense.
+  function setRetryOnly() {
+    setEnabled(false);
+    restart.disabled = false;
+  }
+
+  setPlaying(false);
+  return { setPlaying, setFrame, setEnabled, setRetryOnly };
 }

@@ -31,7 +31,7 @@ function renderHeader(example) {
     el("h1", {}, exampleTitle(example)),
     el("p", { class: "meta" },
       el("span", { class: "tag", text: example.name }), " ",
-      el("span", { text: `${example.part} · ${figureLabel(example)}` })),
+      el("span", { text: `${example.part} · ${example.figure ? figureLabel(example) : "no figure in the book"}` })),
     el("p", { class: "description", text: example.description }),
   );
 }
@@ -97,6 +97,7 @@ async function main() {
       controls.setPlaying(transport.playing);
     } catch {
       controls.setFrame("not loaded");
+      controls.setRetryOnly();
     }
   }
 

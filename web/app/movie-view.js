@@ -58,7 +58,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
       stage.dataset.state = "failed";
       message.hidden = false;
       message.className = "stage-message error";
-      showFailure(message, `Could not play swf/${example.name}.swf`, error.message);
+      showFailure(message, `Could not play swf/${example.name}.swf`, error.detail ?? error.message);
       throw error;
     }
   }
