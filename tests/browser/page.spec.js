@@ -468,8 +468,8 @@ test("the comparison view feeds one pointer to both movies at the same stage coo
 test("screenshot for the README (TEACH_ALONG_SCREENSHOT=1)", async ({ page }) => {
   test.skip(!process.env.TEACH_ALONG_SCREENSHOT, "set TEACH_ALONG_SCREENSHOT=1 to write docs/teach-along.png");
   await page.setViewportSize({ width: 1280, height: 860 });
-  await openExample(page, "ch14_07", "&numSegments=3");
-  await pointAt(page, 450, 130);
+  await openExample(page, "ch14_07");
+  await pointAt(page, 410, 120);
   await page.waitForTimeout(1500);
   await pause(page);
   mkdirSync(join(ROOT, "docs"), { recursive: true });

@@ -79,7 +79,7 @@ async function main() {
 
   const transport = createTransport(views);
   const controls = createControls(document.getElementById("controls"), {
-    onToggle: () => controls.setPlaying(transport.toggle()),
+    onToggle: async () => controls.setPlaying(await transport.toggle()),
     onStep: async () => { await transport.step(); controls.setPlaying(false); },
     onRestart: () => start(),
   });

@@ -81,7 +81,7 @@ async function main() {
     onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
   });
   const controls = createControls(document.getElementById("controls"), {
-    onToggle: () => controls.setPlaying(transport.toggle()),
+    onToggle: async () => controls.setPlaying(await transport.toggle()),
     onStep: async () => { await transport.step(); controls.setPlaying(false); },
     onRestart: () => start(),
   });

@@ -25,8 +25,12 @@ export function createTransport(views, { onFrame = () => {} } = {}) {
   setInterval(() => { if (manual.playing && !stepping) refreshAll(); }, REFRESH_MS);
 
   function play() { manual.play(); }
-  function pause() { manual.pause(); }
-  function toggle() { if (manual.playing) pause(); else play(); return manual.playing; }
+  // Pausing reads the movies once more, so what the page shows is the frame the movie holds.
+  async function pause() { manual.pause(); await refreshAll(); }
+  async function toggle() {
+    if (manual.playing) await pause(); else play();
+    return manual.playing;
+  }
 
   // One frame for every loaded movie. movie.stepFrame() advances the shared clock by one frame,
   // so it is called once, on the first loaded movie; the others ride the same clock.
