@@ -329,34 +329,44 @@ test("a dragged chain offers joints only: no fixed base, no tx, ty", async ({ pa
 
 // ---------- parameters ----------
 
-test("numSegments and segLength reach ch14_07 through FlashVars and show in the URL", async ({ page }) => {
-  const problems = watchProblems(page);
-  await openExample(page, "ch14_07");
-  expect((await probe(page)).segments).toHaveLength(2);
-
-  await page.locator("#param-numSegments").fill("4");
-  await page.locator("#param-segLength").fill("40");
+async function applyParams(page, values) {
+  for (const [name, value] of Object.entries(values)) await page.locator(`#param-${name}`).fill(String(value));
   await page.locator("#apply-params").click();
   await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
-  await expect(page).toHaveURL(/numSegments=4/);
-  await expect(page).toHaveURL(/segLength=40/);
+}
 
+test("segLength reaches ch14_07 through FlashVars: position() puts the pivots that far apart", async ({ page }) => {
+  const problems = watchProblems(page);
+  await openExample(page, "ch14_07");
+  await applyParams(page, { segLength: 40 });
+  await expect(page).toHaveURL(/segLength=40/);
   await pointAt(page, 470, 60);
   await pause(page);
   await step(page, 4);
   const reading = await probe(page);
-  expect(reading.segments).toHaveLength(4);
-  await expect(page.locator("table.segments tbody tr")).toHaveCount(4);
-  // position() puts each pivot segLength from the next one up the chain (twips: ±0.1 px).
-  for (let i = 0; i < 3; i++) {
-    expect(Math.abs(distance(reading.segments[i], reading.segments[i + 1]) - 40)).toBeLessThan(0.15);
-  }
+  // seg0's pivot sits segLength from seg1's (to the twip rounding of _x, _y: ±0.1 px).
+  expect(Math.abs(distance(reading.segments[0], reading.segments[1]) - 40)).toBeLessThan(0.15);
 
   await page.locator("#book-params").click();
   await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
-  await expect(page).not.toHaveURL(/numSegments=/);
-  expect((await probe(page)).segments).toHaveLength(2);
+  await expect(page).not.toHaveURL(/segLength=/);
+  await pointAt(page, 470, 60);
+  await pause(page);
+  await step(page, 4);
+  const book = await probe(page);
+  expect(Math.abs(distance(book.segments[0], book.segments[1]) - 60)).toBeLessThan(0.15);
   expect(problems).toEqual([]);
+});
+
+test("numSegments reaches ch14_07 through FlashVars: the arm gets that many segments", async ({ page }) => {
+  await openExample(page, "ch14_07");
+  expect((await probe(page)).segments).toHaveLength(2);
+  await applyParams(page, { numSegments: 4 });
+  await expect(page).toHaveURL(/numSegments=4/);
+  await pause(page);
+  await step(page, 2);
+  expect((await probe(page)).segments).toHaveLength(4);
+  await expect(page.locator("table.segments tbody tr")).toHaveCount(4);
 });
 
 test("ch14_05 attaches as many segments as numSegments asks, 50 by the book", async ({ page }) => {
@@ -467,12 +477,19 @@ test("the comparison view feeds one pointer to both movies at the same stage coo
 
 test("screenshot for the README (TEACH_ALONG_SCREENSHOT=1)", async ({ page }) => {
   test.skip(!process.env.TEACH_ALONG_SCREENSHOT, "set TEACH_ALONG_SCREENSHOT=1 to write docs/teach-along.png");
-  await page.setViewportSize({ width: 1280, height: 860 });
+  await page.setViewportSize({ width: 1280, height: 960 });
   await openExample(page, "ch14_07");
-  await pointAt(page, 410, 120);
-  await page.waitForTimeout(1500);
+  await page.locator("#overlay-pointer").check();
+  // Caught while the pointer sweeps across the arm's reach, so tx, ty and the joints are apart.
+  await pointAt(page, 300, 90);
+  await page.waitForTimeout(800);
   await pause(page);
+  const box = await stageBox(page);
+  for (let i = 0; i <= 6; i++) {
+    await page.mouse.move(box.x + 300 + i * 12, box.y + 90 + i * 14);
+    await page.locator("#step").click();
+  }
   mkdirSync(join(ROOT, "docs"), { recursive: true });
-  await page.mouse.move(5, 5);
+  await page.mouse.move(box.x + 700, box.y + 560);
   await page.screenshot({ path: join(ROOT, "docs", "teach-along.png") });
 });

@@ -29,9 +29,9 @@ export function createOverlay(canvas, { width, height }) {
     if (!probe) return null;
     const model = overlayModel(kind, probe, length, targetSource);
     if (layers.circle && model.circle) drawCircle(context, model.circle);
-    if (layers.joints) drawJoints(context, model);
     if (layers.targets && model.side) drawSide(context, model.side);
     if (layers.targets) drawTargets(context, model.targets);
+    if (layers.joints) drawJoints(context, model);
     if (layers.pointer) drawPointer(context, { x: probe.mouseX, y: probe.mouseY });
     canvas.dataset.drawnFrame = String(probe.frame);
     return model;
@@ -71,7 +71,7 @@ function drawSide(context, { from, to }) {
   context.stroke();
   context.fillStyle = STYLE.target;
   context.font = "italic 12px Georgia, serif";
-  context.fillText("c", (from.x + to.x) / 2 + 5, (from.y + to.y) / 2 + 12);
+  haloText(context, "c", (from.x + to.x) / 2 + 5, (from.y + to.y) / 2 + 12);
   context.restore();
 }
 
@@ -99,12 +99,23 @@ function drawTargets(context, targets) {
   context.strokeStyle = STYLE.target;
   context.fillStyle = STYLE.target;
   context.lineWidth = 1.5;
-  context.font = "11px system-ui, sans-serif";
+  context.font = "600 11px system-ui, sans-serif";
+  context.lineJoin = "round";
   for (const { point, label } of targets) {
-    cross(context, point, 5);
-    context.fillText(label, point.x + 6, point.y - 6);
+    cross(context, point, 6);
+    haloText(context, label, point.x + 8, point.y - 8);
   }
   context.restore();
+}
+
+// Labels stay readable over the movie's own drawing.
+function haloText(context, text, x, y) {
+  context.save();
+  context.strokeStyle = "rgba(255, 255, 255, 0.9)";
+  context.lineWidth = 3;
+  context.strokeText(text, x, y);
+  context.restore();
+  context.fillText(text, x, y);
 }
 
 function drawPointer(context, point) {
