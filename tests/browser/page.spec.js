@@ -202,6 +202,12 @@ for (const [name, className] of BOOK) {
     const source = page.locator("#source");
     await expect(source.locator(".source-lines .line").first()).toBeVisible();
     expect(await source.locator(".hljs-keyword").count()).toBeGreaterThan(3);
+    // The highlighter's theme is loaded: keywords are not in the plain text colour.
+    const colours = await source.evaluate((node) => [
+      getComputedStyle(node.querySelector(".hljs-keyword")).color,
+      getComputedStyle(node.querySelector(".source-lines")).color,
+    ]);
+    expect(colours[0]).not.toBe(colours[1]);
     await expect(source.locator(".line-book")).toHaveCount(bookLineCount(className));
     expect(problems).toEqual([]);
   });

@@ -7,6 +7,7 @@ import { segmentEnd } from "./geometry.js";
 import { createMovieView } from "./movie-view.js";
 import { mirrorPointer } from "./pointer-mirror.js";
 import { formatNumber } from "./segment-table.js";
+import { showSource } from "./source.js";
 import { createTransport, pageClock } from "./transport.js";
 
 const DEFAULT_PAIR = { a: "ch14_07", b: "ch14_09" };
@@ -34,14 +35,28 @@ function column(example, side) {
   const tip = el("p", { class: "tip muted", id: `tip-${side}` });
   const node = el("section", { class: "compare-column", id: `column-${side}` },
     el("h2", {}, el("a", { href: exampleUrl(example.name) }, exampleTitle(example))),
-    el("p", { class: "meta" }, el("span", { class: "tag", text: example.name }), ` ${figureLabel(example)} · `, frame),
+    el("p", { class: "meta" }, el("span", { class: "tag", text: example.name }), ` ${example.figure ? figureLabel(example) : "no figure"} · `, frame),
     view.stage, tip,
-    el("details", { class: "panel" }, el("summary", { text: "Segments" }), tableSlot));
+    el("details", { class: "panel", open: true }, el("summary", { text: "Segments" }), tableSlot),
+    sourcePanel(example));
   view.onProbe((probe) => {
     frame.textContent = `frame ${probe.frame}`;
     tip.textContent = tipReadout(probe, bookSegLength(example));
   });
   return { view, node };
+}
+
+// The class's source, fetched and highlighted the first time the reader opens it.
+function sourcePanel(example) {
+  const body = el("div", { class: "compare-source" });
+  const panel = el("details", { class: "panel" }, el("summary", { text: `${example.className}.as` }), body);
+  panel.addEventListener("toggle", () => {
+    if (panel.open && !body.dataset.loaded) {
+      body.dataset.loaded = "yes";
+      showSource(body, example.className);
+    }
+  });
+  return panel;
 }
 
 function renderToggles(container, views) {
