@@ -253,9 +253,9 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
 }
 
 /// A class sprite from an earlier run: dropped, kept (`-keep`), or given the new code in place.
-fn handle_old_class<'p>(
+fn handle_old_class(
     kept_tags: &mut Vec<Vec<u8>>,
-    pending: &mut Vec<&'p ClassBlock>,
+    pending: &mut Vec<&ClassBlock>,
     plan: &SwfPlan,
     triple: &[RawTag],
     export_name: &str,
@@ -614,6 +614,34 @@ mod tests {
         let twice = build(&again).unwrap();
         assert_eq!(tags_of(&once), tags_of(&twice));
         assert_eq!(tags_of(&twice).iter().filter(|t| *t == "DoAction").count(), 2, "main + frame script");
+    }
+
+    #[test]
+    fn symbol_class_registrations_move_after_the_classes() {
+        let header = Header {
+            compression: Compression::None,
+            version: 8,
+            stage_size: Rectangle::default(),
+            frame_rate: Fixed8::from_f64(12.0),
+            num_frames: 1,
+        };
+        // Object.registerClass("clip", Seg): names pushed as strings, then End.
+        let mut registration = vec![0x96, 15, 0, 0];
+        registration.extend_from_slice(b"registerClass\0");
+        registration.push(0);
+        let tags = vec![
+            Tag::DefineSprite(Sprite { id: 1, num_frames: 1, tags: vec![Tag::ShowFrame] }),
+            Tag::DoInitAction { id: 1, action_data: &registration },
+            Tag::ShowFrame,
+        ];
+        let mut input = Vec::new();
+        swf::write_swf(&header, &tags, &mut input).unwrap();
+        let classes = [class("__Packages.Seg", 1)];
+        let out = build(&plan(&classes, None, Some(&input))).unwrap();
+        assert_eq!(
+            tags_of(&out),
+            ["FileAttributes", "Sprite(1)", "Sprite(20480)", "Export(__Packages.Seg)", "Init(20480,1)", "Init(1,114)", "ShowFrame"]
+        );
     }
 
     #[test]
