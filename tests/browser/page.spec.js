@@ -438,6 +438,22 @@ test("a missing AS2 file is named in the code panel while the movie still plays"
   await expect(page.locator("#source .failure")).toContainText("404");
 });
 
+test("a stalled AS2 file ends in a message in the code panel", async ({ page }) => {
+  await page.route("**/as2/Ch14_09.as", () => { /* never answered */ });
+  await page.goto("/web/example.html?name=ch14_09");
+  await expect(page.locator("#source .failure")).toContainText("as2/Ch14_09.as", { timeout: 25000 });
+  await expect(page.locator("#source .failure")).toContainText("no answer");
+});
+
+test("without the highlighter the code is shown plain, book lines still marked", async ({ page }) => {
+  watchProblems(page, { allowFailedLoads: true });
+  await page.route("**/highlight.js/lib/core.js", (route) => route.fulfill({ status: 404, body: "" }));
+  await openExample(page, "ch14_01");
+  await expect(page.locator("#source .line-book")).toHaveCount(bookLineCount("Ch14_01"));
+  expect(await page.locator("#source .hljs-keyword").count()).toBe(0);
+  await expect(page.locator("#source .line-book code").first()).toContainText("function onEnterFrame():Void");
+});
+
 test("an unknown example name says which names exist", async ({ page }) => {
   await page.goto("/web/example.html?name=ch14_99");
   await expect(page.locator(".failure")).toContainText('No example named "ch14_99"');

@@ -28,3 +28,16 @@ export function showFailure(container, what, detail) {
       el("p", { text: detail })),
   );
 }
+
+// fetch that gives up after ms, so a stalled request ends in a message instead of a spinner.
+export async function fetchWithin(url, ms = 15000) {
+  const controller = new AbortController();
+  const timer = setTimeout(() => controller.abort(), ms);
+  try {
+    return await fetch(url, { signal: controller.signal });
+  } catch (error) {
+    throw new Error(error.name === "AbortError" ? `${url}: no answer from the server in ${ms / 1000} s` : `${url}: ${error.message}`);
+  } finally {
+    clearTimeout(timer);
+  }
+}

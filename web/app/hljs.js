@@ -3,12 +3,13 @@
 // own; the ActionScript grammar is a real ES module.
 
 import actionscript from "/node_modules/highlight.js/es/languages/actionscript.js";
+import { fetchWithin } from "./dom.js";
 
 const CORE_URL = "/node_modules/highlight.js/lib/core.js";
 let loading = null;
 
 async function evaluateCommonJs(url) {
-  const response = await fetch(url);
+  const response = await fetchWithin(url);
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
   const source = await response.text();
   const module = { exports: {} };

@@ -1,6 +1,6 @@
 // The code panel: fetches as2/<Class>.as, highlights it as ActionScript and marks the book's lines.
 
-import { el, showFailure } from "./dom.js";
+import { el, fetchWithin, showFailure } from "./dom.js";
 import { loadHighlighter } from "./hljs.js";
 import { classifyLines, countLines } from "./book-lines.js";
 import { splitHighlightedLines } from "./highlight-lines.js";
@@ -10,14 +10,13 @@ export function sourceUrl(className) {
 }
 
 async function fetchSource(url) {
-  let response;
-  try {
-    response = await fetch(url);
-  } catch (error) {
-    throw new Error(`${url}: ${error.message}`);
-  }
+  const response = await fetchWithin(url);
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
   return response.text();
+}
+
+function escapeHtml(text) {
+  return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
 }
 
 function renderLines(htmlLines, classes) {
@@ -46,9 +45,10 @@ export async function showSource(container, className) {
   const url = sourceUrl(className);
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
   try {
-    const [text, hljs] = await Promise.all([fetchSource(url), loadHighlighter()]);
+    // Without the highlighter the code is still worth showing, plain.
+    const [text, hljs] = await Promise.all([fetchSource(url), loadHighlighter().catch(() => null)]);
     const normalized = text.replace(/\r\n?/g, "\n").replace(/\n$/, "");
-    const { value } = hljs.highlight(normalized, { language: "actionscript" });
+    const value = hljs ? hljs.highlight(normalized, { language: "actionscript" }).value : escapeHtml(normalized);
     const classes = classifyLines(normalized.split("\n"));
     const bookLines = countLines(classes, "book");
     const carried = countLines(classes, "from");
