@@ -260,6 +260,8 @@ test("pause holds the movie, step advances exactly one frame, play resumes, rest
 });
 
 test("the keyboard drives the transport: space pauses, → steps one frame", async ({ page }) => {
+  const problems = watchProblems(page);
+  page.on("pageerror", (error) => console.log("PAGEERROR", error.message));
   await openExample(page, "ch14_03");
   await page.locator("h1").click();
   await page.keyboard.press(" ");
@@ -267,6 +269,7 @@ test("the keyboard drives the transport: space pauses, → steps one frame", asy
   const held = await frameCount(page);
   await page.keyboard.press("ArrowRight");
   await expect(page.locator("#frame-counter")).toHaveText(`frame ${held + 1}`);
+  expect(problems).toEqual([]);
 });
 
 // ---------- overlays and the live table ----------
@@ -396,9 +399,12 @@ async function vyGains(page) {
 }
 
 test("grav reaches ch14_08's ball through FlashVars", async ({ page }) => {
-  await openExample(page, "ch14_08");
+  // Opened paused, so the ball is still high up when the test looks at it.
+  await openExample(page, "ch14_08", "&paused=1");
+  await expect(page.locator("#play-pause")).toHaveAttribute("aria-pressed", "false");
+  expect(await frameCount(page)).toBeLessThan(10);
   for (const gain of await vyGains(page)) expect(gain).toBeCloseTo(0.5, 9);
-  await openExample(page, "ch14_08", "&grav=2");
+  await openExample(page, "ch14_08", "&grav=2&paused=1");
   await expect(page.locator("#param-grav")).toHaveValue("2");
   for (const gain of await vyGains(page)) expect(gain).toBeCloseTo(2, 9);
 });

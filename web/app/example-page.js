@@ -79,6 +79,7 @@ async function main() {
   let values = paramsFromSearch(example.params, location.search);
   const transport = createTransport([view], {
     onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
+    onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
   });
   const controls = createControls(document.getElementById("controls"), {
     onToggle: async () => controls.setPlaying(await transport.toggle()),
@@ -86,15 +87,17 @@ async function main() {
     onRestart: () => start(),
   });
 
-  async function start() {
+  // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
+  async function start(playing = transport.playing) {
     controls.setEnabled(false);
     controls.setFrame("frame –");
-    transport.play();
+    if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: timeoutFromQuery(),
         length: lengthFor(example, values) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
+      await transport.refreshAll();
     } catch {
       controls.setFrame("not loaded");
       controls.setRetryOnly();
@@ -108,7 +111,7 @@ async function main() {
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
   window.teachAlong = { example, views: [view], transport };
-  await start();
+  await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
 }
 
 main();

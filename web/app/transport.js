@@ -12,7 +12,23 @@ export function pageClock() {
   return clock;
 }
 
-export function createTransport(views, { onFrame = () => {} } = {}) {
+const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
+
+// stepFrame() runs the player's queued animation callback; if the player had none queued at that
+// instant the frame counter does not move. Giving the page a task to queue it again and retrying
+// is enough.
+async function stepOnce(movie, tries = 3) {
+  for (let attempt = 1; ; attempt++) {
+    try {
+      return movie.stepFrame();
+    } catch (error) {
+      if (attempt >= tries || !/stuck/.test(error.message)) throw error;
+      await nextTask();
+    }
+  }
+}
+
+export function createTransport(views, { onFrame = () => {}, onStepError = (error) => console.warn(error.message) } = {}) {
   const manual = pageClock();
   let stepping = false;
 
@@ -40,8 +56,11 @@ export function createTransport(views, { onFrame = () => {} } = {}) {
     try {
       if (manual.playing) manual.pause();
       const driver = views.find((view) => view.movie);
-      if (driver) await driver.movie.stepFrame();
+      if (driver) await stepOnce(driver.movie);
       return await refreshAll();
+    } catch (error) {
+      onStepError(error);
+      return null;
     } finally {
       stepping = false;
     }
