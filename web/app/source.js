@@ -1,0 +1,70 @@
+// The code panel: fetches as2/<Class>.as, highlights it as ActionScript and marks the book's lines.
+
+import { el, fetchWithin, showFailure } from "./dom.js";
+import { loadHighlighter } from "./hljs.js";
+import { classifyLines, countLines } from "./book-lines.js";
+import { splitHighlightedLines } from "./highlight-lines.js";
+
+export function sourceUrl(className) {
+  return `/as2/${className}.as`;
+}
+
+async function fetchSource(url) {
+  const response = await fetchWithin(url);
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
+  return response.text();
+}
+
+function escapeHtml(text) {
+  return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
+}
+
+function renderLines(htmlLines, classes) {
+  const rows = htmlLines.map((html, index) => {
+    const kind = classes[index];
+    const code = el("code");
+    code.innerHTML = html || " ";
+    return el("div", {
+      class: `line${kind ? ` line-${kind}` : ""}`,
+      "data-line": index + 1,
+    }, el("span", { class: "ln", "aria-hidden": "true", text: index + 1 }), code);
+  });
+  return el("pre", { class: "hljs source-lines" }, rows);
+}
+
+// Opens the panel on the book's lines rather than on the file's header comment.
+function scrollToFirstMarked(container) {
+  const first = container.querySelector(".line-book, .line-from");
+  const head = container.querySelector(".source-head");
+  if (!first) return;
+  const lineHeight = first.getBoundingClientRect().height || 20;
+  container.scrollTop = Math.max(0, first.offsetTop - (head?.offsetHeight ?? 0) - 3 * lineHeight);
+}
+
+export async function showSource(container, className) {
+  const url = sourceUrl(className);
+  container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
+  try {
+    // Without the highlighter the code is still worth showing, plain.
+    const [text, hljs] = await Promise.all([fetchSource(url), loadHighlighter().catch(() => null)]);
+    const normalized = text.replace(/\r\n?/g, "\n").replace(/\n$/, "");
+    const value = hljs ? hljs.highlight(normalized, { language: "actionscript" }).value : escapeHtml(normalized);
+    const classes = classifyLines(normalized.split("\n"));
+    const bookLines = countLines(classes, "book");
+    const carried = countLines(classes, "from");
+    const note = bookLines > 0 ? `${bookLines} lines of the book's listing` : "no book listing marked in this file";
+    container.replaceChildren(
+      el("div", { class: "source-head" },
+        el("a", { href: url, text: url.slice(1) }),
+        el("span", { class: "legend" },
+          el("span", { class: "swatch book" }), note,
+          carried > 0 ? [el("span", { class: "swatch from" }), "carried over from an earlier file"] : null)),
+      renderLines(splitHighlightedLines(value), classes),
+    );
+    container.dataset.bookLines = String(bookLines);
+    scrollToFirstMarked(container);
+    container.dataset.carriedLines = String(carried);
+  } catch (error) {
+    showFailure(container, `Could not show ${url.slice(1)}`, error.message);
+  }
+}
