@@ -208,17 +208,22 @@ fn ch14_08s_ball_reports_40_px_and_sits_inside_the_walls() {
 }
 
 #[test]
-fn only_ch14_05_exports_a_symbol() {
+fn every_movie_exports_the_segment_and_only_the_segment() {
     for (name, _, _) in MOVIES {
         let (file, text) = stage_file(name);
         let built = build(&file, &text, BuildOptions::default()).unwrap();
         let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
         let movie = swf::parse_swf(&buffer).unwrap();
-        let exports = movie
+        let exported: Vec<String> = movie
             .tags
             .iter()
-            .any(|tag| matches!(tag, Tag::ExportAssets(_)));
-        assert_eq!(exports, *name == "ch14_05", "{name}");
+            .filter_map(|tag| match tag {
+                Tag::ExportAssets(assets) => Some(assets.iter().map(|a| a.name.to_string_lossy(swf::UTF_8)).collect::<Vec<_>>()),
+                _ => None,
+            })
+            .flatten()
+            .collect();
+        assert_eq!(exported, vec!["segment".to_string()], "{name}");
         for tag in &movie.tags {
             if let Tag::PlaceObject(place) = tag {
                 assert!(
