@@ -14,11 +14,12 @@
 //   _rotation  within 1e-9 degrees, compared modulo 360 (a last-ulp
 //              difference in atan2 or acos shows there, and 180 and -180 are
 //              the same direction).
-//   mouse      exact (whole pixels).
+//   mouse      exact (whole pixels; the model's mouseAxis says how the
+//              browser's pointer coordinate becomes _xmouse).
 //   ball       x, y, vx, vy exact (no libm between them); checkHit's random
 //              kick: vx changed by [-1, 1), vy by exactly -1.
 import { checkKick, mousePixel, step } from "../model/ik-model.js";
-import { moveMouseOnStage, stepFrame } from "./helpers.js";
+import { PLAYER_ORIGIN, moveMouseOnStage, stepFrame } from "./helpers.js";
 
 export const ROTATION_TOLERANCE = 1e-9;
 
@@ -44,7 +45,7 @@ export class FrameChecker {
     this.params = params;
     this.failures = [];
     this.failureCount = 0;
-    this.stats = { frames: 0, segmentValues: 0, exactRotations: 0, ambiguousTwips: 0, hits: 0, mouseChecks: 0 };
+    this.stats = { frames: 0, segmentValues: 0, exactRotations: 0, maxRotationDifference: 0, ambiguousTwips: 0, hits: 0, mouseChecks: 0 };
   }
 
   fail(frame, what, expected, actual, context = "") {
@@ -90,6 +91,7 @@ export class FrameChecker {
       if (got.y !== want.y) this.fail(frame, `seg${i}._y`, want.y, got.y, context);
       const dr = rotationDifference(got.rotation, want.rotation);
       if (dr === 0) this.stats.exactRotations++;
+      this.stats.maxRotationDifference = Math.max(this.stats.maxRotationDifference, dr);
       if (!(dr <= ROTATION_TOLERANCE)) this.fail(frame, `seg${i}._rotation`, want.rotation, got.rotation, context);
     });
     if (expected.ball || observed.ball) this.checkBall(frame, expected, observed, kickedFrom, context);
@@ -128,7 +130,7 @@ export async function runPath(page, checker, first, path, extraChecks = () => {}
   let mouse = { x: first.mouseX, y: first.mouseY };
   for (const point of path) {
     await moveMouseOnStage(page, point.x, point.y);
-    mouse = mousePixel(mouse, point.x, point.y);
+    mouse = mousePixel(mouse, point.x, point.y, { origin: PLAYER_ORIGIN });
     const observed = await stepFrame(page);
     const context = `${point.part}, pointer at ${point.x},${point.y}`;
     checker.checkMouse(observed, mouse, context);

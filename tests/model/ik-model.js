@@ -24,8 +24,9 @@
 //   _rotation   stored as given, wrapped into [-180, 180] with the remainder
 //               of a division by 360; reading returns the stored value;
 //               non-finite values are ignored.
-//   _xmouse     the pointer position rounded to whole pixels, ties to even;
-//               moves outside the player are not seen.
+//   _xmouse     the pointer position (a float32 from the browser) truncated
+//               to twips, then rounded to whole pixels, ties to even; moves
+//               outside the player are not seen (see mouseAxis).
 // The examples read back what they just set (seg0._x in the next line), so the
 // model stores through the same rules before anything reads the value.
 
@@ -59,12 +60,24 @@ export function roundHalfEven(value) {
   return floor % 2 === 0 ? floor : floor + 1;
 }
 
+// The pointer as the movie reads it, one axis. Measured (Chromium 156,
+// Ruffle 0.6.0): the page's pointer coordinate arrives as a 32-bit float,
+// Ruffle keeps the position in whole twips, truncated, and _xmouse rounds
+// that to whole pixels, ties to even. So 100.546875 px → 2010 twips → 100.5
+// → 100, but 100.5625 → 2011 twips → 100.55 → 101. `origin` is the player's
+// page position (the float rounding happens in page coordinates).
+export function mouseAxis(stageValue, origin = 0) {
+  const offset = Math.fround(origin + stageValue) - origin;
+  const twips = Math.trunc(offset * TWIPS_PER_PIXEL);
+  return roundHalfEven(twips / TWIPS_PER_PIXEL);
+}
+
 // The movie's _xmouse/_ymouse after the pointer moved to (x, y) in stage
 // pixels, given what it saw before: a move outside the player isn't seen.
-export function mousePixel(previous, x, y, stage = { width: 550, height: 400 }) {
+export function mousePixel(previous, x, y, { stage = { width: 550, height: 400 }, origin = { x: 0, y: 0 } } = {}) {
   const inside = x >= 0 && y >= 0 && x < stage.width && y < stage.height;
   if (!inside) return previous;
-  return { x: roundHalfEven(x), y: roundHalfEven(y) };
+  return { x: mouseAxis(x, origin.x), y: mouseAxis(y, origin.y) };
 }
 
 // How close (in twips) a value may come to a twip boundary before the last

@@ -66,6 +66,12 @@ test("mouse: whole pixels, ties to even, outside moves unseen", () => {
   assert.deepEqual(mousePixel(seen, 550, 100), seen);
   assert.deepEqual(mousePixel(seen, 300, 400), seen);
   assert.deepEqual(mousePixel(seen, 549.4, 399.4), { x: 549, y: 399 });
+  // Truncated to twips before the rounding (measured in Chromium + Ruffle).
+  assert.deepEqual(mousePixel(seen, 100.546875, 100.5625), { x: 100, y: 101 });
+  // The browser's float32: 340.55 is 340.54998779296875, so 290.5 at origin 50.
+  const origin = { x: 50, y: 50 };
+  assert.deepEqual(mousePixel(seen, 290.55, 290.6, { origin }), { x: 290, y: 291 });
+  assert.deepEqual(mousePixel(seen, 468.54051974369213, 140.51589611917734, { origin }), { x: 468, y: 140 });
 });
 
 const seg = (x, y, rotation = 0) => ({ x, y, rotation });
