@@ -17,11 +17,13 @@ const SHOT_FRAMES = 36;
 // taken before the model's first possible hit.
 const BALL_SHOT_FRAMES = 10;
 
-// Up to the right, then down to the left of the stage centre, then still.
+// From the upper right down to a point left of and below the stage centre,
+// then still; the end is within the two-segment arms' reach (about 92 px from
+// their base at 275,200) so the law-of-cosines pictures show their bend.
 function shotPath(frames) {
   return Array.from({ length: frames }, (_, i) => {
     const t = Math.min(1, i / (frames * 0.6));
-    return { x: 400 - 230 * t, y: 90 + 200 * t };
+    return { x: 400 - 185 * t, y: 90 + 180 * t };
   });
 }
 
