@@ -18,7 +18,7 @@
 //              browser's pointer coordinate becomes _xmouse).
 //   ball       x, y, vx, vy exact (no libm between them); checkHit's random
 //              kick: vx changed by [-1, 1), vy by exactly -1.
-import { checkKick, mousePixel, step } from "../model/ik-model.js";
+import { checkKick, mousePixel, step, storeTwips } from "../model/ik-model.js";
 import { PLAYER_ORIGIN, moveMouseOnStage, stepFrame } from "./helpers.js";
 
 export const ROTATION_TOLERANCE = 1e-9;
@@ -30,12 +30,14 @@ function rotationDifference(a, b) {
   return Math.min(d, 360 - d);
 }
 
-// Picks, of the two twips the model can't tell apart, the one the movie shows.
+// Picks, of the two twips the model can't tell apart, the one the movie shows;
+// undefined (the model keeps its own truncation) for a value the movie no
+// longer shows at the end of the frame, e.g. a ball position put back on a wall.
 function resolverFor(observed) {
   return (where, candidates) => {
     const match = /^segments\[(\d+)\]\.(x|y)$/.exec(where);
     const seen = match ? observed.segments[Number(match[1])]?.[match[2]] : observed.ball?.[where.slice(5)];
-    return candidates.includes(seen) ? seen : candidates[0];
+    return candidates.includes(seen) ? seen : undefined;
   };
 }
 
@@ -45,7 +47,7 @@ export class FrameChecker {
     this.params = params;
     this.failures = [];
     this.failureCount = 0;
-    this.stats = { frames: 0, segmentValues: 0, exactRotations: 0, maxRotationDifference: 0, ambiguousTwips: 0, hits: 0, mouseChecks: 0 };
+    this.stats = { frames: 0, segmentValues: 0, exactRotations: 0, maxRotationDifference: 0, ambiguousTwips: 0, twipsOtherThanTruncation: 0, hits: 0, mouseChecks: 0 };
   }
 
   fail(frame, what, expected, actual, context = "") {
@@ -79,6 +81,8 @@ export class FrameChecker {
     };
     const expected = step(this.name, previous, mouse, { params: this.params, kick, resolve: resolverFor(observed) });
     this.stats.ambiguousTwips += expected.ambiguities.length;
+    // How often the movie's twip differed from the model's own truncation.
+    this.stats.twipsOtherThanTruncation += expected.ambiguities.filter((a) => a.chosen !== storeTwips(a.value)).length;
 
     if (observed.segments.length !== expected.segments.length) {
       this.fail(frame, "segment count", expected.segments.length, observed.segments.length, context);

@@ -6,6 +6,31 @@ import { FrameChecker, runPath } from "./compare.js";
 import { collectConsoleErrors, expectNoConsoleErrors, openMovie } from "./helpers.js";
 import { standardPath, STAGE } from "./paths.js";
 import { exportedNames, swfPath } from "./swf-info.js";
+import fs from "node:fs";
+
+// The stage builder's manifest (build/stage/<name>.json), when it was built:
+// the instances as placed on stage before any code runs.
+function stageInstances(name) {
+  const file = `build/stage/${name}.json`;
+  if (!fs.existsSync(file)) return null;
+  return JSON.parse(fs.readFileSync(file, "utf8")).instances;
+}
+
+// Before the first frame's enterFrame, the movie shows the stage as built.
+function expectStageAsBuilt(name, first) {
+  const instances = stageInstances(name);
+  if (!instances) return;
+  for (const instance of instances) {
+    const match = /^seg(\d+)$/.exec(instance.name);
+    if (!match) continue;
+    const seg = first.segments[Number(match[1])];
+    expect(seg, `${name}: ${instance.name} from the stage manifest`).toEqual({
+      x: instance.x,
+      y: instance.y,
+      rotation: instance.rotation,
+    });
+  }
+}
 
 // Geometry checks of the law-of-cosines arm, beside the model comparison.
 // Positions are whole twips (up to 0.05 px off the exact value per axis), so
@@ -136,6 +161,8 @@ test.describe("every segment, every frame, against the model", () => {
       const errors = collectConsoleErrors(page);
       const first = await openMovie(page, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
 
+      expect(first.frame, `${run.name}: the first reading comes before any enterFrame`).toBe(0);
+      expectStageAsBuilt(run.name, first);
       const wanted = params.segments;
       expect(first.segments.length, `${run.name}: segments on stage after frame 1`).toBe(wanted);
       expect(first.ball === null, `${run.name}: ball present`).toBe(example.kind !== "ball");
@@ -151,7 +178,7 @@ test.describe("every segment, every frame, against the model", () => {
       const summary =
         `${runTitle(run)}: ${s.frames} frames x ${first.segments.length} segments, ` +
         `${s.segmentValues} segment values, ${s.exactRotations}/${s.segmentValues / 3} rotations bit-exact, ` +
-        `largest rotation difference ${s.maxRotationDifference}, ${s.ambiguousTwips} twip-boundary cases` +
+        `largest rotation difference ${s.maxRotationDifference}, ${s.ambiguousTwips} twip-boundary cases (${s.twipsOtherThanTruncation} not the plain truncation)` +
         (example.kind === "ball" ? `, ${s.hits} hits` : "");
       testInfo.annotations.push({ type: "checked", description: summary });
       console.log(summary);

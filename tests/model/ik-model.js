@@ -98,8 +98,8 @@ export function twipCandidates(value) {
 // A movie clip as the examples see it: setting a property stores it the way
 // the player does, so later reads see the stored value. When a stored
 // position could be either of two twips (see twipCandidates), resolve(path,
-// candidates) picks one (the tests pick the one the movie shows) and the
-// choice is recorded in `ambiguities`.
+// candidates) picks one (the tests pick the one the movie shows; undefined
+// keeps the plain truncation) and the choice is recorded in `ambiguities`.
 class Clip {
   constructor({ x, y, rotation }, path = "clip", resolve = null, ambiguities = []) {
     this.x = x;
@@ -114,7 +114,7 @@ class Clip {
     const candidates = twipCandidates(value);
     if (candidates.length === 1) return candidates[0];
     const where = `${this.path}.${property}`;
-    const chosen = this.resolve ? this.resolve(where, candidates) : storeTwips(value);
+    const chosen = this.resolve?.(where, candidates) ?? storeTwips(value);
     this.ambiguities.push({ where, value, candidates, chosen });
     return chosen;
   }

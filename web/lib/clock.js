@@ -37,7 +37,9 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
   const realCancelAnimationFrame = window.cancelAnimationFrame.bind(window);
   const realPerformanceNow = performance.now.bind(performance);
 
-  let now = realPerformanceNow();
+  // Manual time starts at 0: Ruffle measures its first tick from 0, so any
+  // other start would run that many frames at once on the first advance().
+  let now = 0;
   let nextId = 1;
   let queue = new Map(); // id -> callback, in request order
   let playing = false;
