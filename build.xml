@@ -5,7 +5,10 @@
   the compiler adds the AS2 classes to it:
 
     mtasc -swf build/stage/ch14_01.swf -out swf/ch14_01.swf -main -version 8
-          -header 550:400:24 -cp as2 Ch14_01.as
+          -cp as2 Ch14_01.as
+
+  The stage SWF carries the size and frame rate (MTASC's -header would make a
+  new SWF and drop the stage, so it is not given).
 
   Targets: build (default), test, play, clean.
   Use the real MTASC instead of the project's own compiler:
@@ -15,8 +18,6 @@
 
   <property name="mtasc" location="target/release/as2c"/>
   <property name="fla2swf" location="target/release/fla2swf"/>
-  <!-- Every FLA equivalent is a 550x400 stage at 24 fps (see fla_equivalents/README.md). -->
-  <property name="stage.header" value="550:400:24"/>
   <property name="swf.dir" location="swf"/>
   <property name="stage.dir" location="build/stage"/>
   <property name="check.dir" location="build/check"/>
@@ -46,7 +47,6 @@
         <arg value="-out"/><arg file="@{out}/@{name}.swf"/>
         <arg value="-main"/>
         <arg value="-version"/><arg value="8"/>
-        <arg value="-header"/><arg value="${stage.header}"/>
         <arg value="-cp"/><arg file="as2"/>
         <arg value="@{class}.as"/>
       </exec>
@@ -63,6 +63,14 @@
         <not><equals arg1="${rc}" arg2="0"/></not>
       </condition>
       <echo message="${rejected.msg}" level="warning" if:set="rejected.msg" xmlns:if="ant:if"/>
+      <fail message="swf/@{name}.swf is stale: a fresh build differs from it. Run ./ch14 build and commit swf/.">
+        <condition>
+          <and>
+            <not><equals arg1="@{out}" arg2="${swf.dir}"/></not>
+            <not><filesmatch file1="@{out}/@{name}.swf" file2="${swf.dir}/@{name}.swf"/></not>
+          </and>
+        </condition>
+      </fail>
     </sequential>
   </macrodef>
 
@@ -106,12 +114,6 @@
           description="Fails when swf/ is stale: a rebuild must be byte-identical">
     <delete dir="${check.dir}"/>
     <all-examples out="${check.dir}"/>
-    <apply executable="cmp" failonerror="true" parallel="false" relative="true" dir="${basedir}">
-      <fileset dir="${check.dir}" includes="*.swf"/>
-      <srcfile prefix="${check.dir}/"/>
-      <targetfile/>
-      <mapper type="glob" from="*.swf" to="swf/*.swf"/>
-    </apply>
     <echo message="swf/ is current: every rebuilt movie is byte-identical."/>
   </target>
 
