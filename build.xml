@@ -123,7 +123,7 @@
       <arg line="test --release --locked --workspace"/>
     </exec>
     <exec executable="node" failonerror="true">
-      <arg line="--test tests/unit/"/>
+      <arg line="--test tests/unit/ tests/model/"/>
     </exec>
     <exec executable="npx" failonerror="true">
       <arg line="playwright test"/>

@@ -24,6 +24,7 @@
 import http from "node:http";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { parseArgs as parseCommandLine } from "node:util";
 import sirv from "sirv";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -38,6 +39,13 @@ function makeHandler(root, swfDir) {
   const serveRoot = sirv(root, { dev: true, etag: false });
   const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false }) : null;
   return (req, res) => {
+    // The teach-along index is the front page.
+    if (req.url === "/" || req.url === "/index.html") {
+      res.statusCode = 302;
+      res.setHeader("Location", "/web/index.html");
+      res.end();
+      return;
+    }
     if (serveSwf && req.url.startsWith("/swf/")) {
       // sirv resolves against req.url, so strip the mount point first.
       const original = req.url;
@@ -72,29 +80,24 @@ export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = 
   });
 }
 
+const USAGE = "usage: node web/server.js [--port N] [--root DIR] [--swf-dir DIR]";
+
 function parseArgs(argv) {
+  const { values } = parseCommandLine({
+    args: argv,
+    options: { port: { type: "string" }, root: { type: "string" }, "swf-dir": { type: "string" } },
+    strict: true,
+    allowPositionals: false,
+  });
   const options = {};
-  for (let i = 0; i < argv.length; i++) {
-    const flag = argv[i];
-    const value = argv[i + 1];
-    if (flag === "--port") {
-      const port = Number(value);
-      if (!Number.isInteger(port) || port < 0 || port > 65535) {
-        throw new Error(`--port needs a number from 0 to 65535, got ${JSON.stringify(value)}`);
-      }
-      options.port = port;
-      i++;
-    } else if (flag === "--root") {
-      if (!value) throw new Error("--root needs a directory");
-      options.root = value;
-      i++;
-    } else if (flag === "--swf-dir") {
-      if (!value) throw new Error("--swf-dir needs a directory");
-      options.swfDir = value;
-      i++;
-    } else {
-      throw new Error(`unknown argument ${JSON.stringify(flag)} (usage: node web/server.js [--port N] [--root DIR] [--swf-dir DIR])`);
+  if (values.root !== undefined) options.root = values.root;
+  if (values["swf-dir"] !== undefined) options.swfDir = values["swf-dir"];
+  if (values.port !== undefined) {
+    const port = Number(values.port);
+    if (!Number.isInteger(port) || port < 0 || port > 65535) {
+      throw new Error(`--port needs a number from 0 to 65535, got ${JSON.stringify(values.port)}`);
     }
+    options.port = port;
   }
   return options;
 }
@@ -104,7 +107,7 @@ async function main() {
   try {
     options = parseArgs(process.argv.slice(2));
   } catch (error) {
-    console.error(`web/server.js: ${error.message}`);
+    console.error(`web/server.js: ${error.message}\n${USAGE}`);
     process.exit(2);
   }
   if (options.port === undefined) options.port = 8080;
@@ -116,6 +119,7 @@ async function main() {
     process.exit(1);
   }
   console.log(`Serving ${server.root} at ${server.url}`);
+  console.log(`The teach-along page: ${server.url}web/index.html   (Ctrl-C stops)`);
   const stop = async () => {
     await server.close();
     process.exit(0);

@@ -24,6 +24,7 @@ class Main
 		trace(1 << 31);
 		trace(-16 >> 2);
 		trace(-16 >>> 28);
+		// Flash Player pushes the result of >>> as a signed 32-bit integer: -1, not 4294967295.
 		trace(-1 >>> 0);
 		trace(0xFF & 0x0F);
 		trace(0xFF00 >> 8);
@@ -41,6 +42,7 @@ class Main
 
 		var nan:Number = 0 / 0;
 		trace(isNaN(nan));
+		// From Flash Player 7 on, NaN == NaN is true (ECMA-262 says false; Flash 6 agreed with it).
 		trace(nan == nan);
 		trace(nan != nan);
 		trace(nan < 1);
