@@ -18,6 +18,7 @@ pub mod tast;
 pub mod codegen;
 pub mod swfgen;
 pub mod options;
+pub mod stack;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -52,6 +53,10 @@ impl CompileError {
 /// Runs the whole pipeline: class path, typer (which parses), code generator, SWF writer.
 /// The output file is written only when everything succeeded.
 pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
+    stack::deep(|| compile_here(opts))
+}
+
+fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     let started = Instant::now();
     let style = if opts.msvc { PosStyle::Msvc } else { PosStyle::Java };
     let output_path = opts.output_path().cloned();

@@ -22,7 +22,18 @@ fn main() -> ExitCode {
         eprint!("{}", usage());
         return ExitCode::from(2);
     }
-    run(&options)
+    // A panic is a bug in as2c: say so in one line, without a backtrace, and fail.
+    std::panic::set_hook(Box::new(|info| {
+        let place = info.location().map(|l| format!(" ({}:{})", l.file(), l.line())).unwrap_or_default();
+        let message = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        eprintln!("as2c: internal error, please report it: {message}{place}");
+    }));
+    std::panic::catch_unwind(|| run(&options)).unwrap_or(ExitCode::from(1))
 }
 
 fn run(options: &Options) -> ExitCode {

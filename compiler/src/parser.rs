@@ -9,13 +9,8 @@ use crate::lexer::{tokenize, Keyword, Token, TokenKind};
 /// Parses a whole file: its imports and its one class or interface.
 pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
     let tokens = tokenize(file, text)?;
-    // Recursive descent needs stack in proportion to nesting, and debug builds use a lot
-    // per level; a thread of its own gives every caller the same headroom.
-    let worker = std::thread::Builder::new().stack_size(PARSER_STACK_BYTES).spawn(move || parse_tokens(tokens));
-    match worker {
-        Ok(handle) => handle.join().unwrap_or_else(|_| Err(Diagnostic::plain("internal error: the parser failed"))),
-        Err(_) => Err(Diagnostic::plain("internal error: cannot start the parser")),
-    }
+    // Recursive descent needs stack in proportion to nesting.
+    crate::stack::deep(move || parse_tokens(tokens))
 }
 
 fn parse_tokens(tokens: Vec<Token>) -> Result<Module, Diagnostic> {
@@ -24,10 +19,9 @@ fn parse_tokens(tokens: Vec<Token>) -> Result<Module, Diagnostic> {
     Ok(module)
 }
 
-/// Nesting deeper than this is refused with a diagnostic rather than risking the stack.
+/// Nesting deeper than this is refused with a diagnostic rather than risking the stack
+/// (`stack::deep` holds this many levels of the largest frames).
 const MAX_DEPTH: u32 = 256;
-/// Enough for `MAX_DEPTH` levels of the largest frames (blocks in a debug build, ~12 KB).
-const PARSER_STACK_BYTES: usize = 64 << 20;
 
 /// Binary operator levels, loosest first, as MTASC's `priority` ranks them.
 /// `||`, `&&` and the comparisons group to the right (MTASC never swaps equal
