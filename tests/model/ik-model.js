@@ -274,6 +274,63 @@ const defaultKick = (vx) => vx + Math.random() * 2 - 1;
 
 const STAGE = { stageWidth: 550, stageHeight: 400 };
 
+// One frame of a movie whose onEnterFrame only moves segments: `move` sets
+// the clips (the player's storage rules apply) and the new state is read back.
+function moveSegments(state, options, move) {
+  const clips = clipsOf(state, options);
+  move(clips, options.params);
+  return withSegments(state, clips, options);
+}
+
+// How many segments a step moves: the example's numSegments variable where the
+// book has one (FlashVars can change it), else the fixed count in its code.
+function chainLength(params, bookParams) {
+  return "numSegments" in bookParams ? params.numSegments : bookParams.segments;
+}
+
+// "Dragging": seg0 follows the mouse, each next segment follows the one before.
+function dragExample(className, bookParams) {
+  return {
+    className,
+    kind: "drag",
+    params: bookParams,
+    step: (state, mouse, options) =>
+      moveSegments(state, options, (clips, p) => dragChain(clips, mouse, chainLength(p, bookParams), p.segLength)),
+  };
+}
+
+// reposition(clips, numSegments, segLength) after reaching: positionAll, or
+// positionSeg0 for the version that only puts seg0 back on seg1's end.
+function reachExample(className, bookParams, reposition) {
+  return {
+    className,
+    kind: "reach",
+    params: bookParams,
+    step: (state, mouse, options) =>
+      moveSegments(state, options, (clips, p) => {
+        const count = chainLength(p, bookParams);
+        reachAll(clips, mouse.x, mouse.y, count, p.segLength);
+        reposition(clips, count, p.segLength);
+      }),
+  };
+}
+
+function positionSeg0(clips, numSegments, segLength) {
+  position(clips[1], clips[0], segLength);
+}
+
+// bend: +1 as in the book, -1 the other way (see lawOfCosines).
+function cosinesExample(className, bend) {
+  return {
+    className,
+    kind: "cosines",
+    bend,
+    params: { segLength: 60, segments: 2 },
+    step: (state, mouse, options) =>
+      moveSegments(state, options, (clips, p) => lawOfCosines(clips[0], clips[1], mouse, p.segLength, bend)),
+  };
+}
+
 // params: the book's values; `segments` is how many clips the movie needs
 // (the stage has them, or IkProbe/the example attaches them).
 export const EXAMPLES = {
@@ -281,104 +338,16 @@ export const EXAMPLES = {
     className: "Ch14_01",
     kind: "reach",
     params: { segments: 1 },
-    step(state, mouse, options) {
-      const clips = clipsOf(state, options);
-      rotateToward(clips[0], mouse.x, mouse.y);
-      return withSegments(state, clips, options);
-    },
+    step: (state, mouse, options) => moveSegments(state, options, (clips) => rotateToward(clips[0], mouse.x, mouse.y)),
   },
-  ch14_02: {
-    className: "Ch14_02",
-    kind: "drag",
-    params: { segLength: 120, segments: 1 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      drag(clips[0], mouse.x, mouse.y, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  drag_two_segments_inline: {
-    className: "DragTwoSegmentsInline",
-    kind: "drag",
-    params: { segLength: 60, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      dragChain(clips, mouse, 2, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  ch14_03: {
-    className: "Ch14_03",
-    kind: "drag",
-    params: { segLength: 60, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      dragChain(clips, mouse, 2, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  ch14_04: {
-    className: "Ch14_04",
-    kind: "drag",
-    params: { segLength: 60, segments: 6 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      dragChain(clips, mouse, 6, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  ch14_05: {
-    className: "Ch14_05",
-    kind: "drag",
-    params: { segLength: 24, numSegments: 50, segments: 50 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      dragChain(clips, mouse, params.numSegments, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  ch14_06: {
-    className: "Ch14_06",
-    kind: "reach",
-    params: { segLength: 60, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      reachAll(clips, mouse.x, mouse.y, 2, params.segLength);
-      position(clips[1], clips[0], params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  reach_with_reach_function: {
-    className: "ReachWithReachFunction",
-    kind: "reach",
-    params: { segLength: 60, numSegments: 2, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
-      // This version only puts seg0 back on seg1's end.
-      position(clips[1], clips[0], params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
-  ch14_07: {
-    className: "Ch14_07",
-    kind: "reach",
-    params: { segLength: 60, numSegments: 2, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      reachAll(clips, mouse.x, mouse.y, params.numSegments, params.segLength);
-      positionAll(clips, params.numSegments, params.segLength);
-      return withSegments(state, clips, options);
-    },
-  },
+  ch14_02: dragExample("Ch14_02", { segLength: 120, segments: 1 }),
+  drag_two_segments_inline: dragExample("DragTwoSegmentsInline", { segLength: 60, segments: 2 }),
+  ch14_03: dragExample("Ch14_03", { segLength: 60, segments: 2 }),
+  ch14_04: dragExample("Ch14_04", { segLength: 60, segments: 6 }),
+  ch14_05: dragExample("Ch14_05", { segLength: 24, numSegments: 50, segments: 50 }),
+  ch14_06: reachExample("Ch14_06", { segLength: 60, segments: 2 }, positionSeg0),
+  reach_with_reach_function: reachExample("ReachWithReachFunction", { segLength: 60, numSegments: 2, segments: 2 }, positionSeg0),
+  ch14_07: reachExample("Ch14_07", { segLength: 60, numSegments: 2, segments: 2 }, positionAll),
   ch14_08: {
     className: "Ch14_08",
     kind: "ball",
@@ -409,30 +378,8 @@ export const EXAMPLES = {
       });
     },
   },
-  ch14_09: {
-    className: "Ch14_09",
-    kind: "cosines",
-    bend: +1,
-    params: { segLength: 60, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      lawOfCosines(clips[0], clips[1], mouse, params.segLength, +1);
-      return withSegments(state, clips, options);
-    },
-  },
-  law_of_cosines_bend_other: {
-    className: "LawOfCosinesBendOther",
-    kind: "cosines",
-    bend: -1,
-    params: { segLength: 60, segments: 2 },
-    step(state, mouse, options) {
-      const { params } = options;
-      const clips = clipsOf(state, options);
-      lawOfCosines(clips[0], clips[1], mouse, params.segLength, -1);
-      return withSegments(state, clips, options);
-    },
-  },
+  ch14_09: cosinesExample("Ch14_09", +1),
+  law_of_cosines_bend_other: cosinesExample("LawOfCosinesBendOther", -1),
 };
 
 // Runs one frame of example `name`; params override the book's values.
