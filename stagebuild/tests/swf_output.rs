@@ -86,6 +86,21 @@ fn placed<'a>(movie: &'a swf::Swf, name: &str) -> &'a swf::PlaceObject<'a> {
         .unwrap_or_else(|| panic!("no instance named {name}"))
 }
 
+/// The named instance's matrix as raw fixed-point numbers:
+/// ((a, b, c, d) in 16.16, (tx, ty) in twips).
+fn matrix_of(movie: &swf::Swf, name: &str) -> ((i32, i32, i32, i32), (i32, i32)) {
+    let matrix = placed(movie, name).matrix.expect("instances have a matrix");
+    (
+        (
+            matrix.a.get(),
+            matrix.b.get(),
+            matrix.c.get(),
+            matrix.d.get(),
+        ),
+        (matrix.tx.get(), matrix.ty.get()),
+    )
+}
+
 fn shape(movie: &swf::Swf, id: u16) -> swf::Shape {
     movie
         .tags
@@ -208,19 +223,9 @@ fn instances_carry_their_names_and_sprite_ids() {
 #[test]
 fn a_half_size_instance_has_scale_half_and_its_position_in_twips() {
     with_decoded(&swf_of(BALL_AND_ARM, false), |movie| {
-        let matrix = placed(movie, "seg0")
-            .matrix
-            .expect("instances have a matrix");
-        assert_eq!(
-            (
-                matrix.a.get(),
-                matrix.b.get(),
-                matrix.c.get(),
-                matrix.d.get()
-            ),
-            (32768, 0, 0, 32768)
-        );
-        assert_eq!((matrix.tx.get(), matrix.ty.get()), (6700, 6000));
+        let (scale_and_skew, translation) = matrix_of(movie, "seg0");
+        assert_eq!(scale_and_skew, (32768, 0, 0, 32768));
+        assert_eq!(translation, (6700, 6000));
     });
 }
 
@@ -228,38 +233,18 @@ fn a_half_size_instance_has_scale_half_and_its_position_in_twips() {
 fn a_rotated_instance_with_unequal_scales_has_the_rotation_in_its_matrix() {
     // 90 degrees: x axis -> down (b = xscale), y axis -> left (c = -yscale)
     with_decoded(&swf_of(BALL_AND_ARM, false), |movie| {
-        let matrix = placed(movie, "seg1")
-            .matrix
-            .expect("instances have a matrix");
-        assert_eq!(
-            (
-                matrix.a.get(),
-                matrix.b.get(),
-                matrix.c.get(),
-                matrix.d.get()
-            ),
-            (0, 32768, -131072, 0)
-        );
-        assert_eq!((matrix.tx.get(), matrix.ty.get()), (5510, 6001));
+        let (scale_and_skew, translation) = matrix_of(movie, "seg1");
+        assert_eq!(scale_and_skew, (0, 32768, -131072, 0));
+        assert_eq!(translation, (5510, 6001));
     });
 }
 
 #[test]
 fn an_unscaled_instance_has_the_identity_scale() {
     with_decoded(&swf_of(BALL_AND_ARM, false), |movie| {
-        let matrix = placed(movie, "ball")
-            .matrix
-            .expect("instances have a matrix");
-        assert_eq!(
-            (
-                matrix.a.get(),
-                matrix.b.get(),
-                matrix.c.get(),
-                matrix.d.get()
-            ),
-            (65536, 0, 0, 65536)
-        );
-        assert_eq!((matrix.tx.get(), matrix.ty.get()), (1200, 1200));
+        let (scale_and_skew, translation) = matrix_of(movie, "ball");
+        assert_eq!(scale_and_skew, (65536, 0, 0, 65536));
+        assert_eq!(translation, (1200, 1200));
     });
 }
 
