@@ -148,8 +148,8 @@ impl<'s> Reader<'s> {
         let stage = self
             .required(&mut fields, "stage")
             .and_then(|value| self.read_stage(value));
-        let symbols = self.read_symbols(&mut fields);
-        let instances = self.read_instances(&mut fields);
+        let symbols = self.read_each(&mut fields, "symbol", Self::read_symbol);
+        let instances = self.read_each(&mut fields, "instance", Self::read_instance);
         self.reject_unknown_fields(&fields, TOP_LEVEL_FIELDS);
 
         let (symbols, symbol_places) = symbols?;
@@ -195,21 +195,29 @@ impl<'s> Reader<'s> {
         })
     }
 
-    fn read_symbols(&mut self, root: &mut Fields) -> Option<(Vec<Symbol>, Vec<SymbolPlaces>)> {
-        let tables = self.array_of_tables(root, "symbol")?;
-        let mut symbols = Vec::new();
+    /// Reads each table of the array `key` (written [[key]]) with `read_one`,
+    /// going on past a bad one so that every error is reported; gives the
+    /// items and their places only when all of them were read.
+    fn read_each<T, P>(
+        &mut self,
+        root: &mut Fields,
+        key: &'static str,
+        read_one: impl Fn(&mut Self, &Value, &str) -> Option<(T, P)>,
+    ) -> Option<(Vec<T>, Vec<P>)> {
+        let tables = self.array_of_tables(root, key)?;
+        let mut items = Vec::new();
         let mut places = Vec::new();
         let mut all_read = true;
         for (index, value) in tables.iter().enumerate() {
-            match self.read_symbol(value, &format!("symbol[{index}]")) {
-                Some((symbol, place)) => {
-                    symbols.push(symbol);
+            match read_one(self, value, &format!("{key}[{index}]")) {
+                Some((item, place)) => {
+                    items.push(item);
                     places.push(place);
                 }
                 None => all_read = false,
             }
         }
-        all_read.then_some((symbols, places))
+        all_read.then_some((items, places))
     }
 
     fn read_symbol(&mut self, value: &Value, path: &str) -> Option<(Symbol, SymbolPlaces)> {
@@ -275,26 +283,6 @@ impl<'s> Reader<'s> {
             radius: radius?,
             color: color?,
         })
-    }
-
-    fn read_instances(
-        &mut self,
-        root: &mut Fields,
-    ) -> Option<(Vec<Instance>, Vec<InstancePlaces>)> {
-        let tables = self.array_of_tables(root, "instance")?;
-        let mut instances = Vec::new();
-        let mut places = Vec::new();
-        let mut all_read = true;
-        for (index, value) in tables.iter().enumerate() {
-            match self.read_instance(value, &format!("instance[{index}]")) {
-                Some((instance, place)) => {
-                    instances.push(instance);
-                    places.push(place);
-                }
-                None => all_read = false,
-            }
-        }
-        all_read.then_some((instances, places))
     }
 
     fn read_instance(&mut self, value: &Value, path: &str) -> Option<(Instance, InstancePlaces)> {
