@@ -127,12 +127,7 @@ mod tests {
         let drawing = Drawing::Segment(book_segment());
         assert_eq!(
             drawing_bounds(&drawing),
-            TwipRect {
-                x_min: -210,
-                x_max: 2610,
-                y_min: -210,
-                y_max: 210
-            }
+            TwipRect::new(-210, 2610, -210, 210)
         );
     }
 
@@ -144,12 +139,7 @@ mod tests {
         });
         assert_eq!(
             drawing_bounds(&drawing),
-            TwipRect {
-                x_min: -200,
-                x_max: 2600,
-                y_min: -200,
-                y_max: 200
-            }
+            TwipRect::new(-200, 2600, -200, 200)
         );
     }
 
@@ -169,15 +159,7 @@ mod tests {
             color: Rgb::new(255, 0, 0),
         });
         let bounds = drawing_bounds(&drawing);
-        assert_eq!(
-            bounds,
-            TwipRect {
-                x_min: -400,
-                x_max: 400,
-                y_min: -400,
-                y_max: 400
-            }
-        );
+        assert_eq!(bounds, TwipRect::new(-400, 400, -400, 400));
         assert_eq!(bounds.width(), 800); // 40 px
     }
 }

@@ -61,6 +61,17 @@ pub struct TwipRect {
 }
 
 impl TwipRect {
+    /// For tests: the bounds in the order a SWF RECT stores them.
+    #[cfg(test)]
+    pub(crate) fn new(x_min: i32, x_max: i32, y_min: i32, y_max: i32) -> Self {
+        TwipRect {
+            x_min,
+            x_max,
+            y_min,
+            y_max,
+        }
+    }
+
     fn around(point: TwipPoint) -> Self {
         TwipRect {
             x_min: point.x,
@@ -229,15 +240,7 @@ mod tests {
     #[test]
     fn circle_bounds_are_exactly_the_diameter() {
         let bounds = contour_bounds(&circle(0.0, 0.0, 20.0));
-        assert_eq!(
-            bounds,
-            TwipRect {
-                x_min: -400,
-                x_max: 400,
-                y_min: -400,
-                y_max: 400
-            }
-        );
+        assert_eq!(bounds, TwipRect::new(-400, 400, -400, 400));
     }
 
     #[test]
@@ -280,15 +283,7 @@ mod tests {
         assert_eq!(bar.start, TwipPoint { x: 0, y: -200 });
         // top line, 4 curves round the right end, bottom line, 4 curves round the left end
         assert_eq!(bar.edges.len(), 10);
-        assert_eq!(
-            contour_bounds(&bar),
-            TwipRect {
-                x_min: -200,
-                x_max: 2600,
-                y_min: -200,
-                y_max: 200
-            }
-        );
+        assert_eq!(contour_bounds(&bar), TwipRect::new(-200, 2600, -200, 200));
     }
 
     #[test]
@@ -300,35 +295,9 @@ mod tests {
 
     #[test]
     fn union_and_grow() {
-        let a = TwipRect {
-            x_min: 0,
-            x_max: 10,
-            y_min: 0,
-            y_max: 10,
-        };
-        let b = TwipRect {
-            x_min: -5,
-            x_max: 5,
-            y_min: 2,
-            y_max: 20,
-        };
-        assert_eq!(
-            a.union(b),
-            TwipRect {
-                x_min: -5,
-                x_max: 10,
-                y_min: 0,
-                y_max: 20
-            }
-        );
-        assert_eq!(
-            a.grow(10),
-            TwipRect {
-                x_min: -10,
-                x_max: 20,
-                y_min: -10,
-                y_max: 20
-            }
-        );
+        let a = TwipRect::new(0, 10, 0, 10);
+        let b = TwipRect::new(-5, 5, 2, 20);
+        assert_eq!(a.union(b), TwipRect::new(-5, 10, 0, 20));
+        assert_eq!(a.grow(10), TwipRect::new(-10, 20, -10, 20));
     }
 }
