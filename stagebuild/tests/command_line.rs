@@ -1,7 +1,7 @@
 //! The fla2swf program: outputs written whole or not at all, errors on stderr.
 
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const GOOD: &str = "[stage]\nwidth = 550\nheight = 400\nframe_rate = 24\nbackground = \"#FFFFFF\"\n\n[[symbol]]\nname = \"segment\"\nkind = \"segment\"\n\n[[instance]]\nsymbol = \"segment\"\nname = \"seg0\"\nx = 275\ny = 200\ndepth = 1\n";
@@ -14,6 +14,14 @@ fn scratch(test: &str) -> PathBuf {
     folder
 }
 
+/// A fresh folder for one test holding `text` as stage.toml: (folder, file).
+fn stage_file(test: &str, text: &str) -> (PathBuf, PathBuf) {
+    let folder = scratch(test);
+    let input = folder.join("stage.toml");
+    fs::write(&input, text).unwrap();
+    (folder, input)
+}
+
 fn fla2swf(arguments: &[&std::ffi::OsStr]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_fla2swf"))
         .args(arguments)
@@ -21,19 +29,22 @@ fn fla2swf(arguments: &[&std::ffi::OsStr]) -> std::process::Output {
         .unwrap()
 }
 
-#[test]
-fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
-    let folder = scratch("good");
-    let input = folder.join("stage.toml");
-    fs::write(&input, GOOD).unwrap();
-    let (swf, json) = (folder.join("out.swf"), folder.join("out.json"));
-    let output = fla2swf(&[
+/// `fla2swf <input> -o <swf> --manifest <json>`
+fn build_with_manifest(input: &Path, swf: &Path, json: &Path) -> std::process::Output {
+    fla2swf(&[
         input.as_os_str(),
         "-o".as_ref(),
         swf.as_os_str(),
         "--manifest".as_ref(),
         json.as_os_str(),
-    ]);
+    ])
+}
+
+#[test]
+fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
+    let (folder, input) = stage_file("good", GOOD);
+    let (swf, json) = (folder.join("out.swf"), folder.join("out.json"));
+    let output = build_with_manifest(&input, &swf, &json);
     assert!(
         output.status.success(),
         "{}",
@@ -56,9 +67,7 @@ fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
 
 #[test]
 fn compress_writes_a_cws_file() {
-    let folder = scratch("compress");
-    let input = folder.join("stage.toml");
-    fs::write(&input, GOOD).unwrap();
+    let (folder, input) = stage_file("compress", GOOD);
     let swf = folder.join("out.swf");
     let output = fla2swf(&[
         input.as_os_str(),
@@ -72,19 +81,11 @@ fn compress_writes_a_cws_file() {
 
 #[test]
 fn a_bad_file_exits_1_with_the_message_and_leaves_the_old_output_alone() {
-    let folder = scratch("bad");
-    let input = folder.join("stage.toml");
-    fs::write(&input, GOOD.replace("x = 275", "x = \"left\"")).unwrap();
+    let (folder, input) = stage_file("bad", &GOOD.replace("x = 275", "x = \"left\""));
     let swf = folder.join("out.swf");
     fs::write(&swf, b"previous build").unwrap();
     let json = folder.join("out.json");
-    let output = fla2swf(&[
-        input.as_os_str(),
-        "-o".as_ref(),
-        swf.as_os_str(),
-        "--manifest".as_ref(),
-        json.as_os_str(),
-    ]);
+    let output = build_with_manifest(&input, &swf, &json);
     assert_eq!(output.status.code(), Some(1));
     let stderr = String::from_utf8(output.stderr).unwrap();
     assert_eq!(
