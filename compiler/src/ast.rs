@@ -303,21 +303,33 @@ pub enum ExprKind {
     Sequence(Vec<Expr>),
 }
 
+impl ExprKind {
+    /// A literal, `this`, `super` or a plain name: nothing inside to evaluate,
+    /// and evaluating it again gives the same value and changes nothing. (A
+    /// function expression is not one: each evaluation makes a new closure.)
+    pub fn is_leaf(&self) -> bool {
+        matches!(
+            self,
+            ExprKind::Int(_)
+                | ExprKind::Float(_)
+                | ExprKind::String(_)
+                | ExprKind::Bool(_)
+                | ExprKind::Null
+                | ExprKind::Undefined
+                | ExprKind::This
+                | ExprKind::Super
+                | ExprKind::Ident(_)
+        )
+    }
+}
+
 impl Expr {
     /// The direct sub-expressions, in source order. A function expression has none:
     /// its body runs later, not when the expression is evaluated.
     pub fn children(&self) -> Vec<&Expr> {
         match &self.kind {
-            ExprKind::Int(_)
-            | ExprKind::Float(_)
-            | ExprKind::String(_)
-            | ExprKind::Bool(_)
-            | ExprKind::Null
-            | ExprKind::Undefined
-            | ExprKind::This
-            | ExprKind::Super
-            | ExprKind::Ident(_)
-            | ExprKind::Function(_) => Vec::new(),
+            kind if kind.is_leaf() => Vec::new(),
+            ExprKind::Function(_) => Vec::new(),
             ExprKind::Field(o, _) | ExprKind::Unary(_, o) | ExprKind::Paren(o) => vec![o],
             ExprKind::Update { target, .. } => vec![target],
             ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => vec![a, b],
@@ -326,6 +338,9 @@ impl Expr {
             ExprKind::Conditional(a, b, c) => vec![a, b, c],
             ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter().collect(),
             ExprKind::Object(fields) => fields.iter().map(|(_, v)| v).collect(),
+            // The leaves, returned by the first arm; listing them again here
+            // would only repeat is_leaf.
+            _ => Vec::new(),
         }
     }
 }

@@ -1383,17 +1383,5 @@ fn strip_parens(e: &Expr) -> &Expr {
 
 /// Expressions that may be evaluated twice without changing anything.
 fn is_pure(e: &Expr) -> bool {
-    match &e.kind {
-        ExprKind::Int(_)
-        | ExprKind::Float(_)
-        | ExprKind::String(_)
-        | ExprKind::Bool(_)
-        | ExprKind::Null
-        | ExprKind::Undefined
-        | ExprKind::This
-        | ExprKind::Super
-        | ExprKind::Ident(_) => true,
-        ExprKind::Paren(inner) => is_pure(inner),
-        _ => false,
-    }
+    strip_parens(e).kind.is_leaf()
 }
