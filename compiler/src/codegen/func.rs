@@ -908,32 +908,35 @@ impl<'c, 'p> FnGen<'c, 'p> {
         let Target::Property(object, key) = target else { return Ok((target, Vec::new())) };
         let mut temps = Vec::new();
         let object = match object {
-            Obj::Expr(e) if !is_pure(e) => match self.alloc_temp() {
-                Some(r) => {
-                    self.expr(e, true)?;
-                    self.asm.store_register(r);
-                    self.op(Action::Pop);
-                    temps.push(r);
-                    Obj::Register(r)
-                }
+            Obj::Expr(e) => match self.spill(e, &mut temps)? {
+                Some(r) => Obj::Register(r),
                 None => Obj::Expr(e),
             },
             other => other,
         };
         let key = match key {
-            Key::Expr(e) if !is_pure(e) => match self.alloc_temp() {
-                Some(r) => {
-                    self.expr(e, true)?;
-                    self.asm.store_register(r);
-                    self.op(Action::Pop);
-                    temps.push(r);
-                    Key::Register(r)
-                }
+            Key::Expr(e) => match self.spill(e, &mut temps)? {
+                Some(r) => Key::Register(r),
                 None => Key::Expr(e),
             },
             other => other,
         };
         Ok((Target::Property(object, key), temps))
+    }
+
+    /// Evaluates `e` into a free temporary register (added to `temps`) when it may
+    /// have side effects; None when it is pure or no register is free, so that it
+    /// stays an expression.
+    fn spill(&mut self, e: &Expr, temps: &mut Vec<u8>) -> Result<Option<u8>, Diagnostic> {
+        if is_pure(e) {
+            return Ok(None);
+        }
+        let Some(r) = self.alloc_temp() else { return Ok(None) };
+        self.expr(e, true)?;
+        self.asm.store_register(r);
+        self.op(Action::Pop);
+        temps.push(r);
+        Ok(Some(r))
     }
 
     fn assign_expr(&mut self, op: Option<BinaryOp>, target: &Expr, value: &Expr, want: bool) -> R {
