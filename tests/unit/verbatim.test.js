@@ -8,11 +8,17 @@
 // unless it is one of the intermediate steps or illustrations named below.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { readFileSync, readdirSync } from "node:fs";
+import { existsSync, readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
 
 const root = new URL("../..", import.meta.url).pathname;
-const bookPath = join(root, "..", "shared", "book", "chapter14-inverse-kinematics.txt");
+// The chapter's text is not part of the repository; it sits beside it (../shared/book/),
+// or wherever CH14_BOOK says. Without it these tests are skipped, saying why, except
+// under CI, where the text is always laid beside the clone and its absence is a failure.
+const bookPath = process.env.CH14_BOOK || join(root, "..", "shared", "book", "chapter14-inverse-kinematics.txt");
+const skip = !existsSync(bookPath) && !process.env.CI
+  ? `the chapter's text is not at ${bookPath} (set CH14_BOOK to its path)`
+  : false;
 
 const normalize = (lines) => lines.map((l) => l.trim()).filter((l) => l !== "");
 
@@ -111,7 +117,7 @@ const NOT_A_FILE = [
 const isNamedStep = (listing, [first, marker]) =>
   listing[0] === first && (marker === null || listing.includes(marker));
 
-test("every book region in as2/ is the book's text, line for line", () => {
+test("every book region in as2/ is the book's text, line for line", { skip }, () => {
   const listings = bookListings();
   const regions = bookRegions();
   assert.ok(regions.length >= 12, `expected at least 12 book regions, found ${regions.length}`);
@@ -120,7 +126,7 @@ test("every book region in as2/ is the book's text, line for line", () => {
   }
 });
 
-test("every listing of the chapter stands in as2/, except the named steps", () => {
+test("every listing of the chapter stands in as2/, except the named steps", { skip }, () => {
   const listings = bookListings();
   const regions = bookRegions();
   const missing = [];
@@ -132,7 +138,7 @@ test("every listing of the chapter stands in as2/, except the named steps", () =
   assert.deepEqual(missing, [], "listings of the book found in no as2/ class");
 });
 
-test("the checker rejects a changed statement", () => {
+test("the checker rejects a changed statement", { skip }, () => {
   const listings = bookListings();
   const [region] = bookRegions().filter((r) => r.where.startsWith("Ch14_03.as"));
   const changed = region.lines.map((l) => l.replace("segLength;", "segLength * 1;"));
@@ -140,7 +146,7 @@ test("the checker rejects a changed statement", () => {
   assert.ok(!regionInBook(changed, listings));
 });
 
-test("each named step is a listing of the chapter that no file holds", () => {
+test("each named step is a listing of the chapter that no file holds", { skip }, () => {
   const listings = bookListings();
   const regions = bookRegions();
   for (const step of NOT_A_FILE) {
