@@ -8,6 +8,8 @@ dynamic intrinsic class NetConnection
 
 	// call(remoteMethod, resultObject, args...): the arguments are passed on, unchecked.
 	function call(remoteMethod:String, resultObject:Object):Void;
+	// addHeader(name, mustUnderstand, object): MTASC's std leaves it untyped.
+	function addHeader();
 	function close():Void;
 	function connect(targetURI:String):Boolean;
 

@@ -91,3 +91,17 @@ fn with_mx_an_application_still_gets_the_mx_signatures_checked() {
     assert!(err.ends_with(" : type error Object should be Number"), "{err}");
     assert!(err.starts_with("App.as:4: "), "{err}");
 }
+
+#[test]
+fn net_connection_subclasses_may_call_add_header() {
+    // MTASC's std declares NetConnection.addHeader() untyped: a remoting connection class
+    // calls it unqualified with a header name, a flag and an object.
+    assert_types(&[(
+        "Gateway.as",
+        "class Gateway extends NetConnection {\n\
+         \tfunction login(user:String, pass:String):Void {\n\
+         \t\taddHeader(\"Credentials\", false, {userid: user, password: pass});\n\
+         \t}\n\
+         }\n",
+    )]);
+}
