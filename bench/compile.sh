@@ -13,8 +13,16 @@ as2c="$root/target/release/as2c"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# Milliseconds (3 decimals) of the median of $runs runs of the given command.
+# Milliseconds (3 decimals) of the median of $runs runs of the given command. With
+# hyperfine (Debian's package) the command is timed without a shell in between; without
+# it, by date(1) around each run, which adds a few milliseconds of fork and exec.
 median_ms() {
+    if command -v hyperfine >/dev/null; then
+        hyperfine -N --style none --warmup 2 --runs "$runs" --export-json "$work/timing.json" "${*@Q}" >/dev/null 2>&1 ||
+            { echo "failed: $*" >&2; "$@"; exit 1; }
+        python3 -c 'import json,sys; print("%.3f" % (1000 * json.load(open(sys.argv[1]))["results"][0]["median"]))' "$work/timing.json"
+        return
+    fi
     local times=()
     for ((i = 0; i < runs; i++)); do
         local start end
@@ -33,7 +41,7 @@ report() {
     printf '%-40s %10s ms\n' "$1" "$2"
 }
 
-echo "as2c compile times, median of $runs runs (release build, $(nproc) cores)"
+echo "as2c compile times, median of $runs runs (release build, $(nproc) cores, timed by $(command -v hyperfine >/dev/null && echo hyperfine || echo date))"
 
 # One small class.
 mkdir -p "$work/small"
