@@ -191,7 +191,7 @@ fn item(p: usize, j: usize) -> GenClass {
     let mut text = String::new();
     writeln!(text, "import {parent};").unwrap();
     writeln!(text, "import {};", interface_name(iface)).unwrap();
-    if j % 2 == 0 {
+    if j.is_multiple_of(2) {
         writeln!(text, "import gen.p{other}.*;").unwrap();
     } else {
         writeln!(text, "import gen.p{other}.Base{other};").unwrap();
@@ -776,7 +776,7 @@ fn each_generated_class_types_alone_as_a_root() {
     let no_main = TyperOptions { version: 8, ..TyperOptions::default() };
     for root in roots(&classes).into_iter().step_by(9) {
         let mut sources = SourceMap::default();
-        if let Err(f) = type_program(&cp, &[root.clone()], &no_main, &mut sources) {
+        if let Err(f) = type_program(&cp, std::slice::from_ref(&root), &no_main, &mut sources) {
             panic!("{}: {}", root.dotted(), sources.render(&f.error, PosStyle::Java));
         }
     }
