@@ -10,13 +10,17 @@
 //!     proto = C.prototype;                       // register 2
 //!     proto.m = function ...; C.s = function ...; // methods, statics
 //!     proto.addProperty("p", __get__p, __set__p); // getters and setters
-//!     C implements I, J;                         // ImplementsOp
+//!     C implements I, J;                         // ImplementsOp (left out for SWF 6)
 //!     ASSetPropFlags(proto, null, 1);            // methods hidden from for-in
 //!     proto.v = init; C.sv = init;               // variable initialisers
 //! }
 //! ```
 //!
 //! With `-main`, a DoAction after the classes calls `Main.main(this)`.
+//!
+//! SWF 6 output uses only Flash Player 6 actions: functions are `DefineFunction` with
+//! every local a variable, `super` goes through `prototype.__proto__`/`__constructor__`,
+//! casts to classes pass the value unchanged, and try/catch/throw are refused.
 
 pub mod asm;
 pub mod func;
@@ -193,7 +197,8 @@ fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<S
 
     methods(gen, class, constructor)?;
     accessors(gen, class);
-    if !class.interfaces.is_empty() {
+    // Flash Player 6 has no ImplementsOp: the interfaces are not recorded at run time.
+    if !class.interfaces.is_empty() && gen.ctx.opts.version >= 7 {
         for interface in &class.interfaces {
             gen.push_class(interface);
         }

@@ -31,9 +31,19 @@ pub enum PushValue {
     Pool(u16),
 }
 
+/// Which define-function action a function is written as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FunctionStyle {
+    /// `DefineFunction2` (SWF 7+): own registers, preloaded `this`/`super`/`arguments`.
+    Registers,
+    /// `DefineFunction` (SWF 5/6): parameters by name only, everything in variables.
+    Named,
+}
+
 /// A nested function, its body already assembled.
 #[derive(Clone, Debug)]
 pub struct FunctionCode {
+    pub style: FunctionStyle,
     pub params: Vec<(String, Option<NonZeroU8>)>,
     pub register_count: u8,
     pub flags: FunctionFlags,
@@ -238,6 +248,10 @@ fn write_item(out: &mut Vec<u8>, item: &Item) -> Result<(), AsmError> {
             let values: Vec<Value> = values.iter().map(swf_value).collect();
             write_checked(out, &Action::Push(Push { values }))
         }
+        Item::Function(code) if code.style == FunctionStyle::Named => {
+            let params = code.params.iter().map(|(name, _)| SwfStr::from_utf8_str(name)).collect();
+            write_checked(out, &Action::DefineFunction(DefineFunction { name: SwfStr::from_utf8_str(""), params, actions: &code.body }))
+        }
         Item::Function(code) => {
             let params = code
                 .params
@@ -393,6 +407,7 @@ mod tests {
         let body = inner.finish(false).unwrap();
         let mut asm = Assembler::new();
         asm.function(FunctionCode {
+            style: FunctionStyle::Registers,
             params: vec![("a".into(), NonZeroU8::new(2))],
             register_count: 3,
             flags: FunctionFlags::PRELOAD_THIS | FunctionFlags::SUPPRESS_ARGUMENTS | FunctionFlags::SUPPRESS_SUPER,

@@ -5,7 +5,7 @@ use std::num::NonZeroU8;
 
 use swf::avm1::types::{Action, FunctionFlags};
 
-use super::asm::{Assembler, FunctionCode, Label, PushValue};
+use super::asm::{Assembler, FunctionCode, FunctionStyle, Label, PushValue};
 use super::scope::{self, FunctionFacts};
 use super::BlockCtx;
 use crate::ast::{
@@ -95,6 +95,8 @@ pub struct FnGen<'c, 'p> {
     super_register: Option<u8>,
     arguments_register: Option<u8>,
     in_function: bool,
+    /// SWF 6, in a `DefineFunction`: `super` is reached through the class, not a register.
+    named_super: bool,
     next_register: u8,
     max_register: u8,
     free_temps: Vec<u8>,
@@ -115,6 +117,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             super_register: None,
             arguments_register: None,
             in_function: false,
+            named_super: false,
             next_register: 0,
             max_register: 0,
             free_temps: vec![TOP_LEVEL_TEMP],
@@ -165,7 +168,28 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
     }
 
+    /// SWF 6 (Flash Player 6 has no `DefineFunction2`): functions keep everything in
+    /// variables, and registers serve only as brief global temporaries.
+    fn named_functions(&self) -> bool {
+        self.ctx.opts.version <= 6
+    }
+
+    /// SWF 6: the compiled class's own object, which `super` is found from.
+    fn push_own_class_member(&mut self, member: &str) {
+        let class: &'p crate::tast::TypedClass = self.ctx.class;
+        self.push_class(&class.path);
+        self.push_str("prototype");
+        self.op(Action::GetMember);
+        self.push_str(member);
+        self.op(Action::GetMember);
+    }
+
     fn push_super(&mut self, pos: Pos) -> R {
+        if self.named_super {
+            // The superclass prototype, as the class layout wired it.
+            self.push_own_class_member("__proto__");
+            return Ok(());
+        }
         match self.super_register {
             Some(r) => {
                 self.push_register(r);
@@ -197,7 +221,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         if let Some(r) = self.free_temps.pop() {
             return Some(r);
         }
-        if self.in_function && self.next_register < 255 {
+        if self.in_function && !self.named_functions() && self.next_register < 255 {
             let r = self.next_register;
             self.next_register += 1;
             self.max_register = self.max_register.max(r);
@@ -232,6 +256,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             super_register: None,
             arguments_register: None,
             in_function: true,
+            named_super: false,
             next_register: 1,
             max_register: 0,
             free_temps: Vec::new(),
@@ -256,12 +281,16 @@ impl<'c, 'p> FnGen<'c, 'p> {
             inner.op(Action::Return);
         }
         let register_count = inner.max_register.max(inner.next_register.saturating_sub(1)) + 1;
+        let style = if inner.named_functions() { FunctionStyle::Named } else { FunctionStyle::Registers };
         let body = inner.asm.finish(false).map_err(|_| inner.ctx.too_large())?;
-        Ok(FunctionCode { params, register_count, flags, body })
+        Ok(FunctionCode { style, params, register_count, flags, body })
     }
 
     /// Preloads, parameters and locals into registers (or variables when captured).
     fn allocate(&mut self, function: &Function, facts: &FunctionFacts) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
+        if self.named_functions() {
+            return self.allocate_named(function, facts);
+        }
         let mut flags = FunctionFlags::empty();
         let uses_arguments = facts.uses_arguments && !facts.declares("arguments");
         for (used, preload, suppress, slot) in [
@@ -296,6 +325,17 @@ impl<'c, 'p> FnGen<'c, 'p> {
             }
         }
         (params, flags)
+    }
+
+    /// SWF 6: parameters and locals are variables of the activation; `this` and
+    /// `arguments` are read with GetVariable, `super` through the class.
+    fn allocate_named(&mut self, function: &Function, facts: &FunctionFacts) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
+        self.named_super = facts.uses_super;
+        for local in &facts.locals {
+            self.locals.insert(local.clone(), Storage::Variable);
+        }
+        let params = function.params.iter().map(|p| (p.name.clone(), None)).collect();
+        (params, FunctionFlags::empty())
     }
 
     fn take_register(&mut self) -> u8 {
@@ -380,13 +420,25 @@ impl<'c, 'p> FnGen<'c, 'p> {
             StmtKind::Continue => self.continue_stmt(stmt.pos),
             StmtKind::Return(value) => self.return_stmt(value.as_ref()),
             StmtKind::Throw(e) => {
+                self.require_swf7(stmt.pos, "throw")?;
                 self.expr(e, true)?;
                 self.op(Action::Throw);
                 Ok(())
             }
-            StmtKind::Try { body, catches, finally } => self.try_stmt(body, catches, finally.as_ref()),
+            StmtKind::Try { body, catches, finally } => {
+                self.require_swf7(stmt.pos, "try/catch/finally")?;
+                self.try_stmt(body, catches, finally.as_ref())
+            }
             StmtKind::With { object, body } => self.with_stmt(object, body),
         }
+    }
+
+    /// Flash Player 6 has no Try and Throw actions: a construct needing them is refused.
+    fn require_swf7(&self, pos: Pos, construct: &str) -> R {
+        if self.named_functions() {
+            return Err(self.error(pos, &format!("{construct} is not supported by Flash Player 6 (use -version 7 or higher)")));
+        }
+        Ok(())
     }
 
     fn var_decl(&mut self, name: &str, init: Option<&Expr>) -> R {
@@ -543,6 +595,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     /// Cases compared with StrictEquals in order; bodies laid out in order, falling through.
     fn switch_stmt(&mut self, subject: &Expr, cases: &[SwitchCase]) -> R {
+        if self.in_function && self.named_functions() {
+            return self.switch_on_stack(subject, cases);
+        }
         let temp = self.alloc_temp();
         let subject_register = temp.unwrap_or(SCRATCH);
         self.expr(subject, true)?;
@@ -571,6 +626,43 @@ impl<'c, 'p> FnGen<'c, 'p> {
         if let Some(t) = temp {
             self.free_temp(t);
         }
+        Ok(())
+    }
+
+    /// SWF 6 functions share the four global registers with every function they call, so
+    /// the subject stays on the stack: each test duplicates it, a match goes through a
+    /// stub that pops it before entering the case body.
+    fn switch_on_stack(&mut self, subject: &Expr, cases: &[SwitchCase]) -> R {
+        self.expr(subject, true)?;
+        let end = self.open_flow(FlowKind::Switch, None);
+        let labels: Vec<Label> = cases.iter().map(|_| self.asm.new_label()).collect();
+        let mut stubs = Vec::new();
+        for (case, label) in cases.iter().zip(&labels) {
+            if let Some(test) = &case.test {
+                let stub = self.asm.new_label();
+                self.op(Action::PushDuplicate);
+                self.expr(test, true)?;
+                self.op(Action::StrictEquals);
+                self.asm.jump_if(stub);
+                stubs.push((stub, *label));
+            }
+        }
+        self.op(Action::Pop);
+        match cases.iter().position(|c| c.test.is_none()) {
+            Some(default) => self.asm.jump(labels[default]),
+            None => self.asm.jump(end),
+        }
+        for (stub, label) in stubs {
+            self.asm.place(stub);
+            self.op(Action::Pop);
+            self.asm.jump(label);
+        }
+        for (case, label) in cases.iter().zip(&labels) {
+            self.asm.place(*label);
+            case.body.iter().try_for_each(|s| self.stmt(s))?;
+        }
+        self.close_flow();
+        self.asm.place(end);
         Ok(())
     }
 
@@ -1112,6 +1204,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
         match &callee.kind {
             ExprKind::Super => return self.super_call(args, pos, want),
+            ExprKind::Field(object, name) if matches!(object.kind, ExprKind::Super) && self.named_super => {
+                self.super_method_call_named(name, args)?;
+            }
             ExprKind::Field(object, name) if matches!(object.kind, ExprKind::Super) => {
                 self.push_args(args)?;
                 self.push_super(pos)?;
@@ -1160,6 +1255,17 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     /// `super(args)`: the superclass constructor called on `this`.
     fn super_call(&mut self, args: &[Expr], pos: Pos, want: bool) -> R {
+        if self.named_super {
+            // SWF 6: C.prototype.__constructor__.call(this, args...)
+            self.push_args_then_this(args)?;
+            self.push_own_class_member("__constructor__");
+            self.push_str("call");
+            self.op(Action::CallMethod);
+            if !want {
+                self.op(Action::Pop);
+            }
+            return Ok(());
+        }
         self.push_args(args)?;
         self.push_super(pos)?;
         self.asm.push_one(PushValue::Undefined);
@@ -1167,6 +1273,27 @@ impl<'c, 'p> FnGen<'c, 'p> {
         if !want {
             self.op(Action::Pop);
         }
+        Ok(())
+    }
+
+    /// SWF 6: `super.name(args)` as C.prototype.__proto__.name.call(this, args...).
+    fn super_method_call_named(&mut self, name: &str, args: &[Expr]) -> R {
+        self.push_args_then_this(args)?;
+        self.push_own_class_member("__proto__");
+        self.push_str(name);
+        self.op(Action::GetMember);
+        self.push_str("call");
+        self.op(Action::CallMethod);
+        Ok(())
+    }
+
+    /// The arguments of `f.call(this, args...)`: the args reversed, `this`, their count.
+    fn push_args_then_this(&mut self, args: &[Expr]) -> R {
+        for arg in args.iter().rev() {
+            self.expr(arg, true)?;
+        }
+        self.push_this();
+        self.push_int(args.len() as i32 + 1);
         Ok(())
     }
 
