@@ -452,3 +452,65 @@ fn the_book_examples_compile() {
         assert!(parse(Path::new(&out)).tags.iter().any(|t| t.starts_with("Class(__Packages.")), "{name}");
     }
 }
+
+/// Opcodes of an action block, nested function bodies included.
+fn opcodes(bytes: &[u8], out: &mut Vec<u8>) {
+    let mut reader = Reader::new(bytes, 6);
+    while !reader.get_ref().is_empty() {
+        out.push(reader.get_ref()[0]);
+        match reader.read_action().expect("decodable action") {
+            Action::DefineFunction(f) => opcodes(f.actions, out),
+            Action::DefineFunction2(f) => opcodes(f.actions, out),
+            _ => {}
+        }
+    }
+}
+
+const SWF6_CLASSES: [(&str, &str); 2] = [
+    ("Shape.as", "class Shape {\n    var name:String;\n    function Shape(n:String) { name = n; }\n    function describe():String { return \"shape \" + name; }\n}\n"),
+    (
+        "Square.as",
+        "class Square extends Shape {\n    function Square() { super(\"square\"); }\n    function describe():String { return super.describe() + \"!\"; }\n    static function main(mc:MovieClip):Void {\n        var s:Shape = Shape(new Square());\n        var total:Number = 0;\n        var add:Function = function (x:Number) { total += x; };\n        for (var i:Number = 0; i < 4; i++) add(i);\n        trace(s.describe() + \" \" + total);\n    }\n}\n",
+    ),
+];
+
+#[test]
+fn version_6_writes_only_flash_player_6_actions() {
+    let dir = TempDir::new("v6");
+    for (file, text) in SWF6_CLASSES {
+        dir.write(file, text);
+    }
+    let out = dir.s("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-version", "6", "-cp", &dir.s(""), "-out", &out, "Square.as"]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let bytes = fs::read(&out).unwrap();
+    let buf = swf::decompress_swf(&bytes[..]).unwrap();
+    let swf = swf::parse_swf(&buf).unwrap();
+    assert_eq!(swf.header.version(), 6);
+    let mut all = Vec::new();
+    for tag in &swf.tags {
+        match tag {
+            Tag::DoInitAction { action_data, .. } | Tag::DoAction(action_data) => opcodes(action_data, &mut all),
+            _ => {}
+        }
+    }
+    assert!(all.contains(&0x9B), "DefineFunction is used");
+    for (opcode, name) in [(0x8E, "DefineFunction2"), (0x8F, "Try"), (0x2A, "Throw"), (0x2B, "CastOp"), (0x2C, "ImplementsOp"), (0x69, "Extends")] {
+        assert!(!all.contains(&opcode), "{name} in a SWF 6 movie");
+    }
+}
+
+#[test]
+fn version_6_refuses_try_with_its_position() {
+    let dir = TempDir::new("v6try");
+    dir.write("Main.as", "class Main {\n    static function main(mc:MovieClip):Void {\n        try { trace(1); } catch (e) { trace(e); }\n    }\n}\n");
+    let out = dir.join("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-version", "6", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Main.as"]);
+    assert_eq!(run.status.code(), Some(1));
+    let message = stderr(&run);
+    assert!(message.contains("Main.as:3: characters 8-"), "{message}");
+    assert!(message.contains(" : type error try/catch/finally is not supported by Flash Player 6 (use -version 7 or higher)"), "{message}");
+    assert!(!out.exists(), "no output on error");
+    let run7 = as2c(&["-header", "100:100:12", "-main", "-version", "7", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Main.as"]);
+    assert!(run7.status.success(), "{}", stderr(&run7));
+}

@@ -187,6 +187,12 @@ fn list_into(bytes: &[u8], outer_pool: &[String], indent: &str, lines: &mut Vec<
                 list_into(f.actions, &pool, &format!("{indent}  "), lines);
                 continue;
             }
+            Action::DefineFunction(f) if !(f.params.is_empty() && f.actions.is_empty()) => {
+                let params: Vec<String> = f.params.iter().map(|p| p.to_string_lossy(swf::UTF_8)).collect();
+                lines.push(format!("{indent}function({}) v1", params.join(",")));
+                list_into(f.actions, &pool, &format!("{indent}  "), lines);
+                continue;
+            }
             Action::StoreRegister(s) => format!("store r{}", s.register),
             Action::Jump(j) => format!("jump {}", j.offset),
             Action::If(i) => format!("if {}", i.offset),
@@ -789,4 +795,210 @@ fn a_class_over_32k_is_refused() {
     let program = TypedProgram { classes: vec![class(b, "pkg.Big", None, members)], main_class: None };
     let error = generate(&program, &sources(), &options()).unwrap_err();
     assert_eq!(error.message, "Class pkg.Big excess 32K bytecode limit, please split it");
+}
+
+// ----- SWF 6 -----
+
+fn swf6_options() -> CodegenOptions {
+    CodegenOptions { version: 6, ..options() }
+}
+
+/// SWF 7 actions: DefineFunction2, Try, Throw, CastOp, ImplementsOp, Extends.
+const SWF7_OPCODES: [u8; 6] = [0x8E, 0x8F, 0x2A, 0x2B, 0x2C, 0x69];
+
+/// Every opcode of a block, nested function bodies included.
+fn all_opcodes(bytes: &[u8], out: &mut Vec<u8>) {
+    let mut reader = Reader::new(bytes, 6);
+    while !reader.get_ref().is_empty() {
+        out.push(reader.get_ref()[0]);
+        match reader.read_action().expect("decodable action") {
+            Action::DefineFunction(f) => all_opcodes(f.actions, out),
+            Action::DefineFunction2(f) => all_opcodes(f.actions, out),
+            _ => {}
+        }
+    }
+}
+
+fn assert_swf6_only(generated: &Generated) {
+    let classes = generated.classes.iter().map(|c| (c.actions.as_slice(), true));
+    for (block, is_class) in classes.chain(generated.main.as_deref().map(|m| (m, false))) {
+        let mut opcodes = Vec::new();
+        all_opcodes(block, &mut opcodes);
+        if is_class {
+            assert!(opcodes.contains(&0x9B), "functions are DefineFunction");
+        }
+        let found: Vec<&u8> = opcodes.iter().filter(|op| SWF7_OPCODES.contains(op)).collect();
+        assert!(found.is_empty(), "SWF 7 actions in a SWF 6 block: {found:x?}\n{}", listing(block).join("\n"));
+    }
+}
+
+/// class Base { var n; function Base(n0) { this.n = n0; } function describe() { return "B" + n; } }
+fn base_class() -> TypedClass {
+    let mut b = Build::default();
+    let this = b.e(ExprKind::This);
+    let this_n = b.field(this, "n");
+    let n0 = b.local("n0");
+    let set_n = b.assign(this_n, n0);
+    let b_str = b.str("B");
+    let n = b.member("n");
+    let describe = b.bin(BinaryOp::Add, b_str, n);
+    let members = vec![
+        field_var("n", false, None),
+        method("Base", false, function(&["n0"], vec![expr_stmt(set_n)])),
+        method("describe", false, function(&[], vec![stmt(StmtKind::Return(Some(describe)))])),
+    ];
+    class(b, "Base", None, members)
+}
+
+/// class Child extends Base {
+///     function Child(k) { super(k * 2); }
+///     function describe() { return "C" + super.describe(); }
+///     static function run() {
+///         var c = new Child(3); trace(c.describe());
+///         var total = 0; var add = function (x) { total = total + x; };
+///         for (var i = 0; i < 4; i++) add(i);
+///         trace(total);
+///         switch (total) { case 5: trace("five"); break; case 6: trace("six"); break; default: trace("other"); }
+///     }
+/// }
+fn child_class() -> TypedClass {
+    let mut b = Build::default();
+    let sup = b.e(ExprKind::Super);
+    let k = b.local("k");
+    let two = b.int(2);
+    let double = b.bin(BinaryOp::Mul, k, two);
+    let super_call = b.call(sup, vec![double]);
+    let c_str = b.str("C");
+    let sup2 = b.e(ExprKind::Super);
+    let sup_describe = b.field(sup2, "describe");
+    let inherited = b.call(sup_describe, vec![]);
+    let describe = b.bin(BinaryOp::Add, c_str, inherited);
+
+    let child = b.class_ref("Child");
+    let three = b.int(3);
+    let made = b.e(ExprKind::New(Box::new(child), vec![three]));
+    let c = b.local("c");
+    let c_describe = b.field(c, "describe");
+    let described = b.call(c_describe, vec![]);
+    let trace_described = b.trace(described);
+    let zero = b.int(0);
+    let (total_l, total_r, x) = (b.local("total"), b.local("total"), b.local("x"));
+    let sum = b.bin(BinaryOp::Add, total_r, x);
+    let accumulate = b.assign(total_l, sum);
+    let closure = b.e(ExprKind::Function(Box::new(function(&["x"], vec![expr_stmt(accumulate)]))));
+    let start = b.int(0);
+    let (i1, i2, i3) = (b.local("i"), b.local("i"), b.local("i"));
+    let four = b.int(4);
+    let cond = b.bin(BinaryOp::Lt, i1, four);
+    let inc = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(i2) });
+    let add = b.local("add");
+    let add_i = b.call(add, vec![i3]);
+    let for_stmt = stmt(StmtKind::For {
+        init: Some(ForInit::Var(vec![VarDecl { name: "i".into(), ty: None, init: Some(start), pos: p() }])),
+        cond: Some(cond),
+        update: vec![inc],
+        body: Box::new(expr_stmt(add_i)),
+    });
+    let total = b.local("total");
+    let trace_total = b.trace(total);
+    let subject = b.local("total");
+    let (five, six) = (b.int(5), b.int(6));
+    let (s5, s6, so) = (b.str("five"), b.str("six"), b.str("other"));
+    let (t5, t6, to) = (b.trace(s5), b.trace(s6), b.trace(so));
+    let case = |test, body| SwitchCase { test, body, pos: p() };
+    let switch = stmt(StmtKind::Switch {
+        subject,
+        cases: vec![
+            case(Some(five), vec![t5, stmt(StmtKind::Break)]),
+            case(Some(six), vec![t6, stmt(StmtKind::Break)]),
+            case(None, vec![to]),
+        ],
+    });
+    let run_body = vec![var("c", Some(made)), trace_described, var("total", Some(zero)), var("add", Some(closure)), for_stmt, trace_total, switch];
+    let members = vec![
+        method("Child", false, function(&["k"], vec![expr_stmt(super_call)])),
+        method("describe", false, function(&[], vec![stmt(StmtKind::Return(Some(describe)))])),
+        method("run", true, function(&[], run_body)),
+    ];
+    class(b, "Child", Some("Base"), members)
+}
+
+#[test]
+fn swf6_movie_has_no_swf7_action() {
+    let mut child = child_class();
+    child.interfaces = vec![path("I")];
+    let mut opts = swf6_options();
+    opts.main = true;
+    let program = TypedProgram { classes: vec![base_class(), child], main_class: Some(path("Child")) };
+    let generated = generate(&program, &sources(), &opts).expect("generates");
+    assert_swf6_only(&generated);
+    let text = listing(&generated.classes[1].actions).join("\n");
+    assert!(!text.contains("ImplementsOp"), "{text}");
+}
+
+#[test]
+fn swf6_functions_keep_locals_in_variables() {
+    let generated = compile(vec![child_class(), base_class()], &swf6_options());
+    let run = method_listing(&generated, "run");
+    assert_eq!(run[0], "function() v1");
+    assert_eq!(&run[1..4], ["push 'c', 3, 1, 'Child'", "NewObject", "DefineLocal"]);
+    assert!(!run.iter().any(|l| l.starts_with("store r")), "no register in the function: {run:#?}");
+    assert!(run.iter().any(|l| l == "DefineLocal"), "{run:#?}");
+    let constructor = listing(&generated.classes[1].actions);
+    assert!(constructor.iter().any(|l| l == "function(n0) v1"), "{constructor:#?}");
+    // this and n (a member) through GetVariable "this".
+    assert!(constructor.join("\n").contains("  push 'this'\n  GetVariable\n  push 'n', 'n0'\n  GetVariable\n  SetMember"), "{constructor:#?}");
+}
+
+#[test]
+fn swf6_super_goes_through_the_class_prototype() {
+    let generated = compile(vec![base_class(), child_class()], &swf6_options());
+    let text = listing(&generated.classes[1].actions).join("\n");
+    // super(k * 2): Child.prototype.__constructor__.call(this, k * 2)
+    assert!(text.contains("  push 'this'\n  GetVariable\n  push 2, 'Child'\n  GetVariable\n  push 'prototype'\n  GetMember\n  push '__constructor__'\n  GetMember\n  push 'call'\n  CallMethod\n  Pop"), "{text}");
+    // super.describe(): Child.prototype.__proto__.describe.call(this)
+    assert!(text.contains("  push '__proto__'\n  GetMember\n  push 'describe'\n  GetMember\n  push 'call'\n  CallMethod"), "{text}");
+}
+
+#[test]
+fn swf6_program_runs() {
+    let generated = compile(vec![base_class(), child_class()], &swf6_options());
+    let mut machine = vm::Vm::default();
+    for class in &generated.classes {
+        machine.run_block(&class.actions).expect("class defined");
+    }
+    let depth = machine.stack.len();
+    machine.call_static("Child", "run", vec![]).expect("run");
+    assert_eq!(machine.traces, ["CB6", "6", "six"]);
+    assert_eq!(machine.stack.len(), depth + 1, "the switch left nothing on the stack");
+}
+
+#[test]
+fn swf6_refuses_try_and_throw() {
+    for with_try in [true, false] {
+        let mut b = Build::default();
+        let value = b.str("boom");
+        let throw = stmt(StmtKind::Throw(value));
+        let body = if with_try {
+            stmt(StmtKind::Try { body: block(vec![]), catches: vec![], finally: Some(block(vec![])) })
+        } else {
+            throw
+        };
+        let program = TypedProgram { classes: vec![class(b, "T", None, vec![method("f", true, function(&[], vec![body]))])], main_class: None };
+        let error = generate(&program, &sources(), &swf6_options()).expect_err("refused");
+        let construct = if with_try { "try/catch/finally" } else { "throw" };
+        assert_eq!(error.message, format!("{construct} is not supported by Flash Player 6 (use -version 7 or higher)"));
+        assert!(error.pos.is_some(), "the error names its position");
+        assert!(generate(&program, &sources(), &options()).is_ok(), "SWF 8 accepts it");
+    }
+}
+
+#[test]
+fn swf6_class_casts_pass_the_value() {
+    let mut b = Build::default();
+    let clip = b.class_ref("MovieClip");
+    let y = b.local("y");
+    let to_clip = b.call(clip, vec![y]);
+    let generated = compile(vec![class(b, "C", None, vec![method("g", false, function(&["y"], vec![stmt(StmtKind::Return(Some(to_clip)))]))])], &swf6_options());
+    assert_eq!(&method_listing(&generated, "g")[1..], ["push 'y'", "GetVariable", "Return"]);
 }

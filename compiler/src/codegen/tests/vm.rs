@@ -385,8 +385,12 @@ impl Vm {
                     self.heap[id].props[0].1 = V::Obj(prototype);
                     self.stack.push(V::Obj(id));
                 }
-                Action::DefineFunction(_) => {
-                    let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(|_, _, _| V::Undefined)) });
+                Action::DefineFunction(f) => {
+                    // SWF 5/6 functions: parameters by name, no preloads, the four registers.
+                    let params = f.params.iter().map(|p| (p.to_string_lossy(swf::UTF_8), 0)).collect();
+                    let func = Func::Code { body: f.actions.to_vec(), params, registers: 4, flags: FunctionFlags::empty(), pool: pool.clone(), scope: frame.scope.clone() };
+                    let prototype = self.alloc(Object::default());
+                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Obj(prototype))], func: Some(func) });
                     self.stack.push(V::Obj(id));
                 }
                 Action::CallFunction => {
@@ -400,10 +404,15 @@ impl Vm {
                     let name = self.pop();
                     let object = self.pop();
                     let args = self.pop_args();
-                    let (f, this) = match &name {
-                        V::Undefined => (object.clone(), V::Undefined),
-                        V::Str(s) if s.is_empty() => (object.clone(), V::Undefined),
-                        other => (self.member_of(&object, &to_str(other)), object.clone()),
+                    let is_function_call = name == V::Str("call".into()) && self.is_code_function(&object);
+                    let (f, this, args) = if is_function_call {
+                        // Function.prototype.call(thisObject, args...)
+                        let mut args = args.into_iter();
+                        let this = args.next().unwrap_or(V::Undefined);
+                        (object.clone(), this, args.collect())
+                    } else {
+                        let (f, this) = self.method_and_this(&object, &name);
+                        (f, this, args)
                     };
                     let result = self.call(&f, this, args)?;
                     self.stack.push(result);
@@ -445,6 +454,19 @@ impl Vm {
             }
         }
         Ok(None)
+    }
+
+    fn is_code_function(&self, v: &V) -> bool {
+        matches!(v, V::Obj(id) if matches!(self.heap[*id].func, Some(Func::Code { .. })))
+    }
+
+    /// What CallMethod calls and on what: a named member of the object, or the object itself.
+    fn method_and_this(&self, object: &V, name: &V) -> (V, V) {
+        match name {
+            V::Undefined => (object.clone(), V::Undefined),
+            V::Str(s) if s.is_empty() => (object.clone(), V::Undefined),
+            other => (self.member_of(object, &to_str(other)), object.clone()),
+        }
     }
 
     fn arith(&mut self, f: fn(f64, f64) -> f64) {
