@@ -1,11 +1,18 @@
-// The compiler's conformance suite, played in Ruffle: for each
-// tests/conformance/<name>/ (Main.as + expected.txt), compile with
-//   target/release/as2c -header 100:100:24 -main -version 8 \
-//     -cp tests/conformance/<name> -out <tmp>/<name>.swf Main.as
-// play it, and compare its trace() lines with expected.txt, line for line.
+// The compiler's conformance suite, played in Ruffle at every SWF version as2c writes.
+// For each tests/conformance/<name>/ (Main.as + expected.txt) and each version V in 6, 7, 8:
+//   target/release/as2c -header 100:100:24 -main -version V \
+//     -cp tests/conformance/<name> -out <tmp>/<name>.swfV.swf Main.as
+// then play it and compare its trace() lines with the expected lines, line for line.
+//
+// Expected lines for version V: expected.swfV.txt when the player behaves differently at
+// that version (see tests/conformance/README.md), else expected.txt.
+// A program as2c must refuse at version V has refused.swfV.txt instead: the exact message
+// as2c prints; the test checks exit status 1, that message alone, and that no SWF was written.
+//
+// Every case is compiled once, for every version, before the first test plays.
 // Skipped, saying why, when as2c isn't built (the full build builds it first).
 import { test, expect } from "@playwright/test";
-import { execFileSync } from "node:child_process";
+import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -15,6 +22,7 @@ import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepTime, trace
 const ROOT = fileURLToPath(new URL("../..", import.meta.url));
 const AS2C = path.join(ROOT, "target/release/as2c");
 const SUITE = path.join(ROOT, "tests/conformance");
+const VERSIONS = [6, 7, 8];
 const FRAME_MS = 1000 / 24;
 // Most cases trace on frame 1; some wait for onEnterFrame or intervals.
 const MAX_FRAMES = 48;
@@ -29,21 +37,37 @@ function listCases() {
     .sort();
 }
 
-function expectedLines(name) {
-  const text = fs.readFileSync(path.join(SUITE, name, "expected.txt"), "utf8").replace(/\r\n/g, "\n");
-  return text.endsWith("\n") ? text.slice(0, -1).split("\n") : text.split("\n");
+function splitLines(text) {
+  const unix = text.replace(/\r\n/g, "\n");
+  return unix.endsWith("\n") ? unix.slice(0, -1).split("\n") : unix.split("\n");
 }
 
-function compile(name, outDir) {
-  const out = path.join(outDir, `${name}.swf`);
-  const args = ["-header", "100:100:24", "-main", "-version", "8", "-cp", path.join("tests/conformance", name), "-out", out, "Main.as"];
-  try {
-    execFileSync(AS2C, args, { cwd: ROOT, stdio: ["ignore", "pipe", "pipe"], timeout: 60_000 });
-  } catch (error) {
-    const stderr = error.stderr?.toString() || error.message;
-    throw new Error(`as2c failed on tests/conformance/${name}/Main.as:\n${stderr}`);
-  }
-  return out;
+function readLines(file) {
+  return splitLines(fs.readFileSync(file, "utf8"));
+}
+
+// The file of a case that holds what version `version` must give, preferring the
+// version's own file: `<stem>.swf<version>.txt`, else `<stem>.txt` (when `fallback`).
+function caseFile(name, stem, version, { fallback }) {
+  const own = path.join(SUITE, name, `${stem}.swf${version}.txt`);
+  if (fs.existsSync(own)) return own;
+  return fallback ? path.join(SUITE, name, `${stem}.txt`) : null;
+}
+
+function expectedLines(name, version) {
+  return readLines(caseFile(name, "expected", version, { fallback: true }));
+}
+
+function refusalFile(name, version) {
+  return caseFile(name, "refused", version, { fallback: false });
+}
+
+// Runs as2c once; never throws, so one bad case doesn't stop the others compiling.
+function compile(name, version, outDir) {
+  const out = path.join(outDir, `${name}.swf${version}.swf`);
+  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", path.join("tests/conformance", name), "-out", out, "Main.as"];
+  const run = spawnSync(AS2C, args, { cwd: ROOT, encoding: "utf8", timeout: 60_000 });
+  return { out, status: run.status, stderr: (run.stderr || "") + (run.error ? run.error.message : ""), wrote: fs.existsSync(out) };
 }
 
 // Plays frames until the traces stop coming (or MAX_FRAMES).
@@ -59,33 +83,59 @@ async function collectTraces(page, wanted) {
   return traces(page);
 }
 
+async function playAndCompare(page, name, version, compiled) {
+  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+  if (compiled.status !== 0) throw new Error(`as2c failed on ${where}:\n${compiled.stderr}`);
+  const body = fs.readFileSync(compiled.out);
+  const url = `/conformance/${name}.swf${version}.swf`;
+  await page.route(`**${url}`, (route) =>
+    route.fulfill({ status: 200, contentType: "application/x-shockwave-flash", body }),
+  );
+  const errors = collectConsoleErrors(page);
+  await openMovie(page, url, { probe: false, width: 100, height: 100 });
+  const wanted = expectedLines(name, version);
+  const got = await collectTraces(page, wanted.length);
+  expect(got, `trace output of ${where}`).toEqual(wanted);
+  expectNoConsoleErrors(errors);
+}
+
+function expectRefused(name, version, compiled, file) {
+  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+  expect(compiled.status, `exit status of as2c on ${where}`).toBe(1);
+  expect(splitLines(compiled.stderr), `as2c's message on ${where}`).toEqual(readLines(file));
+  expect(compiled.wrote, `as2c wrote no SWF for ${where}`).toBe(false);
+}
+
 const cases = listCases();
 const haveCompiler = fs.existsSync(AS2C);
 
 test.describe("conformance suite in Ruffle", () => {
   let outDir;
+  const compiled = new Map();
   test.beforeAll(() => {
+    if (!haveCompiler) return;
     outDir = fs.mkdtempSync(path.join(os.tmpdir(), "as2c-conformance-"));
+    for (const version of VERSIONS) {
+      for (const name of cases) compiled.set(`${name}@${version}`, compile(name, version, outDir));
+    }
   });
-  test.afterAll(() => fs.rmSync(outDir, { recursive: true, force: true }));
+  test.afterAll(() => {
+    if (outDir) fs.rmSync(outDir, { recursive: true, force: true });
+  });
 
   if (cases.length === 0) {
     test("tests/conformance", () => test.skip(true, "tests/conformance/ has no cases yet"));
   }
-  for (const name of cases) {
-    test(name, async ({ page }) => {
-      test.skip(!haveCompiler, `target/release/as2c is not built (cargo build --release -p as2c)`);
-      const swf = compile(name, outDir);
-      const body = fs.readFileSync(swf);
-      await page.route(`**/conformance/${name}.swf`, (route) =>
-        route.fulfill({ status: 200, contentType: "application/x-shockwave-flash", body }),
-      );
-      const errors = collectConsoleErrors(page);
-      await openMovie(page, `/conformance/${name}.swf`, { probe: false, width: 100, height: 100 });
-      const wanted = expectedLines(name);
-      const got = await collectTraces(page, wanted.length);
-      expect(got, `trace output of tests/conformance/${name}/Main.as`).toEqual(wanted);
-      expectNoConsoleErrors(errors);
-    });
+  for (const version of VERSIONS) {
+    for (const name of cases) {
+      const refusal = refusalFile(name, version);
+      const title = refusal ? `${name} (SWF ${version}, refused)` : `${name} (SWF ${version})`;
+      test(title, async ({ page }) => {
+        test.skip(!haveCompiler, `target/release/as2c is not built (cargo build --release -p as2c)`);
+        const result = compiled.get(`${name}@${version}`);
+        if (refusal) expectRefused(name, version, result, refusal);
+        else await playAndCompare(page, name, version, result);
+      });
+    }
   }
 });

@@ -24,7 +24,8 @@ class Main
 		trace(1 << 31);
 		trace(-16 >> 2);
 		trace(-16 >>> 28);
-		// Flash Player pushes the result of >>> as a signed 32-bit integer: -1, not 4294967295.
+		// SWF 8 movies get the result of >>> as a signed 32-bit integer: -1, not 4294967295
+		// (SWF 6 and 7 get 4294967295: expected.swf6.txt, expected.swf7.txt).
 		trace(-1 >>> 0);
 		trace(0xFF & 0x0F);
 		trace(0xFF00 >> 8);

@@ -1,5 +1,5 @@
 // Conversions with String(), Number(), Boolean() and by + : booleans, undefined, null,
-// numbers, arrays, strings that are and are not numbers (Flash Player 7+ rules).
+// numbers, arrays, strings that are and are not numbers (SWF 7+ rules; SWF 6: expected.swf6.txt).
 class Main
 {
 	static function main(mc:MovieClip):Void
