@@ -25,6 +25,8 @@ pub const CLASS_REGISTER: u8 = 1;
 pub const PROTOTYPE_REGISTER: u8 = 2;
 /// The one temporary register left at top level (AVM1 has four global registers).
 const TOP_LEVEL_TEMP: u8 = 3;
+/// SWF 6, in a function: the hidden local keeping an assignment's value (see `assign`).
+const ASSIGNED_VALUE: &str = "#v";
 /// MTASC keeps locals in variables past this many registers.
 const MAX_LOCAL_REGISTER: u8 = 250;
 
@@ -174,6 +176,26 @@ impl<'c, 'p> FnGen<'c, 'p> {
         self.ctx.opts.version <= 6
     }
 
+    /// SWF 6, in a function: the four registers are shared with every function called (a
+    /// setter run by SetMember too), so values that must outlive a call go to hidden locals
+    /// of the function's own activation instead. `#` can't start an AS2 identifier.
+    fn temps_are_variables(&self) -> bool {
+        self.in_function && self.named_functions()
+    }
+
+    fn temp_variable(register: u8) -> String {
+        format!("#t{register}")
+    }
+
+    /// Pushes temporary `r` (a register, or at SWF 6 in a function its hidden local).
+    fn push_temp(&mut self, r: u8) {
+        if self.temps_are_variables() {
+            self.get_variable(&Self::temp_variable(r));
+        } else {
+            self.push_register(r);
+        }
+    }
+
     /// SWF 6: the compiled class's own object, which `super` is found from.
     fn push_own_class_member(&mut self, member: &str) {
         let class: &'p crate::tast::TypedClass = self.ctx.class;
@@ -221,7 +243,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         if let Some(r) = self.free_temps.pop() {
             return Some(r);
         }
-        if self.in_function && !self.named_functions() && self.next_register < 255 {
+        if self.in_function && self.next_register < 255 {
             let r = self.next_register;
             self.next_register += 1;
             self.max_register = self.max_register.max(r);
@@ -935,7 +957,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Obj::This => self.push_this(),
             Obj::Super => self.push_super(pos)?,
             Obj::Class(path) => self.push_class(path),
-            Obj::Register(r) => self.push_register(*r),
+            Obj::Register(r) => self.push_temp(*r),
             Obj::Expr(e) => self.expr(e, true)?,
         }
         Ok(())
@@ -944,7 +966,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
     fn push_key(&mut self, key: &Key) -> R {
         match key {
             Key::Name(name) => self.push_str(name),
-            Key::Register(r) => self.push_register(*r),
+            Key::Register(r) => self.push_temp(*r),
             Key::Expr(e) => self.expr(e, true)?,
         }
         Ok(())
@@ -984,11 +1006,20 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 value(self)?;
             }
         }
-        if want {
+        let keep_in_variable = want && self.temps_are_variables();
+        if keep_in_variable {
+            // A copy in the hidden local: a setter run by the store may use register 0.
+            self.op(Action::PushDuplicate);
+            self.push_str(ASSIGNED_VALUE);
+            self.op(Action::StackSwap);
+            self.op(Action::DefineLocal);
+        } else if want {
             self.asm.store_register(SCRATCH);
         }
         self.op(if matches!(target, Target::Variable(_)) { Action::SetVariable } else { Action::SetMember });
-        if want {
+        if keep_in_variable {
+            self.get_variable(ASSIGNED_VALUE);
+        } else if want {
             self.push_register(SCRATCH);
         }
         Ok(())
@@ -1024,9 +1055,15 @@ impl<'c, 'p> FnGen<'c, 'p> {
             return Ok(None);
         }
         let Some(r) = self.alloc_temp() else { return Ok(None) };
-        self.expr(e, true)?;
-        self.asm.store_register(r);
-        self.op(Action::Pop);
+        if self.temps_are_variables() {
+            self.push_str(&Self::temp_variable(r));
+            self.expr(e, true)?;
+            self.op(Action::DefineLocal);
+        } else {
+            self.expr(e, true)?;
+            self.asm.store_register(r);
+            self.op(Action::Pop);
+        }
         temps.push(r);
         Ok(Some(r))
     }

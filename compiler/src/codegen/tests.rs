@@ -672,6 +672,11 @@ fn trace_modes() {
 
 /// Compiles `Main.as` (and helpers) with `-main`, runs every class block then the main call.
 fn run_program(files: &[(&str, &str)]) -> Vec<String> {
+    run_program_at(8, files)
+}
+
+/// `run_program` for SWF `version`.
+fn run_program_at(version: u8, files: &[(&str, &str)]) -> Vec<String> {
     use std::borrow::Cow;
     let mut cp = crate::classpath::ClassPath::empty();
     cp.add_files("", files.iter().map(|(p, t)| (p.to_string(), Cow::Owned(t.to_string()))));
@@ -680,7 +685,7 @@ fn run_program(files: &[(&str, &str)]) -> Vec<String> {
     let typer_options = crate::typer::TyperOptions { version: 8, main: true, ..Default::default() };
     let typed = crate::typer::type_program(&cp, &[path("Main")], &typer_options, &mut sources)
         .unwrap_or_else(|f| panic!("{}", sources.render(&f.error, crate::error::PosStyle::Java)));
-    let mut opts = options();
+    let mut opts = CodegenOptions { version, ..options() };
     opts.main = true;
     let generated = generate(&typed.program, &sources, &opts).expect("generates");
     let mut machine = vm::Vm::default();
@@ -1001,4 +1006,45 @@ fn swf6_class_casts_pass_the_value() {
     let to_clip = b.call(clip, vec![y]);
     let generated = compile(vec![class(b, "C", None, vec![method("g", false, function(&["y"], vec![stmt(StmtKind::Return(Some(to_clip)))]))])], &swf6_options());
     assert_eq!(&method_listing(&generated, "g")[1..], ["push 'y'", "GetVariable", "Return"]);
+}
+
+/// `a[i++] += 10` and `a[i++]++`: the index is evaluated once at every version, at SWF 6
+/// through a hidden local (no register survives a call there).
+#[test]
+fn swf6_element_updates_evaluate_the_index_once() {
+    let main = r#"
+class Main {
+    static function main(mc:MovieClip):Void {
+        var a:Array = [1, 2, 3];
+        var i:Number = 0;
+        a[i++] += 10;
+        trace(a[0]); trace(i);
+        a[i++]++;
+        trace(a[1]); trace(i);
+    }
+}"#;
+    for version in [6, 7, 8] {
+        assert_eq!(run_program_at(version, &[("Main.as", main)]), ["11", "1", "3", "2"], "SWF {version}");
+    }
+}
+
+/// `trace(o.p = 3)` in a SWF 6 function: the value is kept in the function's own hidden local
+/// across SetMember (a setter it runs shares register 0); SWF 8 keeps it in register 0.
+#[test]
+fn swf6_assignment_value_survives_the_store() {
+    // class C { static function f(o) { trace(o.p = 3); } }
+    let class_c = || {
+        let mut b = Build::default();
+        let o = b.local("o");
+        let o_p = b.field(o, "p");
+        let three = b.int(3);
+        let assigned = b.assign(o_p, three);
+        let traced = b.trace(assigned);
+        class(b, "C", None, vec![method("f", true, function(&["o"], vec![traced]))])
+    };
+    let swf6 = method_listing(&compile(vec![class_c()], &swf6_options()), "f");
+    let expected = ["push 'o'", "GetVariable", "push 'p', 3", "PushDuplicate", "push '#v'", "StackSwap", "DefineLocal", "SetMember", "push '#v'", "GetVariable", "Trace"];
+    assert_eq!(&swf6[1..12], expected.map(String::from), "{swf6:#?}");
+    let swf8 = method_listing(&compile(vec![class_c()], &options()), "f");
+    assert!(swf8.iter().any(|l| l == "store r0") && !swf8.iter().any(|l| l.contains("#v")), "{swf8:#?}");
 }
