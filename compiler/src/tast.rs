@@ -49,6 +49,10 @@ pub struct TypedClass {
     pub superclass: Option<TypePath>,
     /// Full paths of the implemented interfaces (or, for an interface, the extended ones).
     pub interfaces: Vec<TypePath>,
+    /// Names declared with `function get`/`function set` (static ones too) in the direct
+    /// superclass: MTASC compiles `super.name` on these as calls to `__get__name` and
+    /// `__set__name` (its `Class.is_getset`, which looks no further up).
+    pub super_accessors: Vec<String>,
     pub bindings: HashMap<NodeId, Binding>,
     /// Types of the expressions the typer typed, where the code generator may care.
     pub types: HashMap<NodeId, Type>,

@@ -281,6 +281,7 @@ impl<'a> Typer<'a> {
         for id in order {
             let superclass = self.classes.get(id).superclass.map(|s| self.classes.path(s).clone());
             let interfaces = self.classes.get(id).interfaces.iter().map(|&i| self.classes.path(i).clone()).collect();
+            let super_accessors = self.classes.get(id).superclass.map_or_else(Vec::new, |s| self.accessor_names(s));
             let c = self.classes.get_mut(id);
             classes.push(TypedClass {
                 file: c.file,
@@ -288,11 +289,24 @@ impl<'a> Typer<'a> {
                 path: c.path.clone(),
                 superclass,
                 interfaces,
+                super_accessors,
                 bindings: std::mem::take(&mut c.bindings),
                 types: std::mem::take(&mut c.types),
             });
         }
         Ok(TypedProgram { classes, main_class })
+    }
+
+    /// The names a class declares getters or setters for, each once, in declaration order.
+    fn accessor_names(&self, id: ClassId) -> Vec<String> {
+        let mut names: Vec<String> = Vec::new();
+        for m in &self.classes.get(id).module.class.members {
+            let Member::Function(f) = m else { continue };
+            if f.kind != crate::ast::AccessorKind::Normal && !names.contains(&f.name) {
+                names.push(f.name.clone());
+            }
+        }
+        names
     }
 
     /// The generated class with a `static function main` (MTASC's rule: the first one

@@ -85,6 +85,9 @@ enum Target<'e> {
     Register(u8),
     Variable(String),
     Property(Obj<'e>, Key<'e>),
+    /// `super.name` where the direct superclass declares a getter or setter `name`:
+    /// read through `super.__get__name()`, written through `super.__set__name(value)`.
+    SuperAccessor(String),
 }
 
 pub struct FnGen<'c, 'p> {
@@ -886,11 +889,17 @@ impl<'c, 'p> FnGen<'c, 'p> {
     fn target<'e>(&self, e: &'e Expr) -> Result<Target<'e>, Diagnostic> {
         match &e.kind {
             ExprKind::Ident(name) => Ok(self.ident_target(e, name)),
+            ExprKind::Field(object, name) if self.is_super_accessor(object, name) => Ok(Target::SuperAccessor(name.clone())),
             ExprKind::Field(object, name) => Ok(Target::Property(self.object_of(object), Key::Name(name.clone()))),
             ExprKind::Index(object, key) => Ok(Target::Property(self.object_of(object), Key::Expr(key))),
             ExprKind::Paren(inner) => self.target(inner),
             _ => Err(self.error(e.pos, "Invalid assignment target")),
         }
+    }
+
+    /// As MTASC: only `super` itself (not parenthesised), only the direct superclass's accessors.
+    fn is_super_accessor(&self, object: &Expr, name: &str) -> bool {
+        matches!(object.kind, ExprKind::Super) && self.ctx.class.super_accessors.iter().any(|n| n == name)
     }
 
     fn object_of<'e>(&self, object: &'e Expr) -> Obj<'e> {
@@ -959,7 +968,29 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 self.push_key(key)?;
                 self.op(Action::GetMember);
             }
+            Target::SuperAccessor(name) => self.call_super_accessor(&format!("__get__{name}"), false)?,
         }
+        Ok(())
+    }
+
+    /// Calls the superclass's accessor function on `this`, with the value on the stack
+    /// as its argument when `with_value`; the call's result is left on the stack.
+    fn call_super_accessor(&mut self, function: &str, with_value: bool) -> R {
+        let argc = i32::from(with_value);
+        if self.named_super {
+            // SWF 6: C.prototype.__proto__.__get__x.call(this[, value])
+            self.push_this();
+            self.push_int(argc + 1);
+            self.push_own_class_member("__proto__");
+            self.push_str(function);
+            self.op(Action::GetMember);
+            self.push_str("call");
+        } else {
+            self.push_int(argc);
+            self.push_super(Pos::new(self.ctx.class.file, 0, 0))?;
+            self.push_str(function);
+        }
+        self.op(Action::CallMethod);
         Ok(())
     }
 
@@ -969,6 +1000,15 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Target::Register(r) => {
                 value(self)?;
                 self.asm.store_register(*r);
+                if !want {
+                    self.op(Action::Pop);
+                }
+                return Ok(());
+            }
+            Target::SuperAccessor(name) => {
+                // As MTASC: the expression's value is what the setter returns (its getter's value).
+                value(self)?;
+                self.call_super_accessor(&format!("__set__{name}"), true)?;
                 if !want {
                     self.op(Action::Pop);
                 }
@@ -1121,6 +1161,11 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     self.push_key(&key)?;
                     self.op(Action::Delete);
                 }
+                Target::SuperAccessor(name) => {
+                    self.push_super(pos)?;
+                    self.push_str(&name);
+                    self.op(Action::Delete);
+                }
             },
             _ => {
                 self.expr(inner, false)?;
@@ -1238,6 +1283,12 @@ impl<'c, 'p> FnGen<'c, 'p> {
                         self.push_key(&key)?;
                         self.op(Action::CallMethod);
                     }
+                    // Not reached (`super.name(...)` is a super method call), kept total.
+                    accessor @ Target::SuperAccessor(_) => {
+                        self.get(&accessor)?;
+                        self.asm.push_one(PushValue::Undefined);
+                        self.op(Action::CallMethod);
+                    }
                 }
             }
             _ => {
@@ -1346,6 +1397,12 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Some(Target::Property(object, key)) => {
                 self.push_object(&object, callee.pos)?;
                 self.push_key(&key)?;
+                self.op(Action::NewMethod);
+            }
+            // `new super.name()`: the getter's value is constructed.
+            Some(accessor @ Target::SuperAccessor(_)) => {
+                self.get(&accessor)?;
+                self.asm.push_one(PushValue::Undefined);
                 self.op(Action::NewMethod);
             }
             None => {

@@ -131,6 +131,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
         path,
         superclass: superclass.map(self::path),
         interfaces: Vec::new(),
+        super_accessors: Vec::new(),
         bindings: b.bindings,
         types: HashMap::new(),
     }
@@ -747,8 +748,8 @@ class Main {
 }
 "#;
     let traces = run_program(&[("geo/Shape.as", shape), ("geo/Square.as", square), ("Main.as", main)]);
-    // Two Shapes made directly (the VM does not model super objects, so Square's super() is not counted).
-    assert_eq!(traces, ["shape:0", "square:9", "2"]);
+    // Two Shapes made directly, one through Square's super().
+    assert_eq!(traces, ["shape:0", "square:9", "3"]);
 }
 
 #[test]

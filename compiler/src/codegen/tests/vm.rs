@@ -1,6 +1,7 @@
 //! A tiny interpreter for the AVM1 subset the code generator emits, enough to run test
 //! programs: values, objects, registers, scopes with closures, calls, jumps, for-in.
 //! It checks control flow and stack discipline, not Flash's every coercion rule.
+//! Properties made with `addProperty` and the `super` object are modelled too.
 
 use std::collections::HashMap;
 
@@ -29,6 +30,18 @@ enum Func {
 struct Object {
     props: Vec<(String, V)>,
     func: Option<Func>,
+    /// `addProperty(name, getter, setter)` entries.
+    accessors: Vec<(String, V, V)>,
+    /// Set on a `super` object: what it stands for.
+    super_of: Option<SuperOf>,
+}
+
+/// A `super` object looks members up from the superclass prototype (its `__proto__`),
+/// calls them on `this`, and as a function calls the superclass constructor.
+#[derive(Clone)]
+struct SuperOf {
+    this: V,
+    constructor: V,
 }
 
 pub struct Vm {
@@ -43,8 +56,8 @@ impl Default for Vm {
     fn default() -> Vm {
         let mut vm = Vm { heap: vec![Object::default()], stack: Vec::new(), traces: Vec::new(), globals: HashMap::new(), array_prototype: 0 };
         vm.native("ASSetPropFlags", |_, _, _| V::Undefined);
-        let push = vm.alloc(Object { props: Vec::new(), func: Some(Func::Native(array_push)) });
-        vm.array_prototype = vm.alloc(Object { props: vec![("push".into(), V::Obj(push))], func: None });
+        let push = vm.alloc(Object { func: Some(Func::Native(array_push)), ..Object::default() });
+        vm.array_prototype = vm.alloc(Object { props: vec![("push".into(), V::Obj(push))], ..Object::default() });
         vm
     }
 }
@@ -60,7 +73,7 @@ const GLOBAL: usize = 0;
 
 impl Vm {
     pub fn native(&mut self, name: &str, f: Native) {
-        let id = self.alloc(Object { props: Vec::new(), func: Some(Func::Native(f)) });
+        let id = self.alloc(Object { func: Some(Func::Native(f)), ..Object::default() });
         self.set_prop(GLOBAL, name, V::Obj(id));
     }
 
@@ -123,7 +136,7 @@ impl Vm {
 
     fn call(&mut self, f: &V, this: V, args: Vec<V>) -> Result<V, String> {
         let V::Obj(id) = f else {
-            // `super()` reaches here: the VM does not model super objects.
+            // `super()` of a class whose superclass the VM lacks (Object) reaches here.
             return if *f == V::Undefined { Ok(V::Undefined) } else { Err(format!("not a function: {f:?}")) };
         };
         match self.heap[*id].func.clone() {
@@ -141,6 +154,10 @@ impl Vm {
                 if flags.contains(FunctionFlags::PRELOAD_ARGUMENTS) {
                     let array = self.array(args.clone());
                     frame.registers[next] = array;
+                    next += 1;
+                }
+                if flags.contains(FunctionFlags::PRELOAD_SUPER) {
+                    frame.registers[next] = self.super_object(*id, &frame.this);
                 }
                 for (i, (name, register)) in params.iter().enumerate() {
                     let value = args.get(i).cloned().unwrap_or(V::Undefined);
@@ -158,7 +175,7 @@ impl Vm {
 
     fn construct(&mut self, constructor: &V, args: Vec<V>) -> Result<V, String> {
         let prototype = self.member_of(constructor, "prototype");
-        let object = V::Obj(self.alloc(Object { props: vec![("__proto__".into(), prototype)], func: None }));
+        let object = V::Obj(self.alloc(Object { props: vec![("__proto__".into(), prototype)], ..Object::default() }));
         self.call(constructor, object.clone(), args)?;
         Ok(object)
     }
@@ -167,7 +184,92 @@ impl Vm {
         let mut props: Vec<(String, V)> = items.iter().enumerate().map(|(i, v)| (i.to_string(), v.clone())).collect();
         props.push(("length".into(), V::Num(items.len() as f64)));
         props.push(("__proto__".into(), V::Obj(self.array_prototype)));
-        V::Obj(self.alloc(Object { props, func: None }))
+        V::Obj(self.alloc(Object { props, ..Object::default() }))
+    }
+
+    /// The `super` of function `f` called on `this`: from the prototype holding `f` (found
+    /// up `this`'s chain), or for a constructor from its own prototype.
+    fn super_object(&mut self, f: usize, this: &V) -> V {
+        let mut holder = None;
+        let mut object = self.member_of(this, "__proto__");
+        for _ in 0..64 {
+            let V::Obj(id) = object else { break };
+            // A prototype's `__constructor__` is the superclass, not a method it holds.
+            if self.heap[id].props.iter().any(|(k, v)| *v == V::Obj(f) && !k.starts_with("__")) {
+                holder = Some(id);
+                break;
+            }
+            object = self.own_prop(id, "__proto__");
+        }
+        let holder = match holder {
+            Some(id) => V::Obj(id),
+            None => self.get_prop(f, "prototype"),
+        };
+        let proto = self.member_of(&holder, "__proto__");
+        let constructor = self.member_of(&holder, "__constructor__");
+        let super_of = SuperOf { this: this.clone(), constructor };
+        V::Obj(self.alloc(Object { props: vec![("__proto__".into(), proto)], super_of: Some(super_of), ..Object::default() }))
+    }
+
+    fn own_prop(&self, id: usize, name: &str) -> V {
+        self.heap[id].props.iter().find(|(k, _)| k == name).map_or(V::Undefined, |(_, v)| v.clone())
+    }
+
+    /// The getter and setter `name` has on the object or up its chain, met before any
+    /// plain property of that name.
+    fn accessor(&self, object: &V, name: &str) -> Option<(V, V)> {
+        let V::Obj(mut id) = object else { return None };
+        for _ in 0..64 {
+            let o = &self.heap[id];
+            if let Some((_, get, set)) = o.accessors.iter().find(|(k, _, _)| k == name) {
+                return Some((get.clone(), set.clone()));
+            }
+            if o.props.iter().any(|(k, _)| k == name) {
+                return None;
+            }
+            match o.props.iter().find(|(k, _)| k == "__proto__") {
+                Some((_, V::Obj(next))) => id = *next,
+                _ => return None,
+            }
+        }
+        None
+    }
+
+    /// The `this` an accessor or method reached through `object` runs on.
+    fn receiver(&self, object: &V) -> V {
+        match object {
+            V::Obj(id) => self.heap[*id].super_of.as_ref().map_or_else(|| object.clone(), |s| s.this.clone()),
+            _ => object.clone(),
+        }
+    }
+
+    /// GetMember: a getter is called on the receiver.
+    fn get_member(&mut self, object: &V, name: &str) -> Result<V, String> {
+        match self.accessor(object, name) {
+            Some((getter, _)) if getter != V::Null && getter != V::Undefined => {
+                let this = self.receiver(object);
+                self.call(&getter, this, Vec::new())
+            }
+            Some(_) => Ok(V::Undefined),
+            None => Ok(self.member_of(object, name)),
+        }
+    }
+
+    /// SetMember: a setter is called on the receiver; a property without one stays unchanged.
+    fn set_member(&mut self, object: &V, name: &str, value: V) -> Result<(), String> {
+        match self.accessor(object, name) {
+            Some((_, setter)) if setter != V::Null && setter != V::Undefined => {
+                let this = self.receiver(object);
+                self.call(&setter, this, vec![value]).map(|_| ())
+            }
+            Some(_) => Ok(()),
+            None => {
+                if let V::Obj(id) = object {
+                    self.set_prop(*id, name, value);
+                }
+                Ok(())
+            }
+        }
     }
 
     fn pop(&mut self) -> V {
@@ -279,15 +381,14 @@ impl Vm {
                 Action::GetMember => {
                     let name = to_str(&self.pop());
                     let object = self.pop();
-                    let v = self.member_of(&object, &name);
+                    let v = self.get_member(&object, &name)?;
                     self.stack.push(v);
                 }
                 Action::SetMember => {
                     let value = self.pop();
                     let name = to_str(&self.pop());
-                    if let V::Obj(id) = self.pop() {
-                        self.set_prop(id, &name, value);
-                    }
+                    let object = self.pop();
+                    self.set_member(&object, &name, value)?;
                 }
                 Action::Add2 => {
                     let (b, a) = (self.pop(), self.pop());
@@ -347,7 +448,7 @@ impl Vm {
                         props.push((name, value));
                     }
                     props.reverse();
-                    let id = self.alloc(Object { props, func: None });
+                    let id = self.alloc(Object { props, ..Object::default() });
                     self.stack.push(V::Obj(id));
                 }
                 Action::InitArray => {
@@ -380,7 +481,7 @@ impl Vm {
                 Action::DefineFunction2(f) => {
                     let params = f.params.iter().map(|p| (p.name.to_string_lossy(swf::UTF_8), p.register_index.map_or(0, |r| r.get()))).collect();
                     let func = Func::Code { body: f.actions.to_vec(), params, registers: f.register_count, flags: f.flags, pool: pool.clone(), scope: frame.scope.clone() };
-                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Undefined)], func: Some(func) });
+                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Undefined)], func: Some(func), ..Object::default() });
                     let prototype = self.alloc(Object::default());
                     self.heap[id].props[0].1 = V::Obj(prototype);
                     self.stack.push(V::Obj(id));
@@ -390,7 +491,7 @@ impl Vm {
                     let params = f.params.iter().map(|p| (p.to_string_lossy(swf::UTF_8), 0)).collect();
                     let func = Func::Code { body: f.actions.to_vec(), params, registers: 4, flags: FunctionFlags::empty(), pool: pool.clone(), scope: frame.scope.clone() };
                     let prototype = self.alloc(Object::default());
-                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Obj(prototype))], func: Some(func) });
+                    let id = self.alloc(Object { props: vec![("prototype".into(), V::Obj(prototype))], func: Some(func), ..Object::default() });
                     self.stack.push(V::Obj(id));
                 }
                 Action::CallFunction => {
@@ -405,6 +506,14 @@ impl Vm {
                     let object = self.pop();
                     let args = self.pop_args();
                     let is_function_call = name == V::Str("call".into()) && self.is_code_function(&object);
+                    if name == V::Str("addProperty".into()) && self.member_of(&object, "addProperty") == V::Undefined {
+                        // Object.prototype.addProperty(name, getter, setter)
+                        if let (V::Obj(id), [property, getter, setter]) = (&object, args.as_slice()) {
+                            self.heap[*id].accessors.push((to_str(property), getter.clone(), setter.clone()));
+                        }
+                        self.stack.push(V::Bool(true));
+                        continue;
+                    }
                     let (f, this, args) = if is_function_call {
                         // Function.prototype.call(thisObject, args...)
                         let mut args = args.into_iter();
@@ -432,7 +541,7 @@ impl Vm {
                     let superclass = self.pop();
                     let V::Obj(subclass) = self.pop() else { return Err("extends a non-object".into()) };
                     let super_prototype = self.member_of(&superclass, "prototype");
-                    let prototype = self.alloc(Object { props: vec![("__proto__".into(), super_prototype), ("__constructor__".into(), superclass)], func: None });
+                    let prototype = self.alloc(Object { props: vec![("__proto__".into(), super_prototype), ("__constructor__".into(), superclass)], ..Object::default() });
                     self.set_prop(subclass, "prototype", V::Obj(prototype));
                 }
                 Action::ImplementsOp => {
@@ -462,6 +571,15 @@ impl Vm {
 
     /// What CallMethod calls and on what: a named member of the object, or the object itself.
     fn method_and_this(&self, object: &V, name: &V) -> (V, V) {
+        if let V::Obj(id) = object {
+            if let Some(super_of) = &self.heap[*id].super_of {
+                return match name {
+                    V::Undefined => (super_of.constructor.clone(), super_of.this.clone()),
+                    V::Str(s) if s.is_empty() => (super_of.constructor.clone(), super_of.this.clone()),
+                    other => (self.member_of(object, &to_str(other)), super_of.this.clone()),
+                };
+            }
+        }
         match name {
             V::Undefined => (object.clone(), V::Undefined),
             V::Str(s) if s.is_empty() => (object.clone(), V::Undefined),
