@@ -12,6 +12,7 @@ use crate::ast::*;
 use crate::error::{FileId, SourceFile};
 use crate::tast::Binding;
 
+mod super_accessors;
 mod vm;
 
 // ----- building typed programs -----

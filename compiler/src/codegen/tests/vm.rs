@@ -195,7 +195,7 @@ impl Vm {
         for _ in 0..64 {
             let V::Obj(id) = object else { break };
             // A prototype's `__constructor__` is the superclass, not a method it holds.
-            if self.heap[id].props.iter().any(|(k, v)| *v == V::Obj(f) && !k.starts_with("__")) {
+            if self.heap[id].props.iter().any(|(k, v)| *v == V::Obj(f) && k != "__constructor__" && k != "__proto__") {
                 holder = Some(id);
                 break;
             }
