@@ -12,6 +12,7 @@ use crate::ast::*;
 use crate::error::{FileId, SourceFile};
 use crate::tast::Binding;
 
+mod super_accessors;
 mod vm;
 
 // ----- building typed programs -----
@@ -131,6 +132,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
         path,
         superclass: superclass.map(self::path),
         interfaces: Vec::new(),
+        super_accessors: Vec::new(),
         bindings: b.bindings,
         types: HashMap::new(),
     }
@@ -752,8 +754,8 @@ class Main {
 }
 "#;
     let traces = run_program(&[("geo/Shape.as", shape), ("geo/Square.as", square), ("Main.as", main)]);
-    // Two Shapes made directly (the VM does not model super objects, so Square's super() is not counted).
-    assert_eq!(traces, ["shape:0", "square:9", "2"]);
+    // Two Shapes made directly, one through Square's super().
+    assert_eq!(traces, ["shape:0", "square:9", "3"]);
 }
 
 #[test]
