@@ -1,5 +1,5 @@
 // Independent model of Chapter 14's movies, written from the book text
-// (/work/shared/book/chapter14-inverse-kinematics.txt), not from the compiled
+// (../shared/book/chapter14-inverse-kinematics.txt beside the repository), not from the compiled
 // code. For each example, step(state, mouse, options) returns the state one
 // frame later: what the example's onEnterFrame leaves in the display list.
 //

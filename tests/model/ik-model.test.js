@@ -1,5 +1,5 @@
 // Unit tests of the model: the player's storage rules (values measured on
-// Ruffle, BRIEF.md) and one hand-worked frame per kind of example.
+// Ruffle 0.6.0, see tests/README.md) and one hand-worked frame per kind of example.
 // Run: node --test tests/model/
 import test from "node:test";
 import assert from "node:assert/strict";
