@@ -27,6 +27,9 @@ pub const PROTOTYPE_REGISTER: u8 = 2;
 const TOP_LEVEL_TEMP: u8 = 3;
 /// SWF 6, in a function: the hidden local keeping an assignment's value (see `assign`).
 const ASSIGNED_VALUE: &str = "#v";
+/// The hidden local holding the exit code of a `break`/`continue` leaving Try/With blocks
+/// (at SWF 6 in a function, and at top level where the four registers are all spoken for).
+const EXIT_CODE: &str = "#e";
 /// MTASC keeps locals in variables past this many registers.
 const MAX_LOCAL_REGISTER: u8 = 250;
 
@@ -51,6 +54,33 @@ struct Flow {
     /// Whether a `break` jumped to `break_label` (for-in cleanup is only emitted then).
     broken: bool,
     continue_label: Option<Label>,
+    /// How many Try/With blocks were open when the loop or switch began: a `break` or
+    /// `continue` inside more of them must leave those blocks first.
+    blocks_open: usize,
+}
+
+/// Where the exit code of a `break`/`continue` crossing Try/With blocks is kept.
+#[derive(Clone, Copy, PartialEq)]
+enum ExitSlot {
+    Register(u8),
+    Variable,
+}
+
+/// A `break`/`continue` leaving Try/With blocks: its code, where it finally goes, and how
+/// many blocks are open there.
+#[derive(Clone, Copy, PartialEq)]
+struct BlockExit {
+    code: i32,
+    target: Label,
+    blocks_open: usize,
+}
+
+/// An open Try or With block. Ruffle runs its bodies as blocks of their own, where a jump
+/// past the end only ends the block, so exits jump to `exit_label` (the end of the body
+/// being compiled) and are dispatched again right after the block.
+struct OpenBlock {
+    exit_label: Label,
+    exits: Vec<BlockExit>,
 }
 
 /// What a function is, for the code it needs beyond its body.
@@ -106,6 +136,10 @@ pub struct FnGen<'c, 'p> {
     max_register: u8,
     free_temps: Vec<u8>,
     flows: Vec<Flow>,
+    blocks: Vec<OpenBlock>,
+    /// Targets of block exits; a target's exit code is its index plus one.
+    exit_targets: Vec<Label>,
+    exit_slot: Option<ExitSlot>,
     with_depth: u32,
     /// For `-trace`: the method being compiled (closures keep their method's name).
     method_name: String,
@@ -127,6 +161,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
             max_register: 0,
             free_temps: vec![TOP_LEVEL_TEMP],
             flows: Vec::new(),
+            blocks: Vec::new(),
+            exit_targets: Vec::new(),
+            exit_slot: None,
             with_depth: 0,
             method_name: String::new(),
         }
@@ -286,6 +323,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
             max_register: 0,
             free_temps: Vec::new(),
             flows: Vec::new(),
+            blocks: Vec::new(),
+            exit_targets: Vec::new(),
+            exit_slot: None,
             with_depth: 0,
             method_name,
         };
@@ -501,7 +541,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     fn open_flow(&mut self, kind: FlowKind, continue_label: Option<Label>) -> Label {
         let break_label = self.asm.new_label();
-        self.flows.push(Flow { kind, break_label, broken: false, continue_label });
+        let blocks_open = self.blocks.len();
+        self.flows.push(Flow { kind, break_label, broken: false, continue_label, blocks_open });
         break_label
     }
 
@@ -696,19 +737,126 @@ impl<'c, 'p> FnGen<'c, 'p> {
             return Err(self.error(pos, "break outside a loop or switch"));
         };
         flow.broken = true;
-        let label = flow.break_label;
-        self.asm.jump(label);
+        let (label, blocks_open) = (flow.break_label, flow.blocks_open);
+        self.jump_out(label, blocks_open);
         Ok(())
     }
 
     fn continue_stmt(&mut self, pos: Pos) -> R {
         // The innermost loop is continued: no for-in lies between, so nothing is left to pop.
-        match self.flows.iter().rev().find_map(|f| f.continue_label) {
-            Some(label) => {
-                self.asm.jump(label);
+        match self.flows.iter().rev().find_map(|f| f.continue_label.map(|label| (label, f.blocks_open))) {
+            Some((label, blocks_open)) => {
+                self.jump_out(label, blocks_open);
                 Ok(())
             }
             None => Err(self.error(pos, "continue outside a loop")),
+        }
+    }
+
+    /// Jumps to `target`, where `blocks_open` Try/With blocks are open: directly when no
+    /// more are open here, else through the exit code and the end of the innermost block.
+    fn jump_out(&mut self, target: Label, blocks_open: usize) {
+        if self.blocks.len() <= blocks_open {
+            self.asm.jump(target);
+            return;
+        }
+        let code = self.exit_code(target);
+        self.set_exit_slot(code);
+        let exit = BlockExit { code, target, blocks_open };
+        let innermost = self.blocks.last_mut().expect("a block is open");
+        if !innermost.exits.contains(&exit) {
+            innermost.exits.push(exit);
+        }
+        let exit_label = innermost.exit_label;
+        self.asm.jump(exit_label);
+    }
+
+    fn exit_code(&mut self, target: Label) -> i32 {
+        let index = match self.exit_targets.iter().position(|t| *t == target) {
+            Some(index) => index,
+            None => {
+                self.exit_targets.push(target);
+                self.exit_targets.len() - 1
+            }
+        };
+        index as i32 + 1
+    }
+
+    /// A register of the function's own (never shared with temporaries, so it holds no
+    /// stale value), or at SWF 6 and at top level a hidden local.
+    fn exit_slot(&mut self) -> ExitSlot {
+        if let Some(slot) = self.exit_slot {
+            return slot;
+        }
+        let slot = if self.in_function && !self.named_functions() && self.next_register < 255 {
+            let r = self.next_register;
+            self.next_register += 1;
+            self.max_register = self.max_register.max(r);
+            ExitSlot::Register(r)
+        } else {
+            ExitSlot::Variable
+        };
+        self.exit_slot = Some(slot);
+        slot
+    }
+
+    fn set_exit_slot(&mut self, code: i32) {
+        match self.exit_slot() {
+            ExitSlot::Register(r) => {
+                self.push_int(code);
+                self.asm.store_register(r);
+                self.op(Action::Pop);
+            }
+            ExitSlot::Variable => {
+                self.push_str(EXIT_CODE);
+                self.push_int(code);
+                self.op(Action::DefineLocal);
+            }
+        }
+    }
+
+    /// Pushes whether the exit code is `code`.
+    fn test_exit_slot(&mut self, code: i32) {
+        match self.exit_slot() {
+            ExitSlot::Register(r) => self.push_register(r),
+            ExitSlot::Variable => self.get_variable(EXIT_CODE),
+        }
+        self.push_int(code);
+        self.op(Action::StrictEquals);
+    }
+
+    fn open_block(&mut self, exit_label: Label) {
+        self.blocks.push(OpenBlock { exit_label, exits: Vec::new() });
+    }
+
+    /// Exits from the body compiled next (a catch or finally body) end it at `exit_label`.
+    fn set_block_exit(&mut self, exit_label: Label) {
+        self.blocks.last_mut().expect("a block is open").exit_label = exit_label;
+    }
+
+    /// Right after a Try/With action: every exit taken inside it goes on, to its target
+    /// (clearing the code, so that normal completion later takes no exit) or to the end of
+    /// the enclosing block. Nothing is emitted when no exit was taken.
+    fn close_block(&mut self) {
+        let block = self.blocks.pop().expect("a block is open");
+        for exit in block.exits {
+            if exit.blocks_open == self.blocks.len() {
+                let skip = self.asm.new_label();
+                self.test_exit_slot(exit.code);
+                self.op(Action::Not);
+                self.asm.jump_if(skip);
+                self.set_exit_slot(0);
+                self.asm.jump(exit.target);
+                self.asm.place(skip);
+            } else {
+                self.test_exit_slot(exit.code);
+                let enclosing = self.blocks.last_mut().expect("the exit's blocks are open");
+                if !enclosing.exits.contains(&exit) {
+                    enclosing.exits.push(exit);
+                }
+                let exit_label = enclosing.exit_label;
+                self.asm.jump_if(exit_label);
+            }
         }
     }
 
@@ -744,6 +892,13 @@ impl<'c, 'p> FnGen<'c, 'p> {
         let finally_start = self.asm.new_label();
         let end = self.asm.new_label();
         self.asm.try_block(catch_start, finally_start, end, !catches.is_empty(), finally.is_some(), SCRATCH);
+        self.open_block(finally_start);
+        let result = self.try_parts(body, catches, finally, catch_start, finally_start, end);
+        self.close_block();
+        result
+    }
+
+    fn try_parts(&mut self, body: &Block, catches: &[Catch], finally: Option<&Block>, catch_start: Label, finally_start: Label, end: Label) -> R {
         self.block(body)?;
         self.asm.jump(finally_start);
         self.asm.place(catch_start);
@@ -798,6 +953,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
         self.asm.place(finally_start);
         if let Some(finally) = finally {
+            self.set_block_exit(end);
             self.block(finally)?;
         }
         self.asm.place(end);
@@ -809,11 +965,12 @@ impl<'c, 'p> FnGen<'c, 'p> {
         let end = self.asm.new_label();
         self.asm.with_block(end);
         self.with_depth += 1;
+        self.open_block(end);
         let result = self.stmt(body);
         self.with_depth -= 1;
-        result?;
         self.asm.place(end);
-        Ok(())
+        self.close_block();
+        result
     }
 
     // ----- expressions -----
