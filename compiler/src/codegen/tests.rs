@@ -13,6 +13,7 @@ use crate::error::{FileId, SourceFile};
 use crate::tast::Binding;
 
 mod super_accessors;
+mod block_exits;
 mod vm;
 
 // ----- building typed programs -----

@@ -18,7 +18,7 @@ class Base {
 "#;
 
 /// Source text through the parser and typer, then code generation for SWF `version`.
-fn compile_sources(files: &[(&str, &str)], version: u8) -> Generated {
+pub(super) fn compile_sources(files: &[(&str, &str)], version: u8) -> Generated {
     let mut cp = crate::classpath::ClassPath::empty();
     cp.add_files("", files.iter().map(|(p, t)| (p.to_string(), Cow::Owned(t.to_string()))));
     cp.add_embedded_std(8);
@@ -31,12 +31,12 @@ fn compile_sources(files: &[(&str, &str)], version: u8) -> Generated {
 }
 
 /// The body of method `name` of the class whose block is `block`, one action a line.
-fn body_of(generated: &Generated, block: usize, name: &str) -> Vec<String> {
+pub(super) fn body_of(generated: &Generated, block: usize, name: &str) -> Vec<String> {
     let only = Generated { classes: vec![ClassBlock { export_name: String::new(), actions: generated.classes[block].actions.clone() }], main: None };
     method_listing(&only, name)
 }
 
-fn block_index(generated: &Generated, class: &str) -> usize {
+pub(super) fn block_index(generated: &Generated, class: &str) -> usize {
     let export = format!("__Packages.{class}");
     generated.classes.iter().position(|c| c.export_name == export).expect("class generated")
 }
