@@ -411,7 +411,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
     }
 
     fn local_storage(&mut self, name: &str, facts: &FunctionFacts) -> Storage {
-        let storage = if facts.captured.contains(name) || self.next_register >= MAX_LOCAL_REGISTER {
+        // A closure must share the variable; inside `with`, the name must go through the scope chain.
+        let in_variable = facts.captured.contains(name) || facts.uses_with;
+        let storage = if in_variable || self.next_register >= MAX_LOCAL_REGISTER {
             Storage::Variable
         } else {
             Storage::Register(self.take_register())

@@ -19,6 +19,9 @@ pub struct FunctionFacts<'a> {
     pub uses_this: bool,
     pub uses_super: bool,
     pub uses_arguments: bool,
+    /// A `with` statement in the function itself: a name inside it is looked up on the
+    /// with-object first, which a local kept in a register would bypass.
+    pub uses_with: bool,
     /// Local function statements, in order.
     pub function_statements: Vec<&'a Function>,
 }
@@ -152,6 +155,7 @@ impl<'a> Walker<'a, '_> {
                 }
             }
             StmtKind::With { object, body } => {
+                self.own(|f| f.uses_with = true);
                 self.expr(object);
                 self.stmt(body);
             }
