@@ -59,7 +59,7 @@
         </condition>
       </fail>
       <condition property="rejected.msg"
-                 value="@{name}: this compiler rejected the book's text (exit ${rc}); MTASC scopes var per block, Flash 8 per function. Going on with the rest.">
+                 value="@{name}: ${mtasc} rejected this example (exit ${rc}, its messages above). The real MTASC scopes var per block where Flash 8 scoped it per function, which the book relies on in drag_two_segments_inline, ch14_06, ch14_07 and ch14_08. Going on with the rest.">
         <not><equals arg1="${rc}" arg2="0"/></not>
       </condition>
       <echo message="${rejected.msg}" level="warning" if:set="rejected.msg" xmlns:if="ant:if"/>
