@@ -1,14 +1,15 @@
 // Browser tests: Ruffle plays the chapter's SWFs in Chromium, checked frame by
 // frame against tests/model/ik-model.js. See tests/README.md.
 //
-// One option: SWF_DIR (default "swf") is the directory whose SWFs are tested,
-// e.g. SWF_DIR=/tmp/mtasc-build npx playwright test
+// Options: SWF_DIR (default "swf") is the directory whose SWFs are tested,
+// e.g. SWF_DIR=/tmp/mtasc-build npx playwright test; PW_PORT (default 47331) is
+// the test server's port, for two suites running side by side.
 import fs from "node:fs";
 import path from "node:path";
 import { defineConfig } from "@playwright/test";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
-const PORT = 47331;
+const PORT = Number(process.env.PW_PORT || 47331);
 const swfDir = path.resolve(process.env.SWF_DIR || "swf");
 
 // Flags Chromium needs to run as root here without reaching for the network.
