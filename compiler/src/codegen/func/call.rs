@@ -1,0 +1,334 @@
+//! Calls: functions and methods, `super`, casts, `new`, and the built-ins MTASC compiles to actions.
+
+use swf::avm1::types::Action;
+
+use super::place::{Key, Obj, Target};
+use super::{strip_parens, FnGen, R};
+use crate::ast::{Expr, ExprKind, TypePath};
+use crate::codegen::asm::PushValue;
+use crate::error::{Diagnostic, Pos};
+use crate::options::TraceMode;
+use crate::tast::Binding;
+
+impl<'c, 'p> FnGen<'c, 'p> {
+    fn push_args(&mut self, args: &[Expr]) -> R {
+        for arg in args.iter().rev() {
+            self.expr(arg, true)?;
+        }
+        self.push_int(args.len() as i32);
+        Ok(())
+    }
+
+    pub(super) fn call(&mut self, callee: &Expr, args: &[Expr], pos: Pos, want: bool) -> R {
+        let callee = strip_parens(callee);
+        if let Some(done) = self.special_call(callee, args, pos, want)? {
+            return Ok(done);
+        }
+        match &callee.kind {
+            ExprKind::Super => return self.super_call(args, pos, want),
+            ExprKind::Field(object, name) if matches!(object.kind, ExprKind::Super) && self.named_super => {
+                self.super_method_call_named(name, args)?;
+            }
+            ExprKind::Field(object, name) if matches!(object.kind, ExprKind::Super) => {
+                self.push_args(args)?;
+                self.push_super(pos)?;
+                self.push_str(name);
+                self.op(Action::CallMethod);
+            }
+            _ if matches!(self.binding(callee.id), Some(Binding::Class(_))) && args.len() == 1 => {
+                let Some(Binding::Class(path)) = self.binding(callee.id).cloned() else { unreachable!() };
+                self.cast(&path, &args[0])?;
+            }
+            ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..) => {
+                let target = match self.binding(callee.id) {
+                    Some(Binding::Class(path)) => class_as_target(path),
+                    _ => self.target(callee)?,
+                };
+                self.push_args(args)?;
+                match target {
+                    Target::Register(r) => {
+                        self.push_register(r);
+                        self.asm.push_one(PushValue::Undefined);
+                        self.op(Action::CallMethod);
+                    }
+                    Target::Variable(name) => {
+                        self.push_str(&name);
+                        self.op(Action::CallFunction);
+                    }
+                    Target::Property(object, key) => {
+                        self.push_object(&object, pos)?;
+                        self.push_key(&key)?;
+                        self.op(Action::CallMethod);
+                    }
+                    // Not reached (`super.name(...)` is a super method call), kept total.
+                    accessor @ Target::SuperAccessor(_) => {
+                        self.get(&accessor)?;
+                        self.asm.push_one(PushValue::Undefined);
+                        self.op(Action::CallMethod);
+                    }
+                }
+            }
+            _ => {
+                self.push_args(args)?;
+                self.expr(callee, true)?;
+                self.asm.push_one(PushValue::Undefined);
+                self.op(Action::CallMethod);
+            }
+        }
+        if !want {
+            self.op(Action::Pop);
+        }
+        Ok(())
+    }
+
+    /// `super(args)`: the superclass constructor called on `this`.
+    pub(super) fn super_call(&mut self, args: &[Expr], pos: Pos, want: bool) -> R {
+        if self.named_super {
+            // SWF 6: C.prototype.__constructor__.call(this, args...)
+            self.push_args_then_this(args)?;
+            self.push_own_class_member("__constructor__");
+            self.push_str("call");
+            self.op(Action::CallMethod);
+            if !want {
+                self.op(Action::Pop);
+            }
+            return Ok(());
+        }
+        self.push_args(args)?;
+        self.push_super(pos)?;
+        self.asm.push_one(PushValue::Undefined);
+        self.op(Action::CallMethod);
+        if !want {
+            self.op(Action::Pop);
+        }
+        Ok(())
+    }
+
+    /// SWF 6: `super.name(args)` as C.prototype.__proto__.name.call(this, args...).
+    fn super_method_call_named(&mut self, name: &str, args: &[Expr]) -> R {
+        self.push_args_then_this(args)?;
+        self.push_own_class_member("__proto__");
+        self.push_str(name);
+        self.op(Action::GetMember);
+        self.push_str("call");
+        self.op(Action::CallMethod);
+        Ok(())
+    }
+
+    /// The arguments of `f.call(this, args...)`: the args reversed, `this`, their count.
+    fn push_args_then_this(&mut self, args: &[Expr]) -> R {
+        for arg in args.iter().rev() {
+            self.expr(arg, true)?;
+        }
+        self.push_this();
+        self.push_int(args.len() as i32 + 1);
+        Ok(())
+    }
+
+    /// `Type(value)`: conversions for the primitive types, CastOp for classes.
+    fn cast(&mut self, path: &TypePath, value: &Expr) -> R {
+        let primitive = if path.package.is_empty() { Some(path.name.as_str()) } else { None };
+        match primitive {
+            Some("String") => {
+                self.expr(value, true)?;
+                self.op(Action::ToString);
+            }
+            Some("Number") => {
+                self.expr(value, true)?;
+                self.op(Action::ToNumber);
+            }
+            Some("Boolean") => {
+                self.expr(value, true)?;
+                self.op(Action::Not);
+                self.op(Action::Not);
+            }
+            // Flash 6 has no CastOp: the value passes unchanged.
+            _ if self.ctx.opts.version <= 6 => self.expr(value, true)?,
+            _ => {
+                self.push_class(path);
+                self.expr(value, true)?;
+                self.op(Action::CastOp);
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn new_expr(&mut self, callee: &Expr, args: &[Expr]) -> R {
+        let callee = strip_parens(callee);
+        let target = match (&callee.kind, self.binding(callee.id)) {
+            (_, Some(Binding::Class(path))) => Some(class_as_target(path)),
+            (ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..), _) => Some(self.target(callee)?),
+            _ => None,
+        };
+        self.push_args(args)?;
+        match target {
+            Some(Target::Variable(name)) => {
+                self.push_str(&name);
+                self.op(Action::NewObject);
+            }
+            Some(Target::Register(r)) => {
+                self.push_register(r);
+                self.asm.push_one(PushValue::Undefined);
+                self.op(Action::NewMethod);
+            }
+            Some(Target::Property(object, key)) => {
+                self.push_object(&object, callee.pos)?;
+                self.push_key(&key)?;
+                self.op(Action::NewMethod);
+            }
+            // `new super.name()`: the getter's value is constructed.
+            Some(accessor @ Target::SuperAccessor(_)) => {
+                self.get(&accessor)?;
+                self.asm.push_one(PushValue::Undefined);
+                self.op(Action::NewMethod);
+            }
+            None => {
+                self.expr(callee, true)?;
+                self.asm.push_one(PushValue::Undefined);
+                self.op(Action::NewMethod);
+            }
+        }
+        Ok(())
+    }
+
+    /// The top-level functions MTASC compiles to dedicated actions. `Some(())` when handled.
+    fn special_call(&mut self, callee: &Expr, args: &[Expr], pos: Pos, want: bool) -> Result<Option<()>, Diagnostic> {
+        let ExprKind::Ident(name) = &callee.kind else { return Ok(None) };
+        if self.locals.contains_key(name) || !matches!(self.binding(callee.id), None | Some(Binding::Global(_))) {
+            return Ok(None);
+        }
+        let one = |g: &mut Self, action: Action<'static>| -> R {
+            g.expr(&args[0], true)?;
+            g.op(action);
+            Ok(())
+        };
+        let leaves_value = match (name.as_str(), args.len()) {
+            ("trace", _) => return self.trace(args, pos, want).map(Some),
+            ("typeof", 1) => one(self, Action::TypeOf).map(|_| true)?,
+            ("chr", 1) => one(self, Action::AsciiToChar).map(|_| true)?,
+            ("ord", 1) => one(self, Action::CharToAscii).map(|_| true)?,
+            ("int", 1) => one(self, Action::ToInteger).map(|_| true)?,
+            ("string", 1) => one(self, Action::ToString).map(|_| true)?,
+            ("random", 1) => one(self, Action::RandomNumber).map(|_| true)?,
+            ("eval", 1) => one(self, Action::GetVariable).map(|_| true)?,
+            ("targetPath", 1) => one(self, Action::TargetPath).map(|_| true)?,
+            ("getTimer", 0) => {
+                self.op(Action::GetTime);
+                true
+            }
+            ("getVersion", 0) => {
+                self.get_variable("/:$version");
+                true
+            }
+            ("stopAllSounds", 0) => {
+                self.op(Action::StopSounds);
+                false
+            }
+            ("instanceof", 2) => {
+                self.expr(&args[0], true)?;
+                self.expr(&args[1], true)?;
+                self.op(Action::InstanceOf);
+                true
+            }
+            ("fscommand", 1 | 2) => {
+                self.push_str("FSCommand:");
+                self.expr(&args[0], true)?;
+                self.op(Action::StringAdd);
+                match args.get(1) {
+                    Some(arg) => self.expr(arg, true)?,
+                    None => self.push_str(""),
+                }
+                self.asm.raw(0x9A, vec![0]);
+                false
+            }
+            ("getURL" | "loadMovie" | "loadVariables", _) => {
+                self.get_url(name, args, pos)?;
+                false
+            }
+            _ => return Ok(None),
+        };
+        match (leaves_value, want) {
+            (true, false) => self.op(Action::Pop),
+            (false, true) => self.asm.push_one(PushValue::Undefined),
+            _ => {}
+        }
+        Ok(Some(()))
+    }
+
+    fn get_url(&mut self, name: &str, args: &[Expr], pos: Pos) -> R {
+        match args {
+            [url] if name == "getURL" => {
+                self.expr(url, true)?;
+                self.push_str("_self");
+            }
+            [url, target, ..] => {
+                self.expr(url, true)?;
+                self.expr(target, true)?;
+            }
+            _ => return Err(self.error(pos, "Malformed expression")),
+        }
+        let method = match args.get(2).map(|a| &strip_parens(a).kind) {
+            None => 0,
+            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("GET") => 1,
+            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("POST") => 2,
+            Some(_) => return Err(self.error(pos, "Malformed expression")),
+        };
+        let kind = match name {
+            "loadMovie" => 0x40,
+            "loadVariables" => 0xC0,
+            _ => 0,
+        };
+        self.asm.raw(0x9A, vec![kind | method]);
+        Ok(())
+    }
+
+    /// `trace(x)`: the Trace action, nothing with `-trace no`, or a call to the `-trace`
+    /// function with the class, method, file and line appended.
+    fn trace(&mut self, args: &[Expr], pos: Pos, want: bool) -> R {
+        match self.ctx.opts.trace.clone() {
+            TraceMode::Removed => {}
+            TraceMode::Action => {
+                let [arg] = args else { return Err(self.error(pos, "Malformed expression")) };
+                self.expr(arg, true)?;
+                self.op(Action::Trace);
+            }
+            TraceMode::Function(function) => {
+                let (file, line) = self.ctx.file_and_line(pos);
+                let place = format!("{}::{}", self.ctx.class.path.dotted(), self.method_name);
+                self.push_int(line as i32);
+                self.push_str(&file);
+                self.push_str(&place);
+                for arg in args.iter().rev() {
+                    self.expr(arg, true)?;
+                }
+                self.push_int(args.len() as i32 + 3);
+                let mut parts: Vec<String> = function.split('.').map(str::to_string).collect();
+                let last = parts.pop().unwrap_or_default();
+                if parts.is_empty() {
+                    self.push_str(&last);
+                    self.op(Action::CallFunction);
+                } else {
+                    let name = parts.pop().unwrap_or_default();
+                    self.push_class(&TypePath { package: parts, name });
+                    self.push_str(&last);
+                    self.op(Action::CallMethod);
+                }
+                self.op(Action::Pop);
+            }
+        }
+        if want {
+            self.asm.push_one(PushValue::Undefined);
+        }
+        Ok(())
+    }
+}
+
+/// A class called or constructed: `C` by name, `a.b.C` as member `C` of `a.b`.
+fn class_as_target(path: &TypePath) -> Target<'static> {
+    if path.package.is_empty() {
+        return Target::Variable(path.name.clone());
+    }
+    let mut package = path.package.clone();
+    let last = package.pop().unwrap_or_default();
+    Target::Property(Obj::Class(TypePath { package, name: last }), Key::Name(path.name.clone()))
+}

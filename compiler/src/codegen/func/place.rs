@@ -1,0 +1,263 @@
+//! Places: what a name, field or index designates, and reading and writing it. The one
+//! home of name access.
+
+use swf::avm1::types::Action;
+
+use super::{strip_parens, FnGen, Storage, R, ASSIGNED_VALUE, SCRATCH};
+use crate::ast::{Expr, ExprKind, TypePath};
+use crate::error::{Diagnostic, Pos};
+use crate::tast::Binding;
+
+/// An object whose property is read or written.
+#[derive(Clone)]
+pub(super) enum Obj<'e> {
+    This,
+    Super,
+    Class(TypePath),
+    Register(u8),
+    Expr(&'e Expr),
+}
+
+#[derive(Clone)]
+pub(super) enum Key<'e> {
+    Name(String),
+    Register(u8),
+    Expr(&'e Expr),
+}
+
+/// Something that can be assigned.
+#[derive(Clone)]
+pub(super) enum Target<'e> {
+    Register(u8),
+    Variable(String),
+    Property(Obj<'e>, Key<'e>),
+    /// `super.name` where the direct superclass declares a getter or setter `name`:
+    /// read through `super.__get__name()`, written through `super.__set__name(value)`.
+    SuperAccessor(String),
+}
+
+impl<'c, 'p> FnGen<'c, 'p> {
+    /// Reaches a class object through its dotted path: `a` GetVariable, `b` GetMember, ...
+    /// A package name hidden by a local is reached through `_global` instead.
+    pub fn push_class(&mut self, path: &TypePath) {
+        let mut segments = path.package.iter().chain(std::iter::once(&path.name));
+        let first = segments.next().map(String::as_str).unwrap_or_default();
+        if self.locals.contains_key(first) && !path.package.is_empty() {
+            self.get_variable("_global");
+            self.push_str(first);
+            self.op(Action::GetMember);
+        } else {
+            self.get_variable(first);
+        }
+        for segment in segments {
+            self.push_str(segment);
+            self.op(Action::GetMember);
+        }
+    }
+
+    /// What an identifier, field or index expression designates.
+    pub(super) fn target<'e>(&self, e: &'e Expr) -> Result<Target<'e>, Diagnostic> {
+        match &e.kind {
+            ExprKind::Ident(name) => Ok(self.ident_target(e, name)),
+            ExprKind::Field(object, name) if self.is_super_accessor(object, name) => Ok(Target::SuperAccessor(name.clone())),
+            ExprKind::Field(object, name) => Ok(Target::Property(self.object_of(object), Key::Name(name.clone()))),
+            ExprKind::Index(object, key) => Ok(Target::Property(self.object_of(object), Key::Expr(key))),
+            ExprKind::Paren(inner) => self.target(inner),
+            _ => Err(self.error(e.pos, "Invalid assignment target")),
+        }
+    }
+
+    /// As MTASC: only `super` itself (not parenthesised), only the direct superclass's accessors.
+    fn is_super_accessor(&self, object: &Expr, name: &str) -> bool {
+        matches!(object.kind, ExprKind::Super) && self.ctx.class.super_accessors.iter().any(|n| n == name)
+    }
+
+    fn object_of<'e>(&self, object: &'e Expr) -> Obj<'e> {
+        match &object.kind {
+            ExprKind::This => Obj::This,
+            ExprKind::Super => Obj::Super,
+            _ => match self.binding(object.id) {
+                Some(Binding::Class(path)) => Obj::Class(path.clone()),
+                _ => Obj::Expr(object),
+            },
+        }
+    }
+
+    fn ident_target(&self, e: &Expr, name: &str) -> Target<'static> {
+        if let Some(storage) = self.locals.get(name) {
+            return match storage {
+                Storage::Register(r) => Target::Register(*r),
+                Storage::Variable => Target::Variable(name.to_string()),
+            };
+        }
+        if let (Some(r), "arguments") = (self.arguments_register, name) {
+            return Target::Register(r);
+        }
+        if self.with_depth > 0 {
+            // Inside `with`, names are looked up through the scope chain, object first.
+            return Target::Variable(name.to_string());
+        }
+        match self.binding(e.id) {
+            Some(Binding::Member(member)) => Target::Property(Obj::This, Key::Name(member.clone())),
+            Some(Binding::Static { class, name }) => Target::Property(Obj::Class(class.clone()), Key::Name(name.clone())),
+            Some(Binding::Class(path)) if !path.package.is_empty() => {
+                let mut package = path.package.clone();
+                let last = package.pop().unwrap_or_default();
+                Target::Property(Obj::Class(TypePath { package, name: last }), Key::Name(path.name.clone()))
+            }
+            _ => Target::Variable(name.to_string()),
+        }
+    }
+
+    pub(super) fn push_object(&mut self, object: &Obj, pos: Pos) -> R {
+        match object {
+            Obj::This => self.push_this(),
+            Obj::Super => self.push_super(pos)?,
+            Obj::Class(path) => self.push_class(path),
+            Obj::Register(r) => self.push_temp(*r),
+            Obj::Expr(e) => self.expr(e, true)?,
+        }
+        Ok(())
+    }
+
+    pub(super) fn push_key(&mut self, key: &Key) -> R {
+        match key {
+            Key::Name(name) => self.push_str(name),
+            Key::Register(r) => self.push_temp(*r),
+            Key::Expr(e) => self.expr(e, true)?,
+        }
+        Ok(())
+    }
+
+    pub(super) fn get(&mut self, target: &Target) -> R {
+        match target {
+            Target::Register(r) => self.push_register(*r),
+            Target::Variable(name) => self.get_variable(name),
+            Target::Property(object, key) => {
+                self.push_object(object, Pos::new(self.ctx.class.file, 0, 0))?;
+                self.push_key(key)?;
+                self.op(Action::GetMember);
+            }
+            Target::SuperAccessor(name) => self.call_super_accessor(&format!("__get__{name}"), false)?,
+        }
+        Ok(())
+    }
+
+    /// Calls the superclass's accessor function on `this`, with the value on the stack
+    /// as its argument when `with_value`; the call's result is left on the stack.
+    fn call_super_accessor(&mut self, function: &str, with_value: bool) -> R {
+        let argc = i32::from(with_value);
+        if self.named_super {
+            // SWF 6: C.prototype.__proto__.__get__x.call(this[, value])
+            self.push_this();
+            self.push_int(argc + 1);
+            self.push_own_class_member("__proto__");
+            self.push_str(function);
+            self.op(Action::GetMember);
+            self.push_str("call");
+        } else {
+            self.push_int(argc);
+            self.push_super(Pos::new(self.ctx.class.file, 0, 0))?;
+            self.push_str(function);
+        }
+        self.op(Action::CallMethod);
+        Ok(())
+    }
+
+    /// Stores the value `value` pushes; with `want` the value stays on the stack.
+    pub(super) fn assign(&mut self, target: &Target, want: bool, value: impl FnOnce(&mut Self) -> R) -> R {
+        match target {
+            Target::Register(r) => {
+                value(self)?;
+                self.asm.store_register(*r);
+                if !want {
+                    self.op(Action::Pop);
+                }
+                return Ok(());
+            }
+            Target::SuperAccessor(name) => {
+                // As MTASC: the expression's value is what the setter returns (its getter's value).
+                value(self)?;
+                self.call_super_accessor(&format!("__set__{name}"), true)?;
+                if !want {
+                    self.op(Action::Pop);
+                }
+                return Ok(());
+            }
+            Target::Variable(name) => {
+                self.push_str(name);
+                value(self)?;
+            }
+            Target::Property(object, key) => {
+                self.push_object(object, Pos::new(self.ctx.class.file, 0, 0))?;
+                self.push_key(key)?;
+                value(self)?;
+            }
+        }
+        let keep_in_variable = want && self.temps_are_variables();
+        if keep_in_variable {
+            // A copy in the hidden local: a setter run by the store may use register 0.
+            self.op(Action::PushDuplicate);
+            self.push_str(ASSIGNED_VALUE);
+            self.op(Action::StackSwap);
+            self.op(Action::DefineLocal);
+        } else if want {
+            self.asm.store_register(SCRATCH);
+        }
+        self.op(if matches!(target, Target::Variable(_)) { Action::SetVariable } else { Action::SetMember });
+        if keep_in_variable {
+            self.get_variable(ASSIGNED_VALUE);
+        } else if want {
+            self.push_register(SCRATCH);
+        }
+        Ok(())
+    }
+
+    /// Makes a target cheap to evaluate twice: object and key expressions with possible
+    /// side effects go to temporary registers first. Returns the registers to free.
+    pub(super) fn settle<'e>(&mut self, target: Target<'e>) -> Result<(Target<'e>, Vec<u8>), Diagnostic> {
+        let Target::Property(object, key) = target else { return Ok((target, Vec::new())) };
+        let mut temps = Vec::new();
+        let object = match object {
+            Obj::Expr(e) => match self.spill(e, &mut temps)? {
+                Some(r) => Obj::Register(r),
+                None => Obj::Expr(e),
+            },
+            other => other,
+        };
+        let key = match key {
+            Key::Expr(e) => match self.spill(e, &mut temps)? {
+                Some(r) => Key::Register(r),
+                None => Key::Expr(e),
+            },
+            other => other,
+        };
+        Ok((Target::Property(object, key), temps))
+    }
+
+    /// Evaluates `e` into a free temporary register (added to `temps`) when it may
+    /// have side effects; None when it is pure or no register is free, so that it
+    /// stays an expression.
+    fn spill(&mut self, e: &Expr, temps: &mut Vec<u8>) -> Result<Option<u8>, Diagnostic> {
+        if is_pure(e) {
+            return Ok(None);
+        }
+        let Some(r) = self.alloc_temp() else { return Ok(None) };
+        if self.temps_are_variables() {
+            self.push_str(&Self::temp_variable(r));
+            self.expr(e, true)?;
+            self.op(Action::DefineLocal);
+        } else {
+            self.expr(e, true)?;
+            self.asm.store_register(r);
+            self.op(Action::Pop);
+        }
+        temps.push(r);
+        Ok(Some(r))
+    }
+}
+
+/// Expressions that may be evaluated twice without changing anything.
+fn is_pure(e: &Expr) -> bool {
+    strip_parens(e).kind.is_leaf()
+}
