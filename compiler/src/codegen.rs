@@ -166,7 +166,7 @@ fn finish_block(ctx: &BlockCtx, asm: &Assembler) -> Result<Vec<u8>, Diagnostic> 
 fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<String>>) -> Result<(), Diagnostic> {
     let decl = &class.module.class;
     let already_defined = gen.asm.new_label();
-    gen.push_class(&class.path);
+    gen.push_class(&class.path, false);
     gen.asm.action(Action::Not);
     gen.asm.action(Action::Not);
     gen.asm.jump_if(already_defined);
@@ -200,7 +200,7 @@ fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<S
     // Flash Player 6 has no ImplementsOp: the interfaces are not recorded at run time.
     if !class.interfaces.is_empty() && gen.ctx.opts.version >= 7 {
         for interface in &class.interfaces {
-            gen.push_class(interface);
+            gen.push_class(interface, false);
         }
         gen.asm.push(vec![PushValue::Int(class.interfaces.len() as i32), PushValue::Register(CLASS_REGISTER)]);
         gen.asm.action(Action::ImplementsOp);
@@ -281,7 +281,7 @@ fn inherit(gen: &mut FnGen, superclass: &TypePath) {
             push_name(gen, "prototype");
             gen.asm.action(Action::GetMember);
             push_name(gen, field);
-            gen.push_class(superclass);
+            gen.push_class(superclass, false);
             if of_prototype {
                 push_name(gen, "prototype");
                 gen.asm.action(Action::GetMember);
@@ -290,7 +290,7 @@ fn inherit(gen: &mut FnGen, superclass: &TypePath) {
         }
     } else {
         gen.asm.push_one(PushValue::Register(CLASS_REGISTER));
-        gen.push_class(superclass);
+        gen.push_class(superclass, false);
         gen.asm.action(Action::Extends);
     }
 }
@@ -377,7 +377,7 @@ fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions
     push_name(&mut gen, "this");
     gen.asm.action(Action::GetVariable);
     gen.asm.push_one(PushValue::Int(1));
-    gen.push_class(&main);
+    gen.push_class(&main, false);
     push_name(&mut gen, "main");
     gen.asm.action(Action::CallMethod);
     gen.asm.action(Action::Pop);

@@ -5,7 +5,7 @@
 //! resolved, a [`Binding`] keyed by the node's [`NodeId`]. A `Field` node whose whole
 //! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use crate::ast::{Module, NodeId, TypePath};
 use crate::error::FileId;
@@ -14,8 +14,12 @@ use crate::error::FileId;
 #[derive(Clone, Debug, PartialEq)]
 pub enum Binding {
     /// A parameter or `var` of the enclosing function, or of a function enclosing it
-    /// (a closure's captured variable). Flash 8 scopes a `var` to its whole function.
+    /// (a closure's captured variable): live there, or (Flash 8's leniency, warned) one
+    /// whose block has ended when the name means nothing else.
     Local(String),
+    /// Inside `with`, a name the `with` object may hold: looked up by name through the
+    /// scope chain at run time, the object first.
+    With(String),
     /// An instance member of the current class or an ancestor, intrinsic ones included
     /// (`seg0`, `_xmouse`, `onEnterFrame`): compiled as `this.name`.
     Member(String),
@@ -54,6 +58,9 @@ pub struct TypedClass {
     /// `__set__name` (its `Class.is_getset`, which looks no further up).
     pub super_accessors: Vec<String>,
     pub bindings: HashMap<NodeId, Binding>,
+    /// Class and static references whose first package name is a live local there: MTASC
+    /// reaches them through `_global`.
+    pub package_hidden: HashSet<NodeId>,
     /// Types of the expressions the typer typed, where the code generator may care.
     pub types: HashMap<NodeId, Type>,
 }

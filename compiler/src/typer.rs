@@ -291,6 +291,7 @@ impl<'a> Typer<'a> {
                 interfaces,
                 super_accessors,
                 bindings: std::mem::take(&mut c.bindings),
+                package_hidden: std::mem::take(&mut c.package_hidden),
                 types: std::mem::take(&mut c.types),
             });
         }
@@ -347,7 +348,16 @@ impl<'a> Typer<'a> {
     }
 
     fn bind(&mut self, id: crate::ast::NodeId, binding: Binding) {
-        self.classes.get_mut(self.current).bindings.insert(id, binding);
+        let package_root = match &binding {
+            Binding::Class(path) | Binding::Static { class: path, .. } => path.package.first(),
+            _ => None,
+        };
+        let hidden = package_root.is_some_and(|root| !self.scopes.is_empty() && self.live_local(root).is_some());
+        let class = self.classes.get_mut(self.current);
+        if hidden {
+            class.package_hidden.insert(id);
+        }
+        class.bindings.insert(id, binding);
     }
 
     fn note_type(&mut self, id: crate::ast::NodeId, t: &Ty) {

@@ -94,7 +94,6 @@ pub struct FnGen<'c, 'p> {
     /// Targets of block exits; a target's exit code is its index plus one.
     exit_targets: Vec<Label>,
     exit_slot: Option<ExitSlot>,
-    with_depth: u32,
     /// For `-trace`: the method being compiled (closures keep their method's name).
     method_name: String,
 }
@@ -118,7 +117,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
             blocks: Vec::new(),
             exit_targets: Vec::new(),
             exit_slot: None,
-            with_depth: 0,
             method_name: String::new(),
         }
     }
@@ -193,7 +191,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
     /// SWF 6: the compiled class's own object, which `super` is found from.
     fn push_own_class_member(&mut self, member: &str) {
         let class: &'p crate::tast::TypedClass = self.ctx.class;
-        self.push_class(&class.path);
+        self.push_class(&class.path, false);
         self.push_str("prototype");
         self.op(Action::GetMember);
         self.push_str(member);
@@ -262,7 +260,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
             blocks: Vec::new(),
             exit_targets: Vec::new(),
             exit_slot: None,
-            with_depth: 0,
             method_name,
         };
         let (params, flags) = inner.allocate(function, &facts);
@@ -287,7 +284,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         Ok(FunctionCode { style, params, register_count, flags, body })
     }
 
-    /// Preloads, parameters and locals into registers (or variables when captured).
+    /// Preloads, parameters and locals into registers (or variables when found by name).
     fn allocate(&mut self, function: &Function, facts: &FunctionFacts) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
         if self.named_functions() {
             return self.allocate_named(function, facts);
@@ -347,8 +344,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
     }
 
     fn local_storage(&mut self, name: &str, facts: &FunctionFacts) -> Storage {
-        // A closure must share the variable; inside `with`, the name must go through the scope chain.
-        let in_variable = facts.captured.contains(name) || facts.uses_with;
+        // A closure shares the variable; a `with` lookup finds it through the scope chain.
+        let in_variable = facts.by_name.contains(name);
         let storage = if in_variable || self.next_register >= MAX_LOCAL_REGISTER {
             Storage::Variable
         } else {

@@ -1,6 +1,6 @@
-//! What a function's code generation must know before it starts: its locals (Flash 8
-//! scopes every `var` to the whole function), which of them a nested function refers to
-//! (those must live in real variables so the closure shares them), whether it uses
+//! What a function's code generation must know before it starts: its locals (storage is
+//! function-wide, as in Flash 8: one register or variable a name), which names are looked
+//! up by name at run time (those locals must live in real variables), whether it uses
 //! `this`, `super` or `arguments` (preloaded into registers only then), and its local
 //! function statements (hoisted to the top, as the player's own compiler does).
 
@@ -14,14 +14,13 @@ pub struct FunctionFacts<'a> {
     /// Parameters first, then every `var`, for-in variable, catch variable and local
     /// function name of the body, each once, in order of appearance.
     pub locals: Vec<String>,
-    /// Names referred to from inside a nested function.
-    pub captured: BTreeSet<String>,
+    /// Names looked up by name at run time: referred to from a nested function (which
+    /// shares the variable), or through `with` objects. A local of such a name is kept in
+    /// a variable, not a register.
+    pub by_name: BTreeSet<String>,
     pub uses_this: bool,
     pub uses_super: bool,
     pub uses_arguments: bool,
-    /// A `with` statement in the function itself: a name inside it is looked up on the
-    /// with-object first, which a local kept in a register would bypass.
-    pub uses_with: bool,
     /// Local function statements, in order.
     pub function_statements: Vec<&'a Function>,
 }
@@ -155,7 +154,6 @@ impl<'a> Walker<'a, '_> {
                 }
             }
             StmtKind::With { object, body } => {
-                self.own(|f| f.uses_with = true);
                 self.expr(object);
                 self.stmt(body);
             }
@@ -186,12 +184,15 @@ impl<'a> Walker<'a, '_> {
 
     fn ident(&mut self, id: NodeId, name: &str) {
         if self.depth > 0 {
-            self.facts.captured.insert(name.to_string());
+            self.facts.by_name.insert(name.to_string());
             return;
         }
         match self.bindings.get(&id) {
             Some(Binding::Member(_)) => self.facts.uses_this = true,
             Some(Binding::Local(_)) => {}
+            Some(Binding::With(_)) => {
+                self.facts.by_name.insert(name.to_string());
+            }
             _ if name == "arguments" => self.facts.uses_arguments = true,
             _ => {}
         }

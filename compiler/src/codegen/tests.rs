@@ -14,6 +14,7 @@ use crate::tast::Binding;
 
 mod super_accessors;
 mod block_exits;
+mod names;
 mod vm;
 
 // ----- building typed programs -----
@@ -135,6 +136,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
         interfaces: Vec::new(),
         super_accessors: Vec::new(),
         bindings: b.bindings,
+        package_hidden: Default::default(),
         types: HashMap::new(),
     }
 }

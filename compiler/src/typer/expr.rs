@@ -101,20 +101,20 @@ impl<'a> Typer<'a> {
         Ok(Ty::Class(current))
     }
 
-    /// MTASC's identifier lookup order: `with` objects, locals, the class's own name,
+    /// MTASC's identifier lookup order: `with` objects, live locals, the class's own name,
     /// instance members, statics (inherited ones too), top-level functions, `_levelN`,
-    /// then class names (imports included).
+    /// then class names (imports included). Flash 8's leniency, a local whose block has
+    /// ended, comes only where MTASC would find nothing: before class names.
     fn type_ident(&mut self, e: &Expr, name: &str, in_field: bool) -> R<Ty> {
         if let Some(t) = self.special_global(name)? {
             self.bind(e.id, Binding::Global(name.to_string()));
             return Ok(t);
         }
         if let Some(t) = self.with_lookup(name, e.pos)? {
-            // Resolved at run time through the scope chain, `with` objects first.
-            self.bind(e.id, Binding::Global(name.to_string()));
+            self.bind(e.id, Binding::With(name.to_string()));
             return Ok(t);
         }
-        if let Some(t) = self.lookup_local(name, e.pos) {
+        if let Some(t) = self.live_local(name) {
             self.bind(e.id, Binding::Local(name.to_string()));
             return Ok(t);
         }
@@ -144,6 +144,10 @@ impl<'a> Typer<'a> {
         if is_level_name(name) {
             self.bind(e.id, Binding::Global(name.to_string()));
             return Ok(self.std_class("MovieClip")?.map_or(Ty::Dyn, Ty::Class));
+        }
+        if let Some(t) = self.ended_local(name, e.pos) {
+            self.bind(e.id, Binding::Local(name.to_string()));
+            return Ok(t);
         }
         if in_field {
             return Ok(Ty::Package(vec![name.to_string()]));

@@ -1,7 +1,7 @@
 //! Loading classes: finding and parsing their files, resolving type names, building each
 //! class's fields from its member signatures, and the interface check.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::rc::Rc;
 
 use super::types::{ClassId, ClassInfo, Field, ImportPath, ImportWild, Imports, Ty};
@@ -91,6 +91,7 @@ impl<'a> Typer<'a> {
             constructor: None,
             imports,
             bindings: HashMap::new(),
+            package_hidden: HashSet::new(),
             types: HashMap::new(),
             module: Rc::new(module),
         };

@@ -1,10 +1,12 @@
-//! Local variables of the functions being typed.
+//! Local variables of the functions being typed, scoped as MTASC scopes them: a `var` is
+//! known from its declaration to the end of its block, and a nested function sees the
+//! live locals of the functions around it.
 //!
-//! Flash 8 scopes every `var` to its whole function. MTASC scopes it to its block and
-//! rejects a second `var` of a visible name; the book relies on Flash 8. So a local here
-//! stays known after its block ends (using it there is accepted with a warning), and a
-//! second `var` of a visible local is accepted with a warning unless the declared types
-//! conflict. A `var` of a name whose block has ended is a fresh declaration, as in MTASC.
+//! Flash 8 scoped every `var` to its whole function, and the book relies on it. That
+//! leniency is kept only where MTASC reports an error, each time with a warning: a second
+//! `var` of a live local of the same function (an error still when the two declared types
+//! conflict), and a local used after its block when no other meaning of the name is in
+//! reach (see `type_ident`). A `var` of a name whose block has ended declares a new local.
 
 use super::types::Ty;
 use super::{Typer, R};
@@ -17,8 +19,6 @@ pub(super) struct Local {
     pub depth: u32,
     /// Still inside the block that declared it.
     pub live: bool,
-    /// The use-after-block warning was given already.
-    pub warned: bool,
 }
 
 /// One function being typed.
@@ -71,41 +71,47 @@ impl<'a> Typer<'a> {
     /// A `var` (or parameter, or catch variable) of the innermost function.
     pub(super) fn define_local(&mut self, name: &str, ty: Ty, pos: Pos) -> R<()> {
         let depth = self.scope().depth;
-        let existing = self.scope().locals.iter().position(|l| l.name == name);
-        let Some(index) = existing else {
-            self.scope_mut().locals.push(Local { name: name.to_string(), ty, depth, live: true, warned: false });
+        let message = format!("Local variable redefinition : {name}");
+        let (outer, current) = self.scopes.split_at(self.scopes.len() - 1);
+        // MTASC: a nested function shares its enclosing functions' locals.
+        if outer.iter().any(|s| s.locals.iter().any(|l| l.live && l.name == name)) {
+            return Err(self.error(pos, message));
+        }
+        let fresh = Local { name: name.to_string(), ty, depth, live: true };
+        let Some(index) = current[0].locals.iter().position(|l| l.name == name) else {
+            self.scope_mut().locals.push(fresh);
             return Ok(());
         };
         let old = &self.scope().locals[index];
         if !old.live {
-            let l = &mut self.scope_mut().locals[index];
-            *l = Local { name: name.to_string(), ty, depth, live: true, warned: false };
+            self.scope_mut().locals[index] = fresh;
             return Ok(());
         }
-        let message = format!("Local variable redefinition : {name}");
-        if types_conflict(&old.ty, &ty) {
+        if types_conflict(&old.ty, &fresh.ty) {
             return Err(self.error(pos, message));
         }
         self.warn(pos, message);
-        if ty != Ty::Dyn {
-            self.scope_mut().locals[index].ty = ty;
+        if fresh.ty != Ty::Dyn {
+            self.scope_mut().locals[index].ty = fresh.ty;
         }
         Ok(())
     }
 
-    /// The type of a local of this or an enclosing function, warning once about a use
-    /// after the declaring block.
-    pub(super) fn lookup_local(&mut self, name: &str, pos: Pos) -> Option<Ty> {
-        let (scope_index, local_index) = self.scopes.iter().enumerate().rev().find_map(|(si, s)| {
-            s.locals.iter().rposition(|l| l.name == name).map(|li| (si, li))
-        })?;
-        let local = &mut self.scopes[scope_index].locals[local_index];
-        let ty = local.ty.clone();
-        if !local.live && !local.warned {
-            local.warned = true;
-            self.warn(pos, outside_block_message(name));
-        }
+    /// The type of a live local of this or an enclosing function.
+    pub(super) fn live_local(&self, name: &str) -> Option<Ty> {
+        self.find_local(name, true)
+    }
+
+    /// Flash 8's leniency: a local of this or an enclosing function whose block has ended,
+    /// with a warning at each use.
+    pub(super) fn ended_local(&mut self, name: &str, pos: Pos) -> Option<Ty> {
+        let ty = self.find_local(name, false)?;
+        self.warn(pos, outside_block_message(name));
         Some(ty)
+    }
+
+    fn find_local(&self, name: &str, live: bool) -> Option<Ty> {
+        self.scopes.iter().rev().find_map(|s| s.locals.iter().rfind(|l| l.live == live && l.name == name)).map(|l| l.ty.clone())
     }
 }
 

@@ -268,13 +268,28 @@ fn book_bindings_of_ch14_07() {
 }
 
 #[test]
-fn ch14_07_reuses_the_loop_variable_with_a_warning() {
+fn ch14_07_reuses_the_loop_variable_with_a_warning_at_each_use() {
     let r = run_book("Ch14_07");
     r.ok();
-    let w = r.warnings();
-    assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].starts_with("Ch14_07.as:"), "{w:?}");
-    assert!(w[0].ends_with(": Warning Local variable i used outside of the block declaring it"), "{w:?}");
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../as2/Ch14_07.as")).expect("book class");
+    let line = |n: usize| text.lines().nth(n - 1).expect("line exists");
+    // `for(i = 1; i < numSegments; i++)` and `target = reach(segments[i], ...segments[i - 1]...)`
+    let uses: Vec<(usize, usize)> = [28, 30]
+        .iter()
+        .flat_map(|&n| line(n).match_indices('i').filter(|(k, _)| is_lone_i(line(n), *k)).map(move |(k, _)| (n, k)).collect::<Vec<_>>())
+        .collect();
+    let expected: Vec<String> = uses
+        .iter()
+        .map(|(n, k)| format!("Ch14_07.as:{n}: characters {k}-{} : Warning Local variable i used outside of the block declaring it", k + 1))
+        .collect();
+    assert_eq!(expected.len(), 5, "the book's lines 28 and 30 use i five times: {:?} {:?}", line(28), line(30));
+    assert_eq!(r.warnings(), expected);
+}
+
+/// `i` at byte `k` of `line` standing alone, not inside a longer identifier.
+fn is_lone_i(line: &str, k: usize) -> bool {
+    let ident = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+    !ident(line[..k].chars().last()) && !ident(line[k + 1..].chars().next())
 }
 
 #[test]
@@ -344,6 +359,97 @@ fn sequential_loops_may_declare_the_same_variable_silently() {
     assert_eq!(r.warnings(), Vec::<String>::new());
 }
 
+// ---- names: MTASC's block scoping, Flash 8's function-wide `var` only where MTASC fails ----
+
+/// Bindings of the identifiers named `name`, in source order.
+fn bindings_named(class: &TypedClass, name: &str) -> Vec<Binding> {
+    ident_bindings(class).into_iter().filter(|(n, _)| n == name).map(|(_, b)| b).collect()
+}
+
+#[test]
+fn a_name_before_a_later_var_is_the_static() {
+    let a = "class A {\n    static var level:String = \"static\";\n    static function f():Void {\n        trace(level);\n        var level:String = \"x\";\n        trace(level);\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let static_level = Binding::Static { class: tp("A"), name: "level".into() };
+    assert_eq!(bindings_named(r.class("A"), "level"), vec![static_level, Binding::Local("level".into())]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn a_name_before_a_later_var_is_the_member() {
+    let a = "class A {\n    var x:Number;\n    function f():Void {\n        x = 1;\n        var x:Number = 2;\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    assert_eq!(bindings_named(r.class("A"), "x"), vec![Binding::Member("x".into())]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn an_ended_block_local_does_not_hide_a_method() {
+    // as2lib's DefaultBeanFactory: a Boolean local in one loop, the method called in the next.
+    let a = "class A {\n    function isFactoryBean(n:String):Boolean { return n == \"f\"; }\n    function f(names:Array):Void {\n        for (var i:Number = 0; i < names.length; i++) {\n            var isFactoryBean:Boolean = false;\n        }\n        for (var j:Number = 0; j < names.length; j++) {\n            trace(isFactoryBean(names[j]));\n        }\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    assert_eq!(bindings_named(r.class("A"), "isFactoryBean"), vec![Binding::Member("isFactoryBean".into())]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn an_ended_block_local_does_not_hide_a_static() {
+    let a = "class A {\n    static var n:Number = 5;\n    static function f():Number {\n        if (true) {\n            var n:String = \"local\";\n        }\n        return n;\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let static_n = Binding::Static { class: tp("A"), name: "n".into() };
+    assert_eq!(bindings_named(r.class("A"), "n"), vec![static_n]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn an_ended_block_local_does_not_hide_a_global() {
+    let a = "class A {\n    function f():Void {\n        if (true) {\n            var getTimer = 1;\n        }\n        trace(getTimer());\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    assert_eq!(bindings_named(r.class("A"), "getTimer"), vec![Binding::Global("getTimer".into())]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn a_var_in_a_later_block_is_a_new_local_without_warning() {
+    let a = "class A {\n    function f():Void {\n        if (true) { var a:Number = 1; }\n        if (true) { var a:String = \"s\"; trace(a); }\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    r.ok();
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
+#[test]
+fn inside_with_an_untyped_object_names_are_looked_up_by_name() {
+    let a = "class A {\n    var m:Number;\n    function f(o):Void {\n        var l:Number = 1;\n        with (o) {\n            trace(m + l);\n        }\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let c = r.class("A");
+    assert_eq!(bindings_named(c, "m"), vec![Binding::With("m".into())]);
+    assert_eq!(bindings_named(c, "l"), vec![Binding::With("l".into())]);
+}
+
+#[test]
+fn inside_with_a_typed_object_its_fields_are_looked_up_by_name_and_others_keep_their_meaning() {
+    let a = "class A {\n    var m:Number;\n    function f(p:flash.geom.Point):Void {\n        var l:Number = 1;\n        with (p) {\n            trace(x + m + l);\n        }\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let c = r.class("A");
+    assert_eq!(bindings_named(c, "x"), vec![Binding::With("x".into())]);
+    assert_eq!(bindings_named(c, "m"), vec![Binding::Member("m".into())]);
+    assert_eq!(bindings_named(c, "l"), vec![Binding::Local("l".into())]);
+}
+
+#[test]
+fn a_nested_function_redeclaring_a_live_local_is_an_error() {
+    let a = "class A {\n    function f():Void {\n        var x:Number = 1;\n        var g:Function = function () { var x:Number = 2; };\n    }\n}\n";
+    assert_eq!(error_of(&[("A.as", a)]), format!("A.as:{} : type error Local variable redefinition : x", chars(a, 4, "var x:Number = 2")));
+}
+
+#[test]
+fn a_nested_function_sees_the_live_locals_around_it() {
+    let a = "class A {\n    function f():Void {\n        var x:Number = 1;\n        var g:Function = function () { trace(x); };\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    assert_eq!(bindings_named(r.class("A"), "x"), vec![Binding::Local("x".into())]);
+    assert_eq!(r.warnings(), Vec::<String>::new());
+}
+
 #[test]
 fn loop_variable_used_after_the_loop_is_a_warning_and_a_local() {
     let a = "class A {\n    function f():Number {\n        for (var i:Number = 0; i < 2; i++) {}\n        return i;\n    }\n}\n";
@@ -354,6 +460,18 @@ fn loop_variable_used_after_the_loop_is_a_warning_and_a_local() {
         r.warnings(),
         vec![format!("A.as:{} : Warning Local variable i used outside of the block declaring it", chars(a, 4, "i"))]
     );
+}
+
+#[test]
+fn every_use_of_an_ended_local_is_warned() {
+    let a = "class A {\n    function f():Number {\n        for (var i:Number = 0; i < 2; i++) {}\n        i = i + 1;\n        return i;\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let warning = |line: usize, nth: usize| {
+        let l = a.lines().nth(line - 1).unwrap();
+        let k = l.match_indices(" i").nth(nth).map(|(k, _)| k + 1).unwrap();
+        format!("A.as:{line}: characters {k}-{} : Warning Local variable i used outside of the block declaring it", k + 1)
+    };
+    assert_eq!(r.warnings(), vec![warning(4, 0), warning(4, 1), warning(5, 0)]);
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! The typer's own view of types and classes, with MTASC's subtyping rules.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::rc::Rc;
 
 use crate::ast::{Module, NodeId, TypePath};
@@ -77,6 +77,7 @@ pub struct ClassInfo {
     pub constructor: Option<Field>,
     pub imports: Imports,
     pub bindings: HashMap<NodeId, Binding>,
+    pub package_hidden: HashSet<NodeId>,
     pub types: HashMap<NodeId, Type>,
 }
 

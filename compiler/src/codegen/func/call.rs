@@ -2,7 +2,7 @@
 
 use swf::avm1::types::Action;
 
-use super::place::{Key, Obj, Target};
+use super::place::{class_target, Target};
 use super::{strip_parens, FnGen, R};
 use crate::ast::{Expr, ExprKind, TypePath};
 use crate::codegen::asm::PushValue;
@@ -37,11 +37,11 @@ impl<'c, 'p> FnGen<'c, 'p> {
             }
             _ if matches!(self.binding(callee.id), Some(Binding::Class(_))) && args.len() == 1 => {
                 let Some(Binding::Class(path)) = self.binding(callee.id).cloned() else { unreachable!() };
-                self.cast(&path, &args[0])?;
+                self.cast(&path, self.package_hidden(callee.id), &args[0])?;
             }
             ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..) => {
                 let target = match self.binding(callee.id) {
-                    Some(Binding::Class(path)) => class_as_target(path),
+                    Some(Binding::Class(path)) => class_target(path, self.package_hidden(callee.id)),
                     _ => self.target(callee)?,
                 };
                 self.push_args(args)?;
@@ -126,7 +126,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
     }
 
     /// `Type(value)`: conversions for the primitive types, CastOp for classes.
-    fn cast(&mut self, path: &TypePath, value: &Expr) -> R {
+    fn cast(&mut self, path: &TypePath, hidden: bool, value: &Expr) -> R {
         let primitive = if path.package.is_empty() { Some(path.name.as_str()) } else { None };
         match primitive {
             Some("String") => {
@@ -145,7 +145,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             // Flash 6 has no CastOp: the value passes unchanged.
             _ if self.ctx.opts.version <= 6 => self.expr(value, true)?,
             _ => {
-                self.push_class(path);
+                self.push_class(path, hidden);
                 self.expr(value, true)?;
                 self.op(Action::CastOp);
             }
@@ -156,7 +156,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
     pub(super) fn new_expr(&mut self, callee: &Expr, args: &[Expr]) -> R {
         let callee = strip_parens(callee);
         let target = match (&callee.kind, self.binding(callee.id)) {
-            (_, Some(Binding::Class(path))) => Some(class_as_target(path)),
+            (_, Some(Binding::Class(path))) => Some(class_target(path, self.package_hidden(callee.id))),
             (ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..), _) => Some(self.target(callee)?),
             _ => None,
         };
@@ -194,7 +194,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
     /// The top-level functions MTASC compiles to dedicated actions. `Some(())` when handled.
     fn special_call(&mut self, callee: &Expr, args: &[Expr], pos: Pos, want: bool) -> Result<Option<()>, Diagnostic> {
         let ExprKind::Ident(name) = &callee.kind else { return Ok(None) };
-        if self.locals.contains_key(name) || !matches!(self.binding(callee.id), None | Some(Binding::Global(_))) {
+        // As MTASC, by the name as written: unless the typer resolved it to something else
+        // (a member, a static, a `with` lookup), even a local of that name is the built-in.
+        if !matches!(self.binding(callee.id), None | Some(Binding::Global(_) | Binding::Local(_))) {
             return Ok(None);
         }
         let one = |g: &mut Self, action: Action<'static>| -> R {
@@ -309,7 +311,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     self.op(Action::CallFunction);
                 } else {
                     let name = parts.pop().unwrap_or_default();
-                    self.push_class(&TypePath { package: parts, name });
+                    self.push_class(&TypePath { package: parts, name }, false);
                     self.push_str(&last);
                     self.op(Action::CallMethod);
                 }
@@ -321,14 +323,4 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
         Ok(())
     }
-}
-
-/// A class called or constructed: `C` by name, `a.b.C` as member `C` of `a.b`.
-fn class_as_target(path: &TypePath) -> Target<'static> {
-    if path.package.is_empty() {
-        return Target::Variable(path.name.clone());
-    }
-    let mut package = path.package.clone();
-    let last = package.pop().unwrap_or_default();
-    Target::Property(Obj::Class(TypePath { package, name: last }), Key::Name(path.name.clone()))
 }

@@ -51,7 +51,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..) => {
                 if let Some(Binding::Class(path)) = self.binding(e.id) {
                     let path = path.clone();
-                    self.push_class(&path);
+                    self.push_class(&path, self.package_hidden(e.id));
                 } else {
                     let target = self.target(e)?;
                     self.get(&target)?;

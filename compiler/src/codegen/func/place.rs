@@ -4,7 +4,7 @@
 use swf::avm1::types::Action;
 
 use super::{strip_parens, FnGen, Storage, R, ASSIGNED_VALUE, SCRATCH};
-use crate::ast::{Expr, ExprKind, TypePath};
+use crate::ast::{Expr, ExprKind, NodeId, TypePath};
 use crate::error::{Diagnostic, Pos};
 use crate::tast::Binding;
 
@@ -13,7 +13,8 @@ use crate::tast::Binding;
 pub(super) enum Obj<'e> {
     This,
     Super,
-    Class(TypePath),
+    /// A class, and whether a local hides its package (see `push_class`).
+    Class(TypePath, bool),
     Register(u8),
     Expr(&'e Expr),
 }
@@ -38,11 +39,14 @@ pub(super) enum Target<'e> {
 
 impl<'c, 'p> FnGen<'c, 'p> {
     /// Reaches a class object through its dotted path: `a` GetVariable, `b` GetMember, ...
-    /// A package name hidden by a local is reached through `_global` instead.
-    pub fn push_class(&mut self, path: &TypePath) {
+    /// A package name hidden by a local goes through `_global` instead: where the typer
+    /// saw the local in reach (`hidden`, as MTASC), and wherever a local of this function
+    /// kept in a variable would catch the lookup.
+    pub fn push_class(&mut self, path: &TypePath, hidden: bool) {
         let mut segments = path.package.iter().chain(std::iter::once(&path.name));
         let first = segments.next().map(String::as_str).unwrap_or_default();
-        if self.locals.contains_key(first) && !path.package.is_empty() {
+        let caught = self.locals.get(first) == Some(&Storage::Variable);
+        if (hidden || caught) && !path.package.is_empty() {
             self.get_variable("_global");
             self.push_str(first);
             self.op(Action::GetMember);
@@ -53,6 +57,11 @@ impl<'c, 'p> FnGen<'c, 'p> {
             self.push_str(segment);
             self.op(Action::GetMember);
         }
+    }
+
+    /// Whether the typer found a local hiding the package of the class `id` refers to.
+    pub(super) fn package_hidden(&self, id: NodeId) -> bool {
+        self.ctx.class.package_hidden.contains(&id)
     }
 
     /// What an identifier, field or index expression designates.
@@ -77,35 +86,26 @@ impl<'c, 'p> FnGen<'c, 'p> {
             ExprKind::This => Obj::This,
             ExprKind::Super => Obj::Super,
             _ => match self.binding(object.id) {
-                Some(Binding::Class(path)) => Obj::Class(path.clone()),
+                Some(Binding::Class(path)) => Obj::Class(path.clone(), self.package_hidden(object.id)),
                 _ => Obj::Expr(object),
             },
         }
     }
 
+    /// How to reach the name the typer resolved (MTASC's `generate_access`).
     fn ident_target(&self, e: &Expr, name: &str) -> Target<'static> {
-        if let Some(storage) = self.locals.get(name) {
-            return match storage {
-                Storage::Register(r) => Target::Register(*r),
-                Storage::Variable => Target::Variable(name.to_string()),
-            };
-        }
-        if let (Some(r), "arguments") = (self.arguments_register, name) {
-            return Target::Register(r);
-        }
-        if self.with_depth > 0 {
-            // Inside `with`, names are looked up through the scope chain, object first.
-            return Target::Variable(name.to_string());
-        }
         match self.binding(e.id) {
+            Some(Binding::Local(_)) => self.local_target(name),
             Some(Binding::Member(member)) => Target::Property(Obj::This, Key::Name(member.clone())),
-            Some(Binding::Static { class, name }) => Target::Property(Obj::Class(class.clone()), Key::Name(name.clone())),
-            Some(Binding::Class(path)) if !path.package.is_empty() => {
-                let mut package = path.package.clone();
-                let last = package.pop().unwrap_or_default();
-                Target::Property(Obj::Class(TypePath { package, name: last }), Key::Name(path.name.clone()))
+            Some(Binding::Static { class, name }) => {
+                Target::Property(Obj::Class(class.clone(), self.package_hidden(e.id)), Key::Name(name.clone()))
             }
-            _ => Target::Variable(name.to_string()),
+            Some(Binding::Class(path)) => class_target(path, self.package_hidden(e.id)),
+            Some(Binding::Global(_)) if name == "arguments" && self.arguments_register.is_some() => {
+                Target::Register(self.arguments_register.unwrap_or_default())
+            }
+            // `with` lookups and globals go through the scope chain by name.
+            Some(Binding::With(_) | Binding::Global(_)) | None => Target::Variable(name.to_string()),
         }
     }
 
@@ -113,7 +113,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         match object {
             Obj::This => self.push_this(),
             Obj::Super => self.push_super(pos)?,
-            Obj::Class(path) => self.push_class(path),
+            Obj::Class(path, hidden) => self.push_class(path, *hidden),
             Obj::Register(r) => self.push_temp(*r),
             Obj::Expr(e) => self.expr(e, true)?,
         }
@@ -260,4 +260,14 @@ impl<'c, 'p> FnGen<'c, 'p> {
 /// Expressions that may be evaluated twice without changing anything.
 fn is_pure(e: &Expr) -> bool {
     strip_parens(e).kind.is_leaf()
+}
+
+/// A class by name: `C` as a variable, `a.b.C` as member `C` of `a.b`.
+pub(super) fn class_target(path: &TypePath, hidden: bool) -> Target<'static> {
+    if path.package.is_empty() {
+        return Target::Variable(path.name.clone());
+    }
+    let mut package = path.package.clone();
+    let last = package.pop().unwrap_or_default();
+    Target::Property(Obj::Class(TypePath { package, name: last }, hidden), Key::Name(path.name.clone()))
 }

@@ -329,7 +329,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             let local = self.local_target(&catch.name);
             match &catch.ty {
                 Some(ty) if !is_catch_all(&ty.path) => {
-                    self.push_class(&ty.path);
+                    self.push_class(&ty.path, false);
                     self.push_register(SCRATCH);
                     self.op(Action::CastOp);
                     self.op(Action::PushDuplicate);
@@ -385,10 +385,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
         self.expr(object, true)?;
         let end = self.asm.new_label();
         self.asm.with_block(end);
-        self.with_depth += 1;
         self.open_block(end);
         let result = self.stmt(body);
-        self.with_depth -= 1;
         self.asm.place(end);
         self.close_block();
         result
