@@ -125,13 +125,35 @@ impl ClassPath {
 }
 
 /// MTASC's `-exclude file`: the classes listed one a line (`a.b.C`), not to be generated.
-pub fn read_exclude_file(file: &str) -> Result<BTreeSet<String>, Diagnostic> {
-    let text = fs::read_to_string(file).map_err(|_| Diagnostic::plain(format!("File not found {file}")))?;
-    Ok(parse_exclude_list(&text))
+/// The classes `-exclude` names, checked but not generated: full class names, or `a.b.*`
+/// for every class of a package and its subpackages.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Excludes(BTreeSet<String>);
+
+impl Excludes {
+    /// MTASC's `exclude_file`: each argument is a file listing classes one a line or, when
+    /// no such file can be read, the class names themselves, `;`-separated.
+    pub fn read(args: &[String]) -> Excludes {
+        let lists = args.iter().map(|arg| fs::read_to_string(arg).unwrap_or_else(|_| arg.replace(';', "\n")));
+        Excludes(lists.flat_map(|text| parse_exclude_list(&text)).collect())
+    }
+
+    pub fn of<'a>(entries: impl IntoIterator<Item = &'a str>) -> Excludes {
+        Excludes(entries.into_iter().map(str::to_string).collect())
+    }
+
+    pub fn extend(&mut self, other: Excludes) {
+        self.0.extend(other.0);
+    }
+
+    pub fn contains(&self, path: &TypePath) -> bool {
+        self.0.contains(&path.dotted())
+            || (1..=path.package.len()).any(|n| self.0.contains(&format!("{}.*", path.package[..n].join("."))))
+    }
 }
 
 /// The non-empty lines of an exclude list, trimmed (a `\r` of Windows line ends included).
-pub fn parse_exclude_list(text: &str) -> BTreeSet<String> {
+fn parse_exclude_list(text: &str) -> BTreeSet<String> {
     text.lines().map(str::trim).filter(|l| !l.is_empty()).map(str::to_string).collect()
 }
 
@@ -308,6 +330,26 @@ mod tests {
     fn exclude_lists_are_trimmed_lines() {
         let set = parse_exclude_list("a.B\r\n\n  C  \n");
         assert_eq!(set.into_iter().collect::<Vec<_>>(), vec!["C".to_string(), "a.B".to_string()]);
+    }
+
+    #[test]
+    fn an_exclude_argument_that_is_no_file_lists_the_classes_itself() {
+        let excludes = Excludes::read(&["/nonexistent/dir/x.B; C".to_string()]);
+        assert_eq!(excludes, Excludes::of(["/nonexistent/dir/x.B", "C"]));
+    }
+
+    #[test]
+    fn exclude_entries_may_name_whole_packages() {
+        let tp = |dotted: &str| {
+            let mut parts: Vec<String> = dotted.split('.').map(str::to_string).collect();
+            let name = parts.pop().unwrap();
+            TypePath { package: parts, name }
+        };
+        assert!(Excludes::of(["a.B"]).contains(&tp("a.B")));
+        assert!(Excludes::of(["a.*"]).contains(&tp("a.b.C")));
+        assert!(Excludes::of(["a.b.*"]).contains(&tp("a.b.C")));
+        assert!(!Excludes::of(["a.b.*"]).contains(&tp("a.C")));
+        assert!(!Excludes::of(["B"]).contains(&tp("a.B")));
     }
 
     #[test]

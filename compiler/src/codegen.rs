@@ -28,7 +28,8 @@ pub mod pool;
 pub mod scope;
 
 use crate::ast::{AccessorKind, FunctionMember, Member, TypePath};
-use crate::error::{Diagnostic, Phase, Pos, SourceMap};
+use crate::classpath::Excludes;
+use crate::error::{Diagnostic, Pos, SourceMap};
 use crate::options::{Options, TraceMode};
 use crate::swfgen::{ClassBlock, GROUP_EXPORT_NAME, MAIN_MARKER};
 use crate::tast::{TypedClass, TypedProgram};
@@ -48,24 +49,13 @@ pub struct CodegenOptions {
     pub trace: TraceMode,
     pub main: bool,
     pub group: bool,
-    /// `-exclude` entries: `a.b.C` or `a.b.*`.
-    pub excluded: Vec<String>,
+    /// `-exclude`: classes checked but not generated.
+    pub excluded: Excludes,
 }
 
 impl CodegenOptions {
-    pub fn from_options(opts: &Options, version: u8, excluded: Vec<String>) -> CodegenOptions {
+    pub fn from_options(opts: &Options, version: u8, excluded: Excludes) -> CodegenOptions {
         CodegenOptions { version, trace: opts.trace.clone(), main: opts.main, group: opts.group, excluded }
-    }
-
-    fn is_excluded(&self, path: &TypePath) -> bool {
-        let full = path.dotted();
-        self.excluded.iter().any(|entry| match entry.strip_suffix(".*") {
-            Some(package) => {
-                let dotted_package = path.package.join(".");
-                dotted_package == package || dotted_package.starts_with(&format!("{package}."))
-            }
-            None => *entry == full,
-        })
     }
 }
 
@@ -100,7 +90,7 @@ pub fn generate(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptio
     let classes: Vec<&TypedClass> = program
         .classes
         .iter()
-        .filter(|c| !c.module.class.is_intrinsic && !opts.is_excluded(&c.path))
+        .filter(|c| !c.module.class.is_intrinsic && !opts.excluded.contains(&c.path))
         .collect();
     let blocks = if opts.group { vec![group_block(&classes, sources, opts)?] } else { separate_blocks(&classes, sources, opts)? };
     let main = if opts.main { Some(main_block(program, sources, opts)?) } else { None };
@@ -385,22 +375,11 @@ fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions
     finish_block(&ctx, &asm)
 }
 
-/// The typer's main class, or the one class with a `static function main`.
+/// The typer's main class, or else the first class with a `static function main`.
 fn find_main(program: &TypedProgram) -> Result<TypePath, Diagnostic> {
-    if let Some(main) = &program.main_class {
-        return Ok(main.clone());
-    }
-    let with_main: Vec<&TypedClass> = program
-        .classes
-        .iter()
-        .filter(|c| {
-            c.module.class.members.iter().any(|m| matches!(m, Member::Function(f) if f.is_static && f.name == "main" && f.kind == AccessorKind::Normal && f.func.body.is_some()))
-        })
-        .collect();
-    match with_main.as_slice() {
-        [] => Err(Diagnostic::plain("Main entry point not found")),
-        [one] => Ok(one.path.clone()),
-        [a, b, ..] => Err(Diagnostic { phase: Phase::Plain, message: format!("Duplicate main entry point : {} and {}", a.path.dotted(), b.path.dotted()), pos: None, warning: false }),
+    match &program.main_class {
+        Some(main) => Ok(main.clone()),
+        None => crate::tast::find_main(program.classes.iter().map(|c| (&c.path, &c.module.class))),
     }
 }
 

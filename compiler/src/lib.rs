@@ -23,8 +23,10 @@ pub mod stack;
 use std::path::PathBuf;
 use std::time::Instant;
 
+use classpath::Excludes;
 use error::{PosStyle, SourceMap};
 use options::Options;
+use typer::{CommandLine, Failure, Typed, TyperOptions};
 
 /// What a successful run produced, for `main` to print.
 #[derive(Debug, Default)]
@@ -64,13 +66,13 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     let version = swfgen::effective_version(opts.version, input.as_deref()).map_err(|e| CompileError::plain(e.to_string()))?;
 
     let mut sources = SourceMap::default();
-    let excluded = excluded_classes(opts);
-    let checked = pipeline::typecheck(opts, version, &excluded, &mut sources);
+    let excluded = Excludes::read(&opts.excludes);
+    let checked = typecheck(opts, version, &excluded, &mut sources);
     let render = |d: &error::Diagnostic| sources.render(d, style);
     let (program, warnings) = match checked {
-        Ok((program, warnings)) => (program, warnings.iter().map(render).collect::<Vec<_>>()),
-        Err((error, warnings)) => {
-            return Err(CompileError { warnings: warnings.iter().map(render).collect(), message: render(&error) });
+        Ok(typed) => (typed.program, typed.warnings.iter().map(render).collect::<Vec<_>>()),
+        Err(failure) => {
+            return Err(CompileError { warnings: failure.warnings.iter().map(render).collect(), message: render(&failure.error) });
         }
     };
     let mut output = CompileOutput { warnings, ..CompileOutput::default() };
@@ -104,17 +106,6 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     Ok(output)
 }
 
-/// `-exclude` entries: each argument is a file listing classes one a line, or (as MTASC
-/// falls back to) the class names themselves, `;`-separated.
-fn excluded_classes(opts: &Options) -> Vec<String> {
-    let mut entries = Vec::new();
-    for arg in &opts.excludes {
-        let text = std::fs::read_to_string(arg).unwrap_or_else(|_| arg.replace(';', "\n"));
-        entries.extend(text.lines().map(str::trim).filter(|l| !l.is_empty()).map(str::to_string));
-    }
-    entries
-}
-
 /// The `-swf` file's bytes when it is to be updated. With `-header` MTASC makes a new
 /// SWF and never reads the `-swf` file (it only names the output then), so neither do we.
 fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
@@ -138,45 +129,16 @@ fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
 }
 
 /// The front half of the pipeline: class path and typer (which parses).
-mod pipeline {
-    use crate::classpath::ClassPath;
-    use crate::error::{Diagnostic, SourceMap};
-    use crate::options::Options;
-    use crate::tast::TypedProgram;
-    use crate::typer::{self, TyperOptions};
-
-    pub type Checked = Result<(TypedProgram, Vec<Diagnostic>), (Diagnostic, Vec<Diagnostic>)>;
-
-    pub fn typecheck(opts: &Options, version: u8, excluded: &[String], sources: &mut SourceMap) -> Checked {
-        let cp = ClassPath::new(&opts.class_paths, version);
-        let mut warnings = Vec::new();
-        let mut roots: Vec<_> = opts.files.iter().map(|f| cp.class_of_file(f)).collect();
-        for pack in &opts.packs {
-            let (classes, warning) = cp.package_classes(pack);
-            roots.extend(classes);
-            warnings.extend(warning);
-        }
-        if roots.is_empty() {
-            return Ok((TypedProgram::default(), warnings));
-        }
-        let typer_options = TyperOptions {
-            strict: opts.strict,
-            infer: opts.infer,
-            main: opts.main,
-            wimp: opts.wimp,
-            components: opts.mx,
-            version,
-            excluded: excluded.iter().cloned().collect(),
-        };
-        match typer::type_program(&cp, &roots, &typer_options, sources) {
-            Ok(typed) => {
-                warnings.extend(typed.warnings);
-                Ok((typed.program, warnings))
-            }
-            Err(failure) => {
-                warnings.extend(failure.warnings);
-                Err((failure.error, warnings))
-            }
-        }
-    }
+fn typecheck(opts: &Options, version: u8, excluded: &Excludes, sources: &mut SourceMap) -> Result<Typed, Failure> {
+    let line = CommandLine { class_paths: &opts.class_paths, files: &opts.files, packs: &opts.packs, exclude_files: &[] };
+    let typer_options = TyperOptions {
+        strict: opts.strict,
+        infer: opts.infer,
+        main: opts.main,
+        wimp: opts.wimp,
+        components: opts.mx,
+        version,
+        excluded: excluded.clone(),
+    };
+    typer::type_command_line(&line, &typer_options, sources)
 }

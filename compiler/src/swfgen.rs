@@ -8,16 +8,16 @@
 use std::fmt;
 use std::path::Path;
 
-use swf::{Color, Compression, ExportedAsset, FileAttributes, Fixed8, Header, Rectangle, Sprite, SwfStr, Tag, Twips};
+use swf::{Color, Compression, ExportedAsset, FileAttributes, Fixed8, Header, Rectangle, Sprite, SwfStr, Tag, TagCode, Twips};
 
-const TAG_END: u16 = 0;
-const TAG_SHOW_FRAME: u16 = 1;
-const TAG_SET_BACKGROUND_COLOR: u16 = 9;
-const TAG_DO_ACTION: u16 = 12;
-const TAG_DEFINE_SPRITE: u16 = 39;
-const TAG_EXPORT_ASSETS: u16 = 56;
-const TAG_DO_INIT_ACTION: u16 = 59;
-const TAG_FILE_ATTRIBUTES: u16 = 69;
+const TAG_END: u16 = TagCode::End as u16;
+const TAG_SHOW_FRAME: u16 = TagCode::ShowFrame as u16;
+const TAG_SET_BACKGROUND_COLOR: u16 = TagCode::SetBackgroundColor as u16;
+const TAG_DO_ACTION: u16 = TagCode::DoAction as u16;
+const TAG_DEFINE_SPRITE: u16 = TagCode::DefineSprite as u16;
+const TAG_EXPORT_ASSETS: u16 = TagCode::ExportAssets as u16;
+const TAG_DO_INIT_ACTION: u16 = TagCode::DoInitAction as u16;
+const TAG_FILE_ATTRIBUTES: u16 = TagCode::FileAttributes as u16;
 
 /// Tags whose body starts with the character id they define.
 const DEFINITION_TAGS: &[u16] = &[2, 6, 7, 10, 11, 14, 20, 21, 22, 32, 33, 34, 35, 36, 37, 39, 46, 48, 60, 75, 83, 84, 87, 91];

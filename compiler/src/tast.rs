@@ -7,8 +7,8 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::ast::{Module, NodeId, TypePath};
-use crate::error::FileId;
+use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
+use crate::error::{Diagnostic, FileId};
 
 /// What a name in an expression refers to.
 #[derive(Clone, Debug, PartialEq)]
@@ -72,4 +72,25 @@ pub struct TypedProgram {
     pub classes: Vec<TypedClass>,
     /// With `-main`: the class whose `static function main` is called from the frame.
     pub main_class: Option<TypePath>,
+}
+
+/// MTASC's entry point for `-main`: the first of `classes` (in generation order) declaring
+/// `static function main` with a body; a second one is an error.
+pub fn find_main<'a>(classes: impl IntoIterator<Item = (&'a TypePath, &'a ClassDecl)>) -> Result<TypePath, Diagnostic> {
+    let declares_main = |class: &ClassDecl| {
+        class.members.iter().any(|m| {
+            matches!(m, Member::Function(f) if f.name == "main" && f.is_static && f.kind == AccessorKind::Normal && f.func.body.is_some())
+        })
+    };
+    let mut found: Option<&TypePath> = None;
+    for (path, class) in classes {
+        if !declares_main(class) {
+            continue;
+        }
+        if let Some(first) = found {
+            return Err(Diagnostic::plain(format!("Duplicate main entry point : {} and {}", first.dotted(), path.dotted())));
+        }
+        found = Some(path);
+    }
+    found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
 }

@@ -18,10 +18,8 @@ mod stmt;
 mod types;
 mod walk;
 
-use std::collections::BTreeSet;
-
 use crate::ast::{Member, TypePath};
-use crate::classpath::ClassPath;
+use crate::classpath::{ClassPath, Excludes};
 use crate::error::{Diagnostic, Phase, Pos, SourceMap};
 use crate::tast::{Binding, TypedClass, TypedProgram};
 
@@ -44,8 +42,8 @@ pub struct TyperOptions {
     pub components: bool,
     /// Target SWF version.
     pub version: u8,
-    /// `-exclude`: full dotted names of classes to check but not generate.
-    pub excluded: BTreeSet<String>,
+    /// `-exclude`: classes to check but not generate.
+    pub excluded: Excludes,
 }
 
 /// A program that passed the typer, with the warnings met on the way.
@@ -99,17 +97,15 @@ pub fn type_command_line(line: &CommandLine, opts: &TyperOptions, sources: &mut 
     let cp = ClassPath::new(line.class_paths, opts.version);
     let mut opts = opts.clone();
     let mut warnings = Vec::new();
-    for file in line.exclude_files {
-        match crate::classpath::read_exclude_file(file) {
-            Ok(set) => opts.excluded.extend(set),
-            Err(error) => return Err(Failure { error, warnings }),
-        }
-    }
+    opts.excluded.extend(Excludes::read(line.exclude_files));
     let mut roots: Vec<TypePath> = line.files.iter().map(|f| cp.class_of_file(f)).collect();
     for pack in line.packs {
         let (classes, warning) = cp.package_classes(pack);
         roots.extend(classes);
         warnings.extend(warning);
+    }
+    if roots.is_empty() {
+        return Ok(Typed { program: TypedProgram::default(), warnings });
     }
     match type_program(&cp, &roots, &opts, sources) {
         Ok(mut typed) => {
@@ -227,7 +223,7 @@ impl<'a> Typer<'a> {
         }
         order.retain(|&id| {
             let c = self.classes.get(id);
-            !c.intrinsic && !is_excluded(&self.opts.excluded, &c.path)
+            !c.intrinsic && !self.opts.excluded.contains(&c.path)
         });
         order
     }
@@ -313,28 +309,10 @@ impl<'a> Typer<'a> {
     /// The generated class with a `static function main` (MTASC's rule: the first one
     /// in generation order; a second one is an error).
     fn find_main(&self, order: &[ClassId]) -> R<TypePath> {
-        let mut found: Option<&TypePath> = None;
-        for &id in order {
+        crate::tast::find_main(order.iter().map(|&id| {
             let c = self.classes.get(id);
-            let has_main = c.module.class.members.iter().any(|m| match m {
-                Member::Function(f) => {
-                    f.name == "main" && f.is_static && f.kind == crate::ast::AccessorKind::Normal && f.func.body.is_some()
-                }
-                Member::Var(_) => false,
-            });
-            if !has_main {
-                continue;
-            }
-            if let Some(first) = found {
-                return Err(Diagnostic::plain(format!(
-                    "Duplicate main entry point : {} and {}",
-                    first.dotted(),
-                    c.path.dotted()
-                )));
-            }
-            found = Some(&c.path);
-        }
-        found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
+            (&c.path, &c.module.class)
+        }))
     }
 
     // ---- small helpers shared by the submodules ----
@@ -391,15 +369,6 @@ impl<'a> Typer<'a> {
     fn std_class(&mut self, name: &str) -> R<Option<ClassId>> {
         self.try_load(&TypePath::simple(name))
     }
-}
-
-/// MTASC's `-exclude` entries: a full class name, or `a.b.*` for every class of a
-/// package and its subpackages.
-fn is_excluded(excluded: &BTreeSet<String>, path: &TypePath) -> bool {
-    if excluded.contains(&path.dotted()) {
-        return true;
-    }
-    (1..=path.package.len()).any(|n| excluded.contains(&format!("{}.*", path.package[..n].join("."))))
 }
 
 #[cfg(test)]

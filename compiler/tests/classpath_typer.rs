@@ -123,10 +123,12 @@ fn command_line_with_files_packs_and_excludes() {
     assert_eq!(names, vec!["Main".to_string(), "shapes.Square".to_string()]);
     let warnings: Vec<String> = typed.warnings.iter().map(|w| sources.render(w, PosStyle::Java)).collect();
     assert_eq!(warnings, vec!["Warning : package nothing not found".to_string()]);
-    let missing = [format!("{}/none.txt", dir.path())];
-    let line = CommandLine { exclude_files: &missing, ..line };
-    let failure = type_command_line(&line, &opts(), &mut SourceMap::default()).unwrap_err();
-    assert_eq!(failure.error.message, format!("File not found {}/none.txt", dir.path()));
+    // As MTASC, an argument that is no readable file lists the classes itself.
+    let inline = ["shapes.Square;nothing.Here".to_string()];
+    let line = CommandLine { exclude_files: &inline, ..line };
+    let typed = type_command_line(&line, &opts(), &mut SourceMap::default()).unwrap();
+    let names: Vec<String> = typed.program.classes.iter().map(|c| c.path.dotted()).collect();
+    assert_eq!(names, vec!["Main".to_string(), "shapes.Circle".to_string()]);
 }
 
 /// The conformance programs are valid AS2: each must pass the typer as MTASC would run it

@@ -826,7 +826,7 @@ fn the_generated_corpus_goes_through_code_generation_one_block_a_class() {
     let cp = ClassPath::new(&[dir.path()], 8);
     let mut sources = SourceMap::default();
     let typed = type_program(&cp, &roots(&classes), &opts(), &mut sources).unwrap_or_else(|f| panic!("{}", sources.render(&f.error, PosStyle::Java)));
-    let cg = as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), main: true, group: false, excluded: Vec::new() };
+    let cg = as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), main: true, group: false, excluded: Default::default() };
     let generated = as2c::codegen::generate(&typed.program, &sources, &cg).unwrap_or_else(|e| panic!("{}", sources.render(&e, PosStyle::Java)));
     assert_eq!(generated.classes.len(), classes.len());
     assert!(generated.main.as_ref().is_some_and(|m| !m.is_empty()), "the -main call is generated");

@@ -9,7 +9,8 @@
 use std::num::NonZeroU8;
 
 use swf::avm1::types::{
-    Action, DefineFunction, DefineFunction2, FunctionFlags, FunctionParam, Jump, Push, StoreRegister, Unknown, Value,
+    Action, DefineFunction, DefineFunction2, FunctionFlags, FunctionParam, Jump, Push, StoreRegister, Try, TryFlags, Unknown, Value,
+    With,
 };
 use swf::avm1::write::Writer;
 use swf::SwfStr;
@@ -166,14 +167,15 @@ impl Assembler {
                 }
                 Item::With { end } => {
                     let length = block_length(end_of_item, resolve(end))?;
-                    write_action(&mut out, &raw_action(0x94, &length.to_le_bytes()));
+                    write_action(&mut out, &raw_action(opcode_of(&Action::With(With { actions: &[] })), &length.to_le_bytes()));
                 }
                 Item::Try { catch_start, finally_start, end, has_catch, has_finally, catch_register } => {
                     let try_len = block_length(end_of_item, resolve(catch_start))?;
                     let catch_len = block_length(resolve(catch_start), resolve(finally_start))?;
                     let finally_len = block_length(resolve(finally_start), resolve(end))?;
                     let data = try_header(try_len, catch_len, finally_len, *has_catch, *has_finally, *catch_register);
-                    write_action(&mut out, &raw_action(0x8F, &data));
+                    let opcode = opcode_of(&Action::Try(Try { try_body: &[], catch_body: None, finally_body: None }));
+                    write_action(&mut out, &raw_action(opcode, &data));
                 }
                 other => write_item(&mut out, other)?,
             }
@@ -213,9 +215,10 @@ fn block_length(from: usize, to: usize) -> Result<u16, AsmError> {
 }
 
 fn try_header(try_len: u16, catch_len: u16, finally_len: u16, has_catch: bool, has_finally: bool, register: u8) -> Vec<u8> {
-    // Flags: bit 0 catch block, bit 1 finally block, bit 2 catch into a register.
-    let flags = (has_catch as u8) | ((has_finally as u8) << 1) | 0b100;
-    let mut data = vec![flags];
+    let mut flags = TryFlags::CATCH_IN_REGISTER;
+    flags.set(TryFlags::CATCH_BLOCK, has_catch);
+    flags.set(TryFlags::FINALLY_BLOCK, has_finally);
+    let mut data = vec![flags.bits()];
     data.extend_from_slice(&try_len.to_le_bytes());
     data.extend_from_slice(&catch_len.to_le_bytes());
     data.extend_from_slice(&finally_len.to_le_bytes());
@@ -223,8 +226,16 @@ fn try_header(try_len: u16, catch_len: u16, finally_len: u16, has_catch: bool, h
     data
 }
 
+/// A With or Try header is written alone (its body is the code laid out after it), so
+/// it goes out as raw bytes under the opcode the `swf` crate writes for the action.
 fn raw_action<'a>(opcode: u8, data: &'a [u8]) -> Action<'a> {
     Action::Unknown(Unknown { opcode, data })
+}
+
+fn opcode_of(action: &Action) -> u8 {
+    let mut bytes = Vec::new();
+    write_action(&mut bytes, action);
+    bytes[0]
 }
 
 fn item_size(item: &Item) -> Result<usize, AsmError> {

@@ -101,6 +101,12 @@ pub struct FnGen<'c, 'p> {
 impl<'c, 'p> FnGen<'c, 'p> {
     /// Code outside any function: a class's definition and initialisers.
     pub fn top_level(ctx: &'c mut BlockCtx<'p>) -> FnGen<'c, 'p> {
+        FnGen::new(ctx, false, String::new())
+    }
+
+    /// A generator with nothing allocated yet. In a function, registers are counted from
+    /// 1 (0 is scratch); at top level the one free temporary register is kept.
+    fn new(ctx: &'c mut BlockCtx<'p>, in_function: bool, method_name: String) -> FnGen<'c, 'p> {
         FnGen {
             ctx,
             asm: Assembler::new(),
@@ -108,16 +114,16 @@ impl<'c, 'p> FnGen<'c, 'p> {
             this_register: None,
             super_register: None,
             arguments_register: None,
-            in_function: false,
+            in_function,
             named_super: false,
-            next_register: 0,
+            next_register: if in_function { 1 } else { 0 },
             max_register: 0,
-            free_temps: vec![TOP_LEVEL_TEMP],
+            free_temps: if in_function { Vec::new() } else { vec![TOP_LEVEL_TEMP] },
             flows: Vec::new(),
             blocks: Vec::new(),
             exit_targets: Vec::new(),
             exit_slot: None,
-            method_name: String::new(),
+            method_name,
         }
     }
 
@@ -244,24 +250,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             facts.uses_this = true;
         }
         let method_name = if matches!(kind, FunctionKind::Closure) { self.method_name.clone() } else { name.to_string() };
-        let mut inner = FnGen {
-            ctx: &mut *self.ctx,
-            asm: Assembler::new(),
-            locals: HashMap::new(),
-            this_register: None,
-            super_register: None,
-            arguments_register: None,
-            in_function: true,
-            named_super: false,
-            next_register: 1,
-            max_register: 0,
-            free_temps: Vec::new(),
-            flows: Vec::new(),
-            blocks: Vec::new(),
-            exit_targets: Vec::new(),
-            exit_slot: None,
-            method_name,
-        };
+        let mut inner = FnGen::new(&mut *self.ctx, true, method_name);
         let (params, flags) = inner.allocate(function, &facts);
         if auto_super {
             inner.super_call(&[], function.pos, false)?;

@@ -142,7 +142,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
 }
 
 fn options() -> CodegenOptions {
-    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Vec::new() }
+    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default() }
 }
 
 fn sources() -> SourceMap {
@@ -340,7 +340,7 @@ fn group_puts_every_class_in_one_block() {
 #[test]
 fn excluded_and_intrinsic_classes_generate_nothing() {
     let mut opts = options();
-    opts.excluded = vec!["x.*".into(), "Skip".into()];
+    opts.excluded = Excludes::of(["x.*", "Skip"]);
     let mut intrinsic = class(Build::default(), "Native", None, vec![]);
     intrinsic.module.class.is_intrinsic = true;
     let generated = compile(

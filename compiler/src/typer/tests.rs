@@ -710,7 +710,7 @@ fn excluded_classes_are_checked_but_not_generated() {
     let a = "class A {\n    var b:B;\n}\n";
     let b = "class B {\n}\n";
     let mut o = opts();
-    o.excluded.insert("B".to_string());
+    o.excluded = crate::classpath::Excludes::of(["B"]);
     let r = run_with(&[("A.as", a), ("B.as", b)], &["A.as"], &o);
     let names: Vec<String> = r.ok().program.classes.iter().map(|c| c.path.dotted()).collect();
     assert_eq!(names, vec!["A".to_string()]);
@@ -799,12 +799,3 @@ fn untyped_functions_accept_anything_and_return_void_or_any() {
     run(&[("A.as", a)]).ok();
 }
 
-#[test]
-fn exclude_entries_may_name_whole_packages() {
-    let set = |items: &[&str]| items.iter().map(|s| s.to_string()).collect::<BTreeSet<String>>();
-    assert!(is_excluded(&set(&["a.B"]), &tp("a.B")));
-    assert!(is_excluded(&set(&["a.*"]), &tp("a.b.C")));
-    assert!(is_excluded(&set(&["a.b.*"]), &tp("a.b.C")));
-    assert!(!is_excluded(&set(&["a.b.*"]), &tp("a.C")));
-    assert!(!is_excluded(&set(&["B"]), &tp("a.B")));
-}

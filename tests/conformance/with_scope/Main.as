@@ -1,5 +1,6 @@
-// Names inside with: the with-object is searched first, then the function's own
-// variables; a local of the same name as a field is not what the name means there.
+// Names inside with on an untyped object: every name is looked up through the scope
+// chain, the with-object first, then the function's own variables (read and assigned).
+// `trace` is such a name too there, so the values read inside are kept and traced after.
 class Main
 {
 	static function main(mc:MovieClip):Void
@@ -7,14 +8,16 @@ class Main
 		var o = {x: 1, label: "field"};
 		var x:Number = 5;
 		var y:Number = 10;
+		var seen:Array = [];
 		with (o)
 		{
-			trace(x);
+			seen.push(x);
 			x = 7;
-			trace(y);
+			seen.push(y);
 			y = 11;
-			trace(label);
+			seen.push(label);
 		}
+		trace(seen.join(", "));
 		trace(x);
 		trace(o.x);
 		trace(y);

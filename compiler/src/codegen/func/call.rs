@@ -1,6 +1,6 @@
 //! Calls: functions and methods, `super`, casts, `new`, and the built-ins MTASC compiles to actions.
 
-use swf::avm1::types::Action;
+use swf::avm1::types::{Action, GetUrl2, SendVarsMethod};
 
 use super::place::{class_target, Target};
 use super::{strip_parens, FnGen, R};
@@ -240,7 +240,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     Some(arg) => self.expr(arg, true)?,
                     None => self.push_str(""),
                 }
-                self.asm.raw(0x9A, vec![0]);
+                self.op(Action::GetUrl2(GetUrl2::for_get_url(SendVarsMethod::None)));
                 false
             }
             ("getURL" | "loadMovie" | "loadVariables", _) => {
@@ -270,17 +270,25 @@ impl<'c, 'p> FnGen<'c, 'p> {
             _ => return Err(self.error(pos, "Malformed expression")),
         }
         let method = match args.get(2).map(|a| &strip_parens(a).kind) {
-            None => 0,
-            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("GET") => 1,
-            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("POST") => 2,
+            None => SendVarsMethod::None,
+            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("GET") => SendVarsMethod::Get,
+            Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("POST") => SendVarsMethod::Post,
             Some(_) => return Err(self.error(pos, "Malformed expression")),
         };
-        let kind = match name {
-            "loadMovie" => 0x40,
-            "loadVariables" => 0xC0,
-            _ => 0,
-        };
-        self.asm.raw(0x9A, vec![kind | method]);
+        match name {
+            "loadMovie" => self.op(Action::GetUrl2(GetUrl2::for_load_movie(method))),
+            // As MTASC, into a clip target: the load-movie flags with the load-variables bit
+            // (0x80), a combination the `swf` crate has no constructor for.
+            "loadVariables" => {
+                let mut bytes = Vec::new();
+                swf::avm1::write::Writer::new(&mut bytes, 8)
+                    .write_action(&Action::GetUrl2(GetUrl2::for_load_movie(method)))
+                    .map_err(|_| self.error(pos, "Malformed expression"))?;
+                let (opcode, flags) = (bytes[0], bytes[3]);
+                self.asm.raw(opcode, vec![flags | 0x80]);
+            }
+            _ => self.op(Action::GetUrl2(GetUrl2::for_get_url(method))),
+        }
         Ok(())
     }
 
