@@ -1,10 +1,11 @@
 //! The typer: loads the classes a program needs from the class path, checks them the way
 //! MTASC 1.14 does (same rules, same messages), and records what every name refers to.
 //!
-//! Where Flash 8's own compiler is more lenient than MTASC and the book relies on it, the
-//! typer follows Flash 8 with a warning: a `var` may be declared again in the same
-//! function (an error only when the two declared types conflict), and a `var` declared in
-//! an inner block (typically `for (var i ...)`) stays visible for the rest of the function.
+//! Names are scoped as MTASC scopes them (see `scope.rs`). Where Flash 8's own compiler is
+//! more lenient and the book relies on it, the typer follows Flash 8 with a warning, only
+//! where MTASC reports an error: a `var` declared again while the first is live (an error
+//! still when the two declared types conflict), and a local used after its block when the
+//! name means nothing else there.
 //!
 //! Work is done in MTASC's order: loading a class parses it, resolves its superclass,
 //! interfaces and member signatures (loading the classes they name), and queues its
