@@ -1,8 +1,8 @@
 // Names inside with, as MTASC resolves them. On an object of a known class only that
 // class's fields are looked up on the object; every other name keeps its meaning (a
 // local, a member), even when the object has a property of that name. On an untyped
-// object every name is looked up through the scope chain, the object first: `trace` too,
-// which is then no longer the built-in, so nothing is printed inside such a with.
+// object every name is looked up through the scope chain, the object first (`trace`
+// too, so the values read there are kept and traced after the with).
 class Main
 {
 	var tag:String = "member tag";
@@ -35,7 +35,6 @@ class Main
 			log.push(x);
 			log.push(z);
 			log.push(tag);
-			trace("not printed");
 			z = "assigned";
 		}
 		trace(log.join(", "));

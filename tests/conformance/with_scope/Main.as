@@ -1,6 +1,7 @@
 // Names inside with on an untyped object: every name is looked up through the scope
 // chain, the with-object first, then the function's own variables (read and assigned).
-// `trace` is such a name too there, so the values read inside are kept and traced after.
+// `trace` is such a name too there (no longer the Trace action), so the values read
+// inside are kept and traced after.
 class Main
 {
 	static function main(mc:MovieClip):Void

@@ -8,7 +8,11 @@ use super::*;
 /// The traces of `Main.main` for `class Main { members }`, compiled for SWF `version`.
 fn traces(members: &str, version: u8) -> Vec<String> {
     let main = format!("class Main {{\n{members}\n}}\n");
-    let generated = compile_sources(&[("Main.as", &main)], version);
+    run(&compile_sources(&[("Main.as", &main)], version))
+}
+
+/// The traces of a generated program: its class blocks, then the main call.
+fn run(generated: &Generated) -> Vec<String> {
     let mut machine = vm::Vm::default();
     for block in &generated.classes {
         machine.run_block(&block.actions).expect("class block runs");
@@ -117,14 +121,23 @@ fn a_local_named_like_a_package_sends_the_class_through_global() {
     let main = "import pkg.Thing;\nclass Main {\n    static function main(mc:MovieClip):Void {\n        var pkg:String = \"local\";\n        trace(Thing.label);\n        trace(pkg);\n    }\n}\n";
     for version in [8, 6] {
         let generated = compile_sources(&[("Main.as", main), ("pkg/Thing.as", thing)], version);
-        let mut machine = vm::Vm::default();
-        for block in &generated.classes {
-            machine.run_block(&block.actions).expect("class block runs");
-        }
-        machine.run_block(generated.main.as_ref().expect("a main call")).expect("main runs");
-        assert_eq!(machine.traces, ["thing", "local"], "SWF {version}");
+        assert_eq!(run(&generated), ["thing", "local"], "SWF {version}");
         let lines = super::super_accessors::body_of(&generated, super::super_accessors::block_index(&generated, "Main"), "main");
         let global = lines.iter().position(|l| l == "push '_global'").unwrap_or_else(|| panic!("{lines:#?}"));
         assert_eq!(lines[global + 1..global + 4], ["GetVariable", "push 'pkg'", "GetMember"], "SWF {version}: {lines:#?}");
     }
+}
+
+#[test]
+fn trace_inside_with_on_an_untyped_object_is_a_call_by_name() {
+    // MTASC's typer turns the name into a `with` lookup, so its code generator no longer
+    // sees the built-in: a call of the function `trace` found through the scope chain.
+    let main = "class Main {\n    static function main(mc:MovieClip):Void {\n        var loose = {};\n        with (loose) { trace(\"by name\"); }\n        var typed:Object = {};\n        with (typed) { trace(\"action\"); }\n    }\n}\n";
+    let generated = compile_sources(&[("Main.as", main)], 8);
+    let lines = super::super_accessors::body_of(&generated, super::super_accessors::block_index(&generated, "Main"), "main");
+    // The listing keeps a With body's bytes: CallFunction is 0x3D (61), Pop 0x17 (23), Trace 0x26 (38).
+    let withs: Vec<&String> = lines.iter().filter(|l| l.starts_with("With(")).collect();
+    assert_eq!(withs.len(), 2, "{lines:#?}");
+    assert!(withs[0].ends_with(", 61, 23] })"), "a call by name in the untyped with: {}", withs[0]);
+    assert!(withs[1].ends_with(", 38] })"), "the Trace action in the typed with: {}", withs[1]);
 }
