@@ -8,11 +8,18 @@ use crate::error::Pos;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct NodeId(pub u32);
 
-/// One source file: its imports and the single class or interface it declares.
+/// One source file: its imports and the class or interface it declares.
 #[derive(Clone, Debug)]
 pub struct Module {
     pub imports: Vec<Import>,
     pub class: ClassDecl,
+    /// Further classes in the same file: MTASC parses them and its typer refuses them.
+    pub more_classes: Vec<ClassDecl>,
+    /// Strings whose escapes MTASC refuses when it generates their code (`"\q"`), in
+    /// source order: the string's position and the byte after the backslash.
+    pub bad_escapes: Vec<(Pos, u8)>,
+    /// The parser's warnings (`unsupported #include`).
+    pub warnings: Vec<crate::error::Diagnostic>,
 }
 
 /// `import a.b.C;` or `import a.b.*;`
@@ -68,6 +75,9 @@ pub struct ClassDecl {
     pub pos: Pos,
     /// The class name alone.
     pub name_pos: Pos,
+    /// From `{` to `}`: where MTASC reports what is wrong with the class as a whole
+    /// (its name, its superclass and interfaces).
+    pub body_pos: Pos,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -83,7 +93,9 @@ pub enum Member {
     Function(FunctionMember),
 }
 
-/// `[static] [public|private] var name[:Type] [= init];`
+/// `[static] [public|private] var name[:Type] [= init];`. Its position is MTASC's:
+/// from `var` to the last name the statement declares, initialisers and types left out
+/// unless another name follows.
 #[derive(Clone, Debug)]
 pub struct VarMember {
     pub name: String,
@@ -145,7 +157,8 @@ pub struct Stmt {
     pub pos: Pos,
 }
 
-/// One name of a `var` statement: `var a:Number = 1, b;` has two.
+/// One name of a `var` statement: `var a:Number = 1, b;` has two. Each has the
+/// statement's position, MTASC's: from `var` to the last name (`var a:Number = 1, b`).
 #[derive(Clone, Debug)]
 pub struct VarDecl {
     pub name: String,

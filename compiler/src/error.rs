@@ -20,8 +20,22 @@ impl Pos {
         Pos { file, min: min as u32, max: max as u32 }
     }
 
-    /// The smallest range covering both (same file assumed).
+    /// MTASC's `null_pos`: no place in the file, printed `(unknown)`. `#include` in an
+    /// expression gives one.
+    pub fn unknown(file: FileId) -> Pos {
+        Pos { file, min: u32::MAX, max: u32::MAX }
+    }
+
+    pub fn is_unknown(self) -> bool {
+        self.min == u32::MAX
+    }
+
+    /// The smallest range covering both (same file assumed); unknown if either is, as
+    /// in MTASC.
     pub fn union(self, other: Pos) -> Pos {
+        if self.is_unknown() || other.is_unknown() {
+            return Pos::unknown(self.file);
+        }
         Pos { file: self.file, min: self.min.min(other.min), max: self.max.max(other.max) }
     }
 }
@@ -125,6 +139,9 @@ impl SourceMap {
     /// MTASC's position text: `file:3: characters 4-9`, `file:3: character 4`, or
     /// `file:3: lines 3-7` when the range spans lines.
     pub fn describe(&self, pos: Pos, style: PosStyle) -> String {
+        if pos.is_unknown() {
+            return "(unknown)".to_string();
+        }
         let file = self.get(pos.file);
         let (l1, c1) = file.line_col(pos.min as usize);
         let (l2, c2) = file.line_col(pos.max as usize);
@@ -173,6 +190,7 @@ mod tests {
         assert_eq!(map.describe(at(18, 18), PosStyle::Java), "A.as:2: character 8");
         assert_eq!(map.describe(at(0, 21), PosStyle::Java), "A.as:1: lines 1-2");
         assert_eq!(map.describe(at(18, 19), PosStyle::Msvc), "A.as(2): characters 8-9");
+        assert_eq!(map.describe(Pos::unknown(id).union(at(0, 1)), PosStyle::Java), "(unknown)");
         let d = Diagnostic::error(Phase::Parse, at(18, 19), "Unexpected ;");
         assert_eq!(map.render(&d, PosStyle::Java), "A.as:2: characters 8-9 : parse error Unexpected ;");
         let w = Diagnostic::warning(Phase::Type, at(18, 19), "import not used");

@@ -45,6 +45,21 @@ pub enum Keyword {
     In,
     /// Flash 5's spelling of `&&`.
     And,
+    /// Words MTASC reserves without giving them any meaning (`void`, Flash 4's `or`,
+    /// `eq`, `lt`..., and `on`, `tellTarget`...): a program cannot use them as names.
+    Void,
+    Or,
+    Eq,
+    Ne,
+    Not,
+    Le,
+    Lt,
+    Ge,
+    Gt,
+    IfFrameLoaded,
+    On,
+    OnClipEvent,
+    TellTarget,
 }
 
 const KEYWORDS: &[(&str, Keyword)] = &[
@@ -83,6 +98,19 @@ const KEYWORDS: &[(&str, Keyword)] = &[
     ("instanceof", Keyword::InstanceOf),
     ("in", Keyword::In),
     ("and", Keyword::And),
+    ("void", Keyword::Void),
+    ("or", Keyword::Or),
+    ("eq", Keyword::Eq),
+    ("ne", Keyword::Ne),
+    ("not", Keyword::Not),
+    ("le", Keyword::Le),
+    ("lt", Keyword::Lt),
+    ("ge", Keyword::Ge),
+    ("gt", Keyword::Gt),
+    ("ifFrameLoaded", Keyword::IfFrameLoaded),
+    ("on", Keyword::On),
+    ("onClipEvent", Keyword::OnClipEvent),
+    ("tellTarget", Keyword::TellTarget),
 ];
 
 impl Keyword {
@@ -104,9 +132,10 @@ pub enum TokenKind {
     Int(String),
     /// A number with a fraction or an exponent, as written.
     Float(String),
-    /// `value` has its escapes resolved; `raw` is the text between the quotes, which is
-    /// what MTASC prints in `Unexpected "..."`.
-    Str { value: String, raw: String },
+    /// The text between the quotes, escapes as written: MTASC prints it so in
+    /// `Unexpected "..."`, and resolves the escapes only when it generates code
+    /// ([`unescape`]).
+    Str(String),
     /// A binary operator other than assignment.
     Binop(BinaryOp),
     /// `=` (`None`) or a compound assignment such as `+=`.
@@ -190,7 +219,7 @@ impl fmt::Display for TokenKind {
             Eof => f.write_str("<end of file>"),
             Ident(s) | Int(s) | Float(s) => f.write_str(s),
             Keyword(k) => f.write_str(k.as_str()),
-            Str { raw, .. } => write!(f, "\"{}\"", escape_for_message(raw)),
+            Str(raw) => write!(f, "\"{}\"", escape_for_message(raw)),
             Binop(op) => f.write_str(binop_str(*op)),
             Assign(None) => f.write_str("="),
             Assign(Some(op)) => write!(f, "{}=", binop_str(*op)),
@@ -277,7 +306,9 @@ fn is_ident_char(b: u8) -> bool {
     is_ident_start(b) || b.is_ascii_digit()
 }
 
-struct Lexer<'a> {
+/// Hands out one token at a time, as the parser asks for them: like MTASC's, it never
+/// looks further, so a bad character is an error only once the parser has got there.
+pub struct Lexer<'a> {
     file: FileId,
     text: &'a str,
     bytes: &'a [u8],
@@ -286,7 +317,7 @@ struct Lexer<'a> {
 
 /// All tokens of a file, comments and blanks dropped, ending with one `Eof` token.
 pub fn tokenize(file: FileId, text: &str) -> Result<Vec<Token>, Diagnostic> {
-    let mut lexer = Lexer { file, text, bytes: text.as_bytes(), at: 0 };
+    let mut lexer = Lexer::new(file, text);
     let mut tokens = Vec::with_capacity(text.len() / 4 + 1);
     loop {
         let token = lexer.next_token()?;
@@ -299,6 +330,10 @@ pub fn tokenize(file: FileId, text: &str) -> Result<Vec<Token>, Diagnostic> {
 }
 
 impl<'a> Lexer<'a> {
+    pub fn new(file: FileId, text: &'a str) -> Lexer<'a> {
+        Lexer { file, text, bytes: text.as_bytes(), at: 0 }
+    }
+
     fn pos(&self, min: usize, max: usize) -> Pos {
         Pos::new(self.file, min, max)
     }
@@ -320,7 +355,8 @@ impl<'a> Lexer<'a> {
         Token { kind, pos: self.pos(start, self.at) }
     }
 
-    fn next_token(&mut self) -> Result<Token, Diagnostic> {
+    /// The next token; at the end, `Eof` every time.
+    pub fn next_token(&mut self) -> Result<Token, Diagnostic> {
         self.skip_blanks_and_comments()?;
         let start = self.at;
         let Some(b) = self.peek_at(0) else {
@@ -341,7 +377,7 @@ impl<'a> Lexer<'a> {
                 return Ok(self.token(kind.clone(), start));
             }
         }
-        Err(self.error(start, invalid_character_message(b)))
+        Err(self.error(start, invalid_character(b)))
     }
 
     fn skip_blanks_and_comments(&mut self) -> Result<(), Diagnostic> {
@@ -443,7 +479,8 @@ impl<'a> Lexer<'a> {
         self.token(kind, start)
     }
 
-    /// A string in either quote; it may span lines. Escapes are resolved here.
+    /// A string in either quote; it may span lines. `\` takes the next character along,
+    /// so an escaped quote does not end it.
     fn string(&mut self, quote: u8) -> Result<Token, Diagnostic> {
         let start = self.at;
         self.at += 1;
@@ -459,12 +496,12 @@ impl<'a> Lexer<'a> {
         // Both ends sit next to an ASCII quote, so they are char boundaries.
         let raw = self.text.get(content_start..self.at).unwrap_or("").to_string();
         self.at += 1;
-        let value = unescape(&raw);
-        Ok(self.token(TokenKind::Str { value, raw }, start))
+        Ok(self.token(TokenKind::Str(raw), start))
     }
 }
 
-fn invalid_character_message(b: u8) -> String {
+/// MTASC's message for a character it cannot take, in a token or in a string's escape.
+pub fn invalid_character(b: u8) -> String {
     if b > 32 && b < 128 {
         format!("Invalid character '{}'", b as char)
     } else {
@@ -472,44 +509,50 @@ fn invalid_character_message(b: u8) -> String {
     }
 }
 
-fn hex_value(digits: &str) -> Option<u32> {
-    u32::from_str_radix(digits, 16).ok()
-}
-
-/// Resolves `\n \t \r \\ \' \" \xHH \uHHHH`; any other escaped character stands for itself.
-fn unescape(raw: &str) -> String {
-    let mut out = String::with_capacity(raw.len());
-    let mut chars = raw.char_indices().peekable();
-    while let Some((_, c)) = chars.next() {
-        if c != '\\' {
-            out.push(c);
+/// A string's escapes resolved by MTASC's rules (its code generator's `unescape_chars`):
+/// `\b \f \n \r \t \" \' \\`, three octal digits from `\0`-`\3`, `\xHH`, `\uHHHH`
+/// (written as UTF-8). Any other escape is an error, `Invalid character` naming the byte
+/// after the backslash: `Err` carries that byte, and the value read up to it.
+pub fn unescape(raw: &str) -> Result<String, (u8, String)> {
+    let bytes = raw.as_bytes();
+    let mut out: Vec<u8> = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        i += 1;
+        if b != b'\\' {
+            out.push(b);
             continue;
         }
-        let Some((j, e)) = chars.next() else {
-            out.push('\\');
-            break;
+        // A backslash ending the string stands for nothing.
+        let Some(&c) = bytes.get(i) else { break };
+        let digits = |from: usize, len: usize, radix: u32| {
+            raw.get(from..from + len)
+                .filter(|d| d.bytes().all(|x| (x as char).is_digit(radix)))
+                .and_then(|d| u32::from_str_radix(d, radix).ok())
         };
-        match e {
-            'n' => out.push('\n'),
-            't' => out.push('\t'),
-            'r' => out.push('\r'),
-            'x' | 'u' => {
-                let len = if e == 'x' { 2 } else { 4 };
-                let digits = raw.get(j + 1..j + 1 + len).filter(|d| d.bytes().all(|b| b.is_ascii_hexdigit()));
-                match digits.and_then(hex_value).and_then(char::from_u32) {
-                    Some(ch) => {
-                        out.push(ch);
-                        for _ in 0..len {
-                            chars.next();
-                        }
-                    }
-                    None => out.push(e),
-                }
-            }
-            other => out.push(other),
-        }
+        let (taken, value) = match c {
+            b'b' => (1, Some(0x08)),
+            b'f' => (1, Some(0x0C)),
+            b'n' => (1, Some(u32::from(b'\n'))),
+            b'r' => (1, Some(u32::from(b'\r'))),
+            b't' => (1, Some(u32::from(b'\t'))),
+            b'"' | b'\'' | b'\\' => (1, Some(u32::from(c))),
+            b'0'..=b'3' => (3, digits(i, 3, 8)),
+            b'x' => (3, digits(i + 1, 2, 16)),
+            b'u' => (5, digits(i + 1, 4, 16)),
+            _ => (1, None),
+        };
+        let Some(value) = value else {
+            return Err((c, String::from_utf8_lossy(&out).into_owned()));
+        };
+        // MTASC writes `\xE9` as the byte itself, not UTF-8; a byte above 0x7F is kept
+        // here as the character of that code, the one text the SWF can hold.
+        let ch = char::from_u32(value).unwrap_or(char::REPLACEMENT_CHARACTER);
+        out.extend_from_slice(ch.encode_utf8(&mut [0; 4]).as_bytes());
+        i += taken;
     }
-    out
+    Ok(String::from_utf8_lossy(&out).into_owned())
 }
 
 #[cfg(test)]
@@ -532,8 +575,8 @@ mod tests {
         TokenKind::Ident(s.to_string())
     }
 
-    fn string(value: &str, raw: &str) -> TokenKind {
-        TokenKind::Str { value: value.to_string(), raw: raw.to_string() }
+    fn string(raw: &str) -> TokenKind {
+        TokenKind::Str(raw.to_string())
     }
 
     #[test]
@@ -610,22 +653,29 @@ mod tests {
     }
 
     #[test]
-    fn string_escapes_are_resolved() {
+    fn strings_keep_their_escapes_as_written() {
         assert_eq!(
-            kinds(r#""a\n\t\r\\\"" 'it\'s' "\x41\u00e9" "\q""#),
-            vec![
-                string("a\n\t\r\\\"", r#"a\n\t\r\\\""#),
-                string("it's", r"it\'s"),
-                string("A\u{e9}", r"\x41\u00e9"),
-                string("q", r"\q"),
-                TokenKind::Eof,
-            ]
+            kinds(r#""a\n\"b" 'it\'s' "\\""#),
+            vec![string(r#"a\n\"b"#), string(r"it\'s"), string(r"\\"), TokenKind::Eof]
         );
     }
 
     #[test]
+    fn escapes_resolve_by_mtasc_rules() {
+        assert_eq!(unescape(r#"a\n\t\r\\\"\'"#), Ok("a\n\t\r\\\"'".to_string()));
+        assert_eq!(unescape(r"\b\f"), Ok("\u{8}\u{c}".to_string()));
+        assert_eq!(unescape(r"\x41\u00e9\101\0123"), Ok("A\u{e9}A\n3".to_string()));
+        assert_eq!(unescape("end\\"), Ok("end".to_string()));
+        assert_eq!(unescape(r"C:\temp\q"), Err((b'q', "C:\temp".to_string())));
+        assert_eq!(unescape(r"\x4"), Err((b'x', String::new())));
+        assert_eq!(unescape(r"\u12G4"), Err((b'u', String::new())));
+        assert_eq!(unescape(r"\08"), Err((b'0', String::new())));
+        assert_eq!(unescape(r"\4"), Err((b'4', String::new())));
+    }
+
+    #[test]
     fn strings_may_span_lines() {
-        assert_eq!(kinds("\"a\nb\""), vec![string("a\nb", "a\nb"), TokenKind::Eof]);
+        assert_eq!(kinds("\"a\nb\""), vec![string("a\nb"), TokenKind::Eof]);
     }
 
     #[test]
@@ -643,7 +693,22 @@ mod tests {
     }
 
     #[test]
-    fn invalid_character() {
+    fn reserved_words_are_keywords() {
+        assert_eq!(
+            kinds("void or on tellTarget add"),
+            vec![
+                TokenKind::Keyword(Keyword::Void),
+                TokenKind::Keyword(Keyword::Or),
+                TokenKind::Keyword(Keyword::On),
+                TokenKind::Keyword(Keyword::TellTarget),
+                ident("add"),
+                TokenKind::Eof,
+            ]
+        );
+    }
+
+    #[test]
+    fn invalid_character_in_source() {
         assert_eq!(error_line("class A {\n  @x\n}"), "A.as:2: character 2 : syntax error Invalid character '@'");
     }
 

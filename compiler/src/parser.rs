@@ -1,59 +1,100 @@
-//! Recursive-descent parser for one `.as` file, following MTASC's grammar: which tokens
-//! start what, operator priorities (MTASC's own, not JavaScript's), optional semicolons
-//! everywhere, and `parse error Unexpected <token>` at the first token that fits nowhere.
+//! Recursive-descent parser for one `.as` file, following MTASC's grammar (`parser.ml`):
+//! which tokens start what, optional semicolons everywhere, and `parse error Unexpected
+//! <token>` at the first token that fits nowhere.
+//!
+//! Expressions are built the way MTASC builds them, so that a program means what it
+//! means to MTASC: an operator's right operand is the whole rest of the expression, and
+//! the tree is then rearranged by MTASC's priorities (`make_binop`); a prefix operator is
+//! pushed down onto the leftmost operand of what follows it (`make_unop`), but `typeof`,
+//! `delete` and `throw` only through binary operators, so `typeof a == "n" ? 1 : 2` is
+//! `typeof (a == "n" ? 1 : 2)`; `new` takes the whole expression after it, so
+//! `new C().x` is `new (C().x)`.
 
 use crate::ast::*;
 use crate::error::{Diagnostic, FileId, Phase, Pos};
-use crate::lexer::{tokenize, Keyword, Token, TokenKind};
+use crate::lexer::{self, Keyword, Lexer, Token, TokenKind};
 
-/// Parses a whole file: its imports and its one class or interface.
+/// Parses a whole file: its imports and its class or interface, then MTASC's check of
+/// the statements (`Invalid Expression`).
 pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
-    let tokens = tokenize(file, text)?;
     // Recursive descent needs stack in proportion to nesting.
-    crate::stack::deep(move || parse_tokens(tokens))
-}
-
-fn parse_tokens(tokens: Vec<Token>) -> Result<Module, Diagnostic> {
-    let mut module = Parser::new(tokens).module()?;
-    number_nodes(&mut module);
-    Ok(module)
+    crate::stack::deep(move || {
+        let mut parser = Parser::new(file, text);
+        let parsed = parser.module();
+        // The parser cannot get past a token the lexer refused, so once the lexer has
+        // refused one, that is the file's first error, whatever the parser made of it.
+        if let Some(error) = parser.lex_error.take() {
+            return Err(error);
+        }
+        let module = parsed?;
+        check_module(&module)?;
+        Ok(module)
+    })
 }
 
 /// Nesting deeper than this is refused with a diagnostic rather than risking the stack
 /// (`stack::deep` holds this many levels of the largest frames).
 const MAX_DEPTH: u32 = 256;
 
-/// Binary operator levels, loosest first, as MTASC's `priority` ranks them.
-/// `||`, `&&` and the comparisons group to the right (MTASC never swaps equal
-/// non-numeric priorities); the numeric levels group to the left.
-const LEVEL_OR: u8 = 0;
-const LEVEL_AND: u8 = 1;
-const LEVEL_COMPARE: u8 = 2;
-const LEVEL_BITWISE: u8 = 3;
-const LEVEL_SHIFT: u8 = 4;
-const LEVEL_ADD: u8 = 5;
-const LEVEL_MUL: u8 = 6;
-const LEVEL_MOD: u8 = 7;
-/// MTASC folds `instanceof` into the nearest operand, tighter than any operator.
-const LEVEL_INSTANCEOF: u8 = 8;
+/// A binary operator as MTASC's `make_binop` sees it: assignments are operators too.
+#[derive(Clone, Copy, PartialEq)]
+enum ChainOp {
+    Binary(BinaryOp),
+    Assign(Option<BinaryOp>),
+}
 
-fn binop_level(op: BinaryOp) -> u8 {
-    use BinaryOp::*;
-    match op {
-        Or => LEVEL_OR,
-        And => LEVEL_AND,
-        Eq | NotEq | StrictEq | StrictNotEq | Lt | LtEq | Gt | GtEq => LEVEL_COMPARE,
-        BitOr | BitAnd | BitXor => LEVEL_BITWISE,
-        Shl | Shr | UShr => LEVEL_SHIFT,
-        Add | Sub => LEVEL_ADD,
-        Mul | Div => LEVEL_MUL,
-        Mod => LEVEL_MOD,
-        InstanceOf | In => LEVEL_INSTANCEOF,
+impl ChainOp {
+    /// MTASC's `priority`: higher binds tighter.
+    fn priority(self) -> i8 {
+        use BinaryOp::*;
+        match self {
+            ChainOp::Assign(_) => -4,
+            ChainOp::Binary(op) => match op {
+                Or => -3,
+                And => -2,
+                Eq | NotEq | Gt | Lt | GtEq | LtEq | StrictEq | StrictNotEq => -1,
+                BitOr | BitAnd | BitXor => 0,
+                Shl | Shr | UShr => 1,
+                Add | Sub => 2,
+                Mul | Div => 3,
+                Mod => 4,
+                // Never an operator of a chain: MTASC makes `instanceof` a call.
+                InstanceOf | In => 5,
+            },
+        }
+    }
+
+    fn is_assign(self) -> bool {
+        matches!(self, ChainOp::Assign(_))
     }
 }
 
-fn groups_right(level: u8) -> bool {
-    level <= LEVEL_COMPARE
+/// MTASC's `can_swap`: whether `outer`, met to the left of a node of operator `inner`,
+/// goes into that node's left operand. Numeric operators group to the left; `||`, `&&`,
+/// comparisons and assignments, of equal priority, to the right.
+fn can_swap(inner: ChainOp, outer: ChainOp) -> bool {
+    let (p1, p2) = (inner.priority(), outer.priority());
+    p1 < p2 || (p1 == p2 && p1 >= 0)
+}
+
+/// The operator of a node MTASC's tree rewrites can look into (its `EBinop`).
+/// `instanceof` is not one: MTASC makes it a call.
+fn chain_op_of(e: &Expr) -> Option<ChainOp> {
+    match &e.kind {
+        ExprKind::Binary(BinaryOp::InstanceOf | BinaryOp::In, ..) => None,
+        ExprKind::Binary(op, ..) => Some(ChainOp::Binary(*op)),
+        ExprKind::Assign { op, .. } => Some(ChainOp::Assign(*op)),
+        _ => None,
+    }
+}
+
+/// The left operand of a binary node or the condition of `?:`.
+fn left_operand(kind: &mut ExprKind) -> &mut Expr {
+    match kind {
+        ExprKind::Binary(_, left, _) | ExprKind::Conditional(left, _, _) => left,
+        ExprKind::Assign { target, .. } => target,
+        _ => unreachable!("only binary nodes and conditionals are descended into"),
+    }
 }
 
 /// Literals and names MTASC's lexer reports as plain identifiers.
@@ -76,7 +117,7 @@ fn starts_expr(token: &TokenKind) -> bool {
         TokenKind::Ident(_)
             | TokenKind::Int(_)
             | TokenKind::Float(_)
-            | TokenKind::Str { .. }
+            | TokenKind::Str(_)
             | TokenKind::Keyword(Function | Throw | Delete | Typeof | New | This)
             | TokenKind::ParenOpen
             | TokenKind::BraceOpen
@@ -86,6 +127,7 @@ fn starts_expr(token: &TokenKind) -> bool {
             | TokenKind::Not
             | TokenKind::BitNot
             | TokenKind::Binop(BinaryOp::Sub)
+            | TokenKind::Sharp
     )
 }
 
@@ -98,17 +140,19 @@ fn takes_postfix_update(e: &Expr) -> bool {
     )
 }
 
-/// An integer literal is an `Int` when it fits in 32 bits, else a `Float`.
+/// An integer literal as MTASC pushes it (OCaml's `Int32.of_string`, else a float):
+/// decimal up to 2147483647; `0x` up to 32 bits, read as a signed 32-bit integer, so
+/// `0xFFFFFFFF` is -1. A leading zero means nothing (`010` is ten).
 fn int_literal(text: &str) -> ExprKind {
-    let value = match text.strip_prefix("0x") {
-        Some(hex) => u128::from_str_radix(hex, 16).ok().map(|v| v as f64),
-        None => text.parse::<u128>().ok().map(|v| v as f64),
-    };
-    let value = value.unwrap_or(f64::INFINITY);
-    if value <= i32::MAX as f64 {
-        ExprKind::Int(value as i32)
-    } else {
-        ExprKind::Float(value)
+    match text.strip_prefix("0x") {
+        Some(hex) => match u32::from_str_radix(hex, 16) {
+            Ok(v) => ExprKind::Int(v as i32),
+            Err(_) => ExprKind::Float(u128::from_str_radix(hex, 16).map_or(f64::INFINITY, |v| v as f64)),
+        },
+        None => match text.parse::<i32>() {
+            Ok(v) => ExprKind::Int(v),
+            Err(_) => ExprKind::Float(text.parse::<f64>().unwrap_or(f64::INFINITY)),
+        },
     }
 }
 
@@ -118,32 +162,62 @@ fn float_literal(text: &str) -> ExprKind {
     ExprKind::Float(normalized.parse::<f64>().unwrap_or(0.0))
 }
 
-struct Parser {
-    tokens: Vec<Token>,
-    at: usize,
+struct Parser<'a> {
+    lexer: Lexer<'a>,
+    file: FileId,
+    /// The token the parser looks at: MTASC's parser looks no further than one token.
+    current: Token,
+    /// The lexer's error, once it has refused a token (`current` is then `Eof`).
+    lex_error: Option<Diagnostic>,
+    /// Expression ids are handed out as the nodes are made.
+    next_id: u32,
     depth: u32,
+    bad_escapes: Vec<(Pos, u8)>,
+    warnings: Vec<Diagnostic>,
 }
 
 type PResult<T> = Result<T, Diagnostic>;
 
-impl Parser {
-    fn new(tokens: Vec<Token>) -> Parser {
-        Parser { tokens, at: 0, depth: 0 }
+impl<'a> Parser<'a> {
+    fn new(file: FileId, text: &'a str) -> Parser<'a> {
+        let start = Token { kind: TokenKind::Eof, pos: Pos::new(file, 0, 0) };
+        let mut parser = Parser {
+            lexer: Lexer::new(file, text),
+            file,
+            current: start,
+            lex_error: None,
+            next_id: 0,
+            depth: 0,
+            bad_escapes: Vec::new(),
+            warnings: Vec::new(),
+        };
+        parser.advance();
+        parser
     }
 
     // ---- token access -------------------------------------------------------------
 
-    fn peek(&self) -> &TokenKind {
-        &self.tokens[self.at].kind
+    /// Reads the next token into `current`; after a lexer error, `Eof` for ever.
+    fn advance(&mut self) {
+        if self.lex_error.is_some() {
+            self.current.kind = TokenKind::Eof;
+            return;
+        }
+        match self.lexer.next_token() {
+            Ok(token) => self.current = token,
+            Err(error) => {
+                self.current = Token { kind: TokenKind::Eof, pos: error.pos.unwrap_or(self.current.pos) };
+                self.lex_error = Some(error);
+            }
+        }
     }
 
-    fn peek_second(&self) -> &TokenKind {
-        let i = (self.at + 1).min(self.tokens.len() - 1);
-        &self.tokens[i].kind
+    fn peek(&self) -> &TokenKind {
+        &self.current.kind
     }
 
     fn pos(&self) -> Pos {
-        self.tokens[self.at].pos
+        self.current.pos
     }
 
     fn is(&self, kind: &TokenKind) -> bool {
@@ -156,22 +230,17 @@ impl Parser {
 
     /// Consumes the current token (never the final `Eof`) and returns its position.
     fn bump(&mut self) -> Pos {
-        let pos = self.pos();
-        if self.at + 1 < self.tokens.len() {
-            self.at += 1;
-        }
-        pos
+        self.take().1
     }
 
     /// Consumes the current token and hands back its kind.
     fn take(&mut self) -> (TokenKind, Pos) {
         let pos = self.pos();
-        let kind = std::mem::replace(&mut self.tokens[self.at].kind, TokenKind::Eof);
-        if self.at + 1 < self.tokens.len() {
-            self.at += 1;
-        } else {
-            self.tokens[self.at].kind = TokenKind::Eof;
+        if self.current.kind == TokenKind::Eof {
+            return (TokenKind::Eof, pos);
         }
+        let kind = std::mem::replace(&mut self.current.kind, TokenKind::Eof);
+        self.advance();
         (kind, pos)
     }
 
@@ -195,13 +264,19 @@ impl Parser {
         self.eat(kind).ok_or_else(|| self.unexpected())
     }
 
+    /// Takes the identifier the caller has seen is there.
     fn expect_ident(&mut self) -> PResult<(String, Pos)> {
-        match self.peek() {
-            TokenKind::Ident(_) => match self.take() {
-                (TokenKind::Ident(name), pos) => Ok((name, pos)),
-                _ => unreachable!("peeked an identifier"),
-            },
-            _ => Err(self.unexpected()),
+        match self.take() {
+            (TokenKind::Ident(name), pos) => Ok((name, pos)),
+            _ => unreachable!("expect_ident is called after checking for an identifier"),
+        }
+    }
+
+    fn expect_name(&mut self) -> PResult<(String, Pos)> {
+        if matches!(self.peek(), TokenKind::Ident(_)) {
+            self.expect_ident()
+        } else {
+            Err(self.unexpected())
         }
     }
 
@@ -217,15 +292,18 @@ impl Parser {
         self.depth -= 1;
     }
 
-    fn expr_node(&self, kind: ExprKind, pos: Pos) -> Expr {
-        Expr { id: NodeId(0), kind, pos }
+    fn node(&mut self, kind: ExprKind, pos: Pos) -> Expr {
+        let id = NodeId(self.next_id);
+        self.next_id += 1;
+        Expr { id, kind, pos }
     }
 
     // ---- file level ---------------------------------------------------------------
 
+    /// MTASC's `parse_code`: imports and classes, in any order and number.
     fn module(&mut self) -> PResult<Module> {
         let mut imports = Vec::new();
-        let mut class = None;
+        let mut classes = Vec::new();
         loop {
             match self.peek() {
                 TokenKind::Eof => break,
@@ -235,18 +313,23 @@ impl Parser {
                 TokenKind::BracketOpen => self.skip_metadata()?,
                 TokenKind::Sharp => self.skip_include()?,
                 TokenKind::Keyword(Keyword::Import) => imports.push(self.import()?),
-                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic)
-                    if class.is_none() =>
-                {
-                    class = Some(self.class_decl()?)
+                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic) => {
+                    classes.push(self.class_decl()?)
                 }
                 _ => return Err(self.unexpected()),
             }
         }
-        match class {
-            Some(class) => Ok(Module { imports, class }),
-            None => Err(self.unexpected()),
-        }
+        let mut classes = classes.into_iter();
+        let Some(class) = classes.next() else {
+            return Err(Diagnostic::error(Phase::Type, Pos::new(self.file, 0, 0), "Missing class definition"));
+        };
+        Ok(Module {
+            imports,
+            class,
+            more_classes: classes.collect(),
+            bad_escapes: std::mem::take(&mut self.bad_escapes),
+            warnings: std::mem::take(&mut self.warnings),
+        })
     }
 
     /// `[Inspectable(...)]`-style metadata: MTASC skips every token up to the first `]`.
@@ -258,6 +341,7 @@ impl Parser {
                     self.bump();
                     return Ok(());
                 }
+                // MTASC reads on for ever here; end of file is an error instead.
                 TokenKind::Eof => return Err(self.unexpected()),
                 _ => {
                     self.bump();
@@ -266,22 +350,24 @@ impl Parser {
         }
     }
 
-    /// `#include "file"`: MTASC accepts and ignores it (it warns unless it names
-    /// ComponentVersion.as).
+    /// `#include "file"`: MTASC accepts and ignores it, and warns unless it names
+    /// ComponentVersion.as.
     fn skip_include(&mut self) -> PResult<()> {
-        self.expect(&TokenKind::Sharp)?;
+        let start = self.expect(&TokenKind::Sharp)?;
         match self.peek() {
             TokenKind::Ident(name) if name == "include" => {
                 self.bump();
             }
             _ => return Err(self.unexpected()),
         }
-        match self.peek() {
-            TokenKind::Str { .. } => {
-                self.bump();
+        match self.take() {
+            (TokenKind::Str(name), end) => {
+                if !name.ends_with("ComponentVersion.as") {
+                    self.warnings.push(Diagnostic::warning(Phase::Parse, start.union(end), "unsupported #include"));
+                }
                 Ok(())
             }
-            _ => Err(self.unexpected()),
+            (kind, pos) => Err(Diagnostic::error(Phase::Parse, pos, format!("Unexpected {kind}"))),
         }
     }
 
@@ -293,7 +379,7 @@ impl Parser {
             if self.eat(&TokenKind::Binop(BinaryOp::Mul)).is_some() {
                 return Ok(Import { package, name: None, pos });
             }
-            let (name, _) = self.expect_ident()?;
+            let (name, _) = self.expect_name()?;
             if self.eat(&TokenKind::Dot).is_none() {
                 return Ok(Import { package, name: Some(name), pos });
             }
@@ -324,7 +410,7 @@ impl Parser {
     fn class_rest(&mut self, start: Pos, is_interface: bool, is_intrinsic: bool, is_dynamic: bool) -> PResult<ClassDecl> {
         let path = self.type_ref()?;
         let (extends, implements) = self.heritage()?;
-        self.expect(&TokenKind::BraceOpen)?;
+        let open = self.expect(&TokenKind::BraceOpen)?;
         let without_bodies = is_interface || is_intrinsic;
         let (members, end) = self.class_body(without_bodies, is_intrinsic)?;
         Ok(ClassDecl {
@@ -337,6 +423,7 @@ impl Parser {
             members,
             pos: start.union(end),
             name_pos: path.pos,
+            body_pos: open.union(end),
         })
     }
 
@@ -393,9 +480,15 @@ impl Parser {
         let (is_static, visibility) = self.member_flags();
         let visibility = visibility.unwrap_or_default();
         if let Some(var_pos) = self.eat_keyword(Keyword::Var) {
-            for decl in self.var_decls()? {
-                let pos = var_pos.union(decl.pos);
-                members.push(Member::Var(VarMember { name: decl.name, ty: decl.ty, init: decl.init, is_static, visibility, pos }));
+            for decl in self.var_decls(var_pos)? {
+                members.push(Member::Var(VarMember {
+                    name: decl.name,
+                    ty: decl.ty,
+                    init: decl.init,
+                    is_static,
+                    visibility,
+                    pos: decl.pos,
+                }));
             }
             return Ok(());
         }
@@ -423,7 +516,7 @@ impl Parser {
                 return Ok((name, AccessorKind::Normal));
             }
         }
-        let (name, _) = self.expect_ident()?;
+        let (name, _) = self.expect_name()?;
         let kind = match name.as_str() {
             "get" => AccessorKind::Getter,
             "set" => AccessorKind::Setter,
@@ -443,7 +536,7 @@ impl Parser {
             return Ok((params, close));
         }
         loop {
-            let (name, name_pos) = self.expect_ident()?;
+            let (name, name_pos) = self.expect_name()?;
             let ty = self.type_option()?;
             let pos = ty.as_ref().map_or(name_pos, |t| name_pos.union(t.pos));
             params.push(Param { name, ty, pos });
@@ -463,10 +556,10 @@ impl Parser {
 
     /// A dotted name: `Number`, `flash.geom.Point`.
     fn type_ref(&mut self) -> PResult<TypeRef> {
-        let (first, mut pos) = self.expect_ident()?;
+        let (first, mut pos) = self.expect_name()?;
         let mut parts = vec![first];
         while self.eat(&TokenKind::Dot).is_some() {
-            let (name, p) = self.expect_ident()?;
+            let (name, p) = self.expect_name()?;
             parts.push(name);
             pos = pos.union(p);
         }
@@ -474,34 +567,34 @@ impl Parser {
         Ok(TypeRef { path: TypePath { package: parts, name }, pos })
     }
 
-    /// Declarators after `var`: `a:Number = 1, b`. MTASC also accepts none at all.
-    fn var_decls(&mut self) -> PResult<Vec<VarDecl>> {
+    /// Declarators after `var` (at `var_pos`): `a:Number = 1, b`. MTASC also accepts none
+    /// at all, and a trailing comma. Every declarator gets the statement's position,
+    /// MTASC's: `var` to the last name.
+    fn var_decls(&mut self, var_pos: Pos) -> PResult<Vec<VarDecl>> {
         let mut decls = Vec::new();
+        let mut head = var_pos;
         while matches!(self.peek(), TokenKind::Ident(_)) {
             let (name, name_pos) = self.expect_ident()?;
+            head = var_pos.union(name_pos);
             let ty = self.type_option()?;
             let init = if self.eat(&TokenKind::Assign(None)).is_some() { Some(self.expr()?) } else { None };
-            let mut pos = name_pos;
-            if let Some(t) = &ty {
-                pos = pos.union(t.pos);
-            }
-            if let Some(e) = &init {
-                pos = pos.union(e.pos);
-            }
-            decls.push(VarDecl { name, ty, init, pos });
+            decls.push(VarDecl { name, ty, init, pos: head });
             if self.eat(&TokenKind::Comma).is_none() {
                 break;
             }
         }
+        for d in &mut decls {
+            d.pos = head;
+        }
         Ok(decls)
     }
 
-    // ---- statements ---------------------------------------------------------------
+    // ---- statements (MTASC's parse_expr) --------------------------------------------
 
     fn starts_statement(&self) -> bool {
         use Keyword::*;
         match self.peek() {
-            TokenKind::BraceOpen | TokenKind::Sharp => true,
+            TokenKind::BraceOpen => true,
             TokenKind::Keyword(For | If | Return | Break | Continue | While | Do | Switch | Var | Try | With) => true,
             _ => self.starts_expr(),
         }
@@ -509,11 +602,6 @@ impl Parser {
 
     fn starts_expr(&self) -> bool {
         starts_expr(self.peek())
-    }
-
-    /// Whether the token after the current one could start an expression.
-    fn second_starts_expr(&self) -> bool {
-        starts_expr(self.peek_second())
     }
 
     fn stmt(&self, kind: StmtKind, pos: Pos) -> Stmt {
@@ -534,10 +622,6 @@ impl Parser {
                 let block = self.block()?;
                 let pos = block.pos;
                 Ok(self.stmt(StmtKind::Block(block), pos))
-            }
-            TokenKind::Sharp => {
-                self.skip_include()?;
-                self.statement()
             }
             TokenKind::Keyword(For) => self.for_statement(),
             TokenKind::Keyword(If) => self.if_statement(),
@@ -573,8 +657,8 @@ impl Parser {
             TokenKind::Keyword(Switch) => self.switch_statement(),
             TokenKind::Keyword(Var) => {
                 let start = self.bump();
-                let decls = self.var_decls()?;
-                let pos = decls.last().map_or(start, |d| start.union(d.pos));
+                let decls = self.var_decls(start)?;
+                let pos = decls.first().map_or(start, |d| d.pos);
                 Ok(self.stmt(StmtKind::Var(decls), pos))
             }
             TokenKind::Keyword(Try) => self.try_statement(),
@@ -585,16 +669,10 @@ impl Parser {
                 let pos = start.union(body.pos);
                 Ok(self.stmt(StmtKind::With { object, body: Box::new(body) }, pos))
             }
-            TokenKind::Keyword(Throw) if self.second_starts_expr() => {
-                let start = self.bump();
-                let value = self.expr()?;
-                let pos = start.union(value.pos);
-                Ok(self.stmt(StmtKind::Throw(value), pos))
-            }
             _ if self.starts_expr() => {
                 let e = self.expr()?;
                 let pos = e.pos;
-                Ok(self.stmt(StmtKind::Expr(e), pos))
+                Ok(expression_statement(e, pos))
             }
             _ => Err(self.unexpected()),
         }
@@ -656,6 +734,7 @@ impl Parser {
         Ok(self.stmt(StmtKind::If { cond, then: Box::new(then), otherwise }, pos))
     }
 
+    /// `for (...)`; its position runs from `for` to `)`, as in MTASC.
     fn for_statement(&mut self) -> PResult<Stmt> {
         let start = self.bump();
         self.expect(&TokenKind::ParenOpen)?;
@@ -679,11 +758,10 @@ impl Parser {
         };
         let conds = self.for_expr_list()?;
         let update = self.for_expr_list()?;
-        self.expect(&TokenKind::ParenClose)?;
+        let close = self.expect(&TokenKind::ParenClose)?;
         let body = self.statement_or_empty()?;
-        let pos = start.union(body.pos);
         let cond = self.join_conditions(conds);
-        Ok(self.stmt(StmtKind::For { init, cond, update, body: Box::new(body) }, pos))
+        Ok(self.stmt(StmtKind::For { init, cond, update, body: Box::new(body) }, start.union(close)))
     }
 
     /// `var ...`, one expression, or a `;` that leaves the initialiser out.
@@ -691,8 +769,8 @@ impl Parser {
         if self.eat(&TokenKind::Semicolon).is_some() {
             return Ok(None);
         }
-        if self.eat_keyword(Keyword::Var).is_some() {
-            return Ok(Some(ForInit::Var(self.var_decls()?)));
+        if let Some(var_pos) = self.eat_keyword(Keyword::Var) {
+            return Ok(Some(ForInit::Var(self.var_decls(var_pos)?)));
         }
         if !self.starts_expr() {
             return Err(self.unexpected());
@@ -718,29 +796,32 @@ impl Parser {
     }
 
     /// Several conditions (`for (; a, b; )`) are evaluated in turn; the last decides.
-    fn join_conditions(&self, mut conds: Vec<Expr>) -> Option<Expr> {
+    fn join_conditions(&mut self, mut conds: Vec<Expr>) -> Option<Expr> {
         match conds.len() {
             0 => None,
             1 => conds.pop(),
             _ => {
                 let pos = conds[0].pos.union(conds[conds.len() - 1].pos);
-                Some(self.expr_node(ExprKind::Sequence(conds), pos))
+                Some(self.node(ExprKind::Sequence(conds), pos))
             }
         }
     }
 
+    /// `for (x in o)`. MTASC parses any first part and its typer takes only a name or
+    /// one `var` without initialiser; anything else stands here as an empty sequence,
+    /// which the typer refuses as `Invalid forin parameter`.
     fn for_in_rest(&mut self, start: Pos, init: Option<ForInit>) -> PResult<Stmt> {
+        let init_pos = self.pos();
         let target = match init {
-            Some(ForInit::Var(mut decls)) if decls.len() == 1 => ForInTarget::Var(decls.remove(0)),
+            Some(ForInit::Var(mut decls)) if decls.len() == 1 && decls[0].init.is_none() => ForInTarget::Var(decls.remove(0)),
             Some(ForInit::Exprs(mut exprs)) if exprs.len() == 1 => ForInTarget::Expr(exprs.remove(0)),
-            _ => return Err(self.unexpected()),
+            _ => ForInTarget::Expr(self.node(ExprKind::Sequence(Vec::new()), init_pos)),
         };
         self.bump();
         let object = self.expr()?;
-        self.expect(&TokenKind::ParenClose)?;
+        let close = self.expect(&TokenKind::ParenClose)?;
         let body = self.statement_or_empty()?;
-        let pos = start.union(body.pos);
-        Ok(self.stmt(StmtKind::ForIn { target, object, body: Box::new(body) }, pos))
+        Ok(self.stmt(StmtKind::ForIn { target, object, body: Box::new(body) }, start.union(close)))
     }
 
     fn switch_statement(&mut self) -> PResult<Stmt> {
@@ -749,15 +830,15 @@ impl Parser {
         self.expect(&TokenKind::BraceOpen)?;
         let mut cases = Vec::new();
         let mut defaults = Vec::new();
-        let close = loop {
+        loop {
             let case_pos = self.pos();
             let test = if self.eat_keyword(Keyword::Case).is_some() {
                 Some(self.expr()?)
             } else if self.eat_keyword(Keyword::Default).is_some() {
                 defaults.push(case_pos);
                 None
-            } else if let Some(close) = self.eat(&TokenKind::BraceClose) {
-                break close;
+            } else if self.is(&TokenKind::BraceClose) {
+                break;
             } else {
                 return Err(self.unexpected());
             };
@@ -765,11 +846,13 @@ impl Parser {
             let body = self.case_body()?;
             let pos = body.last().map_or(case_pos, |s| case_pos.union(s.pos));
             cases.push(SwitchCase { test, body, pos });
-        };
-        // MTASC checks after reading the whole switch, and names the last extra default.
+        }
+        // MTASC checks on reading the closing brace, before the token after it, and
+        // names the last extra default.
         if defaults.len() > 1 {
             return Err(Diagnostic::error(Phase::Parse, defaults[defaults.len() - 1], "Duplicate default"));
         }
+        let close = self.bump();
         Ok(self.stmt(StmtKind::Switch { subject, cases }, start.union(close)))
     }
 
@@ -794,7 +877,7 @@ impl Parser {
         let mut catches = Vec::new();
         while let Some(catch_pos) = self.eat_keyword(Keyword::Catch) {
             self.expect(&TokenKind::ParenOpen)?;
-            let (name, _) = self.expect_ident()?;
+            let (name, _) = self.expect_name()?;
             let ty = self.type_option()?;
             self.expect(&TokenKind::ParenClose)?;
             let body = self.body_block()?;
@@ -811,160 +894,204 @@ impl Parser {
         Ok(self.stmt(StmtKind::Try { body, catches, finally }, pos))
     }
 
-    // ---- expressions --------------------------------------------------------------
+    // ---- expressions (MTASC's parse_eval) -------------------------------------------
 
-    /// A full expression: assignment, the loosest, groups to the right.
+    /// A whole expression. MTASC reads `a op rest` with `rest` a whole expression again
+    /// and rearranges the tree by priority (`make_binop`); the operands and operators are
+    /// read here in a loop and folded from the right the same way, so a long chain
+    /// needs no deep recursion.
     fn expr(&mut self) -> PResult<Expr> {
         self.enter()?;
-        let e = self.assignment();
+        let e = self.expr_chain();
         self.leave();
         e
     }
 
-    fn assignment(&mut self) -> PResult<Expr> {
-        let target = self.conditional()?;
-        let TokenKind::Assign(op) = *self.peek() else {
-            return Ok(target);
+    fn expr_chain(&mut self) -> PResult<Expr> {
+        let mut pending = Vec::new();
+        let mut folded = loop {
+            let operand = self.operand()?;
+            match self.chain_op() {
+                Some(op) => {
+                    self.bump();
+                    pending.push((operand, op));
+                }
+                None => break operand,
+            }
         };
-        self.bump();
-        let value = self.expr()?;
-        let pos = target.pos.union(value.pos);
-        Ok(self.expr_node(ExprKind::Assign { op, target: Box::new(target), value: Box::new(value) }, pos))
-    }
-
-    /// `c ? a : b`: both branches are full expressions, as in MTASC.
-    fn conditional(&mut self) -> PResult<Expr> {
-        let cond = self.binary(LEVEL_OR)?;
-        if self.eat(&TokenKind::Question).is_none() {
-            return Ok(cond);
+        while let Some((left, op)) = pending.pop() {
+            folded = self.make_binop(op, left, folded);
         }
-        let then = self.expr()?;
-        self.expect(&TokenKind::Colon)?;
-        let otherwise = self.expr()?;
-        let pos = cond.pos.union(otherwise.pos);
-        Ok(self.expr_node(ExprKind::Conditional(Box::new(cond), Box::new(then), Box::new(otherwise)), pos))
+        Ok(folded)
     }
 
-    fn peek_binop(&self) -> Option<BinaryOp> {
+    fn chain_op(&self) -> Option<ChainOp> {
         match self.peek() {
-            TokenKind::Binop(op) => Some(*op),
-            TokenKind::Keyword(Keyword::And) => Some(BinaryOp::And),
-            TokenKind::Keyword(Keyword::InstanceOf) => Some(BinaryOp::InstanceOf),
+            TokenKind::Binop(op) => Some(ChainOp::Binary(*op)),
+            TokenKind::Keyword(Keyword::And) => Some(ChainOp::Binary(BinaryOp::And)),
+            TokenKind::Assign(op) => Some(ChainOp::Assign(*op)),
             _ => None,
         }
     }
 
-    fn binary_node(&self, op: BinaryOp, lhs: Expr, rhs: Expr) -> Expr {
-        let pos = lhs.pos.union(rhs.pos);
-        self.expr_node(ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), pos)
-    }
-
-    /// Operators at `min` level or tighter. Right-grouping levels collect a whole
-    /// same-level chain and fold it from the right, so long chains need no deep recursion.
-    fn binary(&mut self, min: u8) -> PResult<Expr> {
-        self.enter()?;
-        let result = self.binary_inner(min);
-        self.leave();
-        result
-    }
-
-    fn binary_inner(&mut self, min: u8) -> PResult<Expr> {
-        let mut lhs = self.unary()?;
-        while let Some(op) = self.peek_binop() {
-            let level = binop_level(op);
-            if level < min {
-                break;
-            }
-            if !groups_right(level) {
-                self.bump();
-                let rhs = self.binary(level + 1)?;
-                lhs = self.binary_node(op, lhs, rhs);
-                continue;
-            }
-            let mut operands = vec![lhs];
-            let mut ops = Vec::new();
-            while let Some(op) = self.peek_binop().filter(|op| binop_level(*op) == level) {
-                self.bump();
-                ops.push(op);
-                operands.push(self.binary(level + 1)?);
-            }
-            let mut folded = operands.pop().expect("a chain has operands");
-            while let (Some(op), Some(left)) = (ops.pop(), operands.pop()) {
-                folded = self.binary_node(op, left, folded);
-            }
-            lhs = folded;
-        }
-        Ok(lhs)
-    }
-
-    fn unary(&mut self) -> PResult<Expr> {
-        self.enter()?;
-        let result = self.unary_inner();
-        self.leave();
-        result
-    }
-
-    fn unary_inner(&mut self) -> PResult<Expr> {
-        let op = match self.peek() {
-            TokenKind::Not => UnaryOp::Not,
-            TokenKind::BitNot => UnaryOp::BitNot,
-            TokenKind::Binop(BinaryOp::Sub) => UnaryOp::Neg,
-            TokenKind::Increment | TokenKind::Decrement => return self.prefix_update(),
-            TokenKind::Keyword(Keyword::Typeof) if self.second_starts_expr() => UnaryOp::TypeOf,
-            TokenKind::Keyword(Keyword::Delete) if self.second_starts_expr() => UnaryOp::Delete,
-            _ => return self.postfix(),
+    /// MTASC's `make_binop`: `left op right`, where `right` is the rest of the
+    /// expression. While `right`'s leftmost operator binds looser than `op` (or as tight,
+    /// for numeric ones), `left op` goes into its left operand; `?:` takes it into its
+    /// condition unless `op` is an assignment.
+    fn make_binop(&mut self, op: ChainOp, left: Expr, right: Expr) -> Expr {
+        let left_pos = left.pos;
+        let descend = |e: &Expr| match chain_op_of(e) {
+            Some(inner) => can_swap(inner, op) && !(inner.is_assign() && op.is_assign()),
+            None => matches!(e.kind, ExprKind::Conditional(..)) && !op.is_assign(),
         };
-        let start = self.bump();
-        let operand = self.unary()?;
-        let pos = start.union(operand.pos);
-        Ok(self.expr_node(ExprKind::Unary(op, Box::new(operand)), pos))
+        rewrite_leftmost(right, descend, |operand| self.binary_node(op, left, operand), |p| left_pos.union(p))
     }
 
-    fn prefix_update(&mut self) -> PResult<Expr> {
-        let op = if self.is(&TokenKind::Increment) { UpdateOp::Increment } else { UpdateOp::Decrement };
-        let start = self.bump();
-        let target = self.unary()?;
-        let pos = start.union(target.pos);
-        Ok(self.expr_node(ExprKind::Update { op, prefix: true, target: Box::new(target) }, pos))
+    fn binary_node(&mut self, op: ChainOp, left: Expr, right: Expr) -> Expr {
+        let pos = left.pos.union(right.pos);
+        let kind = match op {
+            ChainOp::Binary(op) => ExprKind::Binary(op, Box::new(left), Box::new(right)),
+            ChainOp::Assign(op) => ExprKind::Assign { op, target: Box::new(left), value: Box::new(right) },
+        };
+        self.node(kind, pos)
     }
 
-    fn postfix(&mut self) -> PResult<Expr> {
-        let e = self.primary()?;
-        self.suffixes(e, true)
+    /// One operand with what follows it short of a binary operator (MTASC's `parse_eval`
+    /// up to `parse_eval_next`'s binary operators).
+    fn operand(&mut self) -> PResult<Expr> {
+        let start = self.pos();
+        let keyword_call = match self.peek() {
+            TokenKind::Not | TokenKind::BitNot | TokenKind::Binop(BinaryOp::Sub) | TokenKind::Increment | TokenKind::Decrement => {
+                return self.prefix_operation();
+            }
+            TokenKind::Keyword(k @ (Keyword::Typeof | Keyword::Delete | Keyword::Throw)) => Some(*k),
+            _ => None,
+        };
+        let e = match keyword_call {
+            Some(keyword) => {
+                self.bump();
+                if self.starts_expr() {
+                    let operand = self.expr()?;
+                    self.keyword_call(keyword, start, operand)
+                } else {
+                    // Without an operand it is a plain name (TopLevel's `typeof`, ...).
+                    self.node(ExprKind::Ident(keyword.as_str().to_string()), start)
+                }
+            }
+            None => self.primary()?,
+        };
+        self.suffixes(e)
     }
 
-    /// `.f`, `[i]`, and (when `calls`) `(args)` and postfix `++`/`--`, as long as they come.
-    fn suffixes(&mut self, mut e: Expr, calls: bool) -> PResult<Expr> {
+    /// `!`, `~`, `-`, `++`, `--`: MTASC reads the whole rest of the expression and puts
+    /// the operator on its leftmost operand, through binary operators and `?:`.
+    fn prefix_operation(&mut self) -> PResult<Expr> {
+        let (token, start) = self.take();
+        let rest = self.expr()?;
+        let descend = |e: &Expr| chain_op_of(e).is_some() || matches!(e.kind, ExprKind::Conditional(..));
+        Ok(rewrite_leftmost(
+            rest,
+            descend,
+            |operand| {
+                let pos = start.union(operand.pos);
+                let kind = match token {
+                    TokenKind::Not => ExprKind::Unary(UnaryOp::Not, Box::new(operand)),
+                    TokenKind::BitNot => ExprKind::Unary(UnaryOp::BitNot, Box::new(operand)),
+                    TokenKind::Increment => ExprKind::Update { op: UpdateOp::Increment, prefix: true, target: Box::new(operand) },
+                    TokenKind::Decrement => ExprKind::Update { op: UpdateOp::Decrement, prefix: true, target: Box::new(operand) },
+                    _ => ExprKind::Unary(UnaryOp::Neg, Box::new(operand)),
+                };
+                self.node(kind, pos)
+            },
+            |p| start.union(p),
+        ))
+    }
+
+    /// `typeof`, `delete`, `throw` with an operand: MTASC's `parse_delete` makes them
+    /// calls on the leftmost operand of the rest, looking only through binary operators
+    /// (not `?:`). `throw` stays a call to `throw`; a statement made of it is a throw.
+    fn keyword_call(&mut self, keyword: Keyword, start: Pos, rest: Expr) -> Expr {
+        let whole = start.union(rest.pos);
+        rewrite_leftmost(
+            rest,
+            |e| chain_op_of(e).is_some(),
+            |operand| {
+                let pos = start.union(operand.pos);
+                let kind = match keyword {
+                    Keyword::Typeof => ExprKind::Unary(UnaryOp::TypeOf, Box::new(operand)),
+                    Keyword::Delete => ExprKind::Unary(UnaryOp::Delete, Box::new(operand)),
+                    _ => {
+                        let callee = self.node(ExprKind::Ident("throw".to_string()), start);
+                        ExprKind::Call(Box::new(callee), vec![operand])
+                    }
+                };
+                self.node(kind, pos)
+            },
+            |_| whole,
+        )
+    }
+
+    /// MTASC's `parse_eval_next` short of binary operators: `.f`, `[i]`, `(args)`,
+    /// postfix `++`/`--`, `? a : b` and `instanceof`, as long as they come.
+    fn suffixes(&mut self, mut e: Expr) -> PResult<Expr> {
         loop {
             e = match self.peek() {
                 TokenKind::Dot => {
                     self.bump();
-                    let (name, name_pos) = self.expect_ident()?;
+                    let (name, name_pos) = self.expect_name()?;
                     let pos = e.pos.union(name_pos);
-                    self.expr_node(ExprKind::Field(Box::new(e), name), pos)
+                    self.node(ExprKind::Field(Box::new(e), name), pos)
                 }
                 TokenKind::BracketOpen => {
                     self.bump();
                     let index = self.expr()?;
                     let close = self.expect(&TokenKind::BracketClose)?;
                     let pos = e.pos.union(close);
-                    self.expr_node(ExprKind::Index(Box::new(e), Box::new(index)), pos)
+                    self.node(ExprKind::Index(Box::new(e), Box::new(index)), pos)
                 }
-                TokenKind::ParenOpen if calls => {
+                TokenKind::ParenOpen => {
                     self.bump();
                     let (args, close) = self.call_args()?;
                     let pos = e.pos.union(close);
-                    self.expr_node(ExprKind::Call(Box::new(e), args), pos)
+                    self.node(ExprKind::Call(Box::new(e), args), pos)
                 }
-                TokenKind::Increment | TokenKind::Decrement if calls && takes_postfix_update(&e) => {
+                TokenKind::Increment | TokenKind::Decrement if takes_postfix_update(&e) => {
                     let op = if self.is(&TokenKind::Increment) { UpdateOp::Increment } else { UpdateOp::Decrement };
                     let end = self.bump();
                     let pos = e.pos.union(end);
-                    self.expr_node(ExprKind::Update { op, prefix: false, target: Box::new(e) }, pos)
+                    self.node(ExprKind::Update { op, prefix: false, target: Box::new(e) }, pos)
+                }
+                TokenKind::Question => {
+                    self.bump();
+                    let then = self.expr()?;
+                    self.expect(&TokenKind::Colon)?;
+                    let otherwise = self.expr()?;
+                    let pos = e.pos.union(otherwise.pos);
+                    self.node(ExprKind::Conditional(Box::new(e), Box::new(then), Box::new(otherwise)), pos)
+                }
+                TokenKind::Keyword(Keyword::InstanceOf) => {
+                    let at = self.bump();
+                    let rest = self.expr()?;
+                    self.instanceof(e, at, rest)
                 }
                 _ => return Ok(e),
             };
         }
+    }
+
+    /// `e instanceof rest`: MTASC tests `e` against the leftmost operand of the rest,
+    /// through binary operators and `?:`, so `a instanceof B || c` is `(a instanceof B) || c`.
+    fn instanceof(&mut self, e: Expr, at: Pos, rest: Expr) -> Expr {
+        let descend = |n: &Expr| chain_op_of(n).is_some() || matches!(n.kind, ExprKind::Conditional(..));
+        rewrite_leftmost(
+            rest,
+            descend,
+            |class| {
+                let pos = e.pos.union(class.pos);
+                self.node(ExprKind::Binary(BinaryOp::InstanceOf, Box::new(e), Box::new(class)), pos)
+            },
+            |p| at.union(p),
+        )
     }
 
     /// Arguments after `(`: `a, b`, optionally followed by `;` (MTASC allows it), then `)`.
@@ -983,16 +1110,10 @@ impl Parser {
 
     fn primary(&mut self) -> PResult<Expr> {
         match self.peek() {
-            TokenKind::Int(_) | TokenKind::Float(_) | TokenKind::Str { .. } | TokenKind::Ident(_) => Ok(self.constant()),
+            TokenKind::Int(_) | TokenKind::Float(_) | TokenKind::Str(_) | TokenKind::Ident(_) => Ok(self.constant()),
             TokenKind::Keyword(Keyword::This) => {
                 let pos = self.bump();
-                Ok(self.expr_node(ExprKind::This, pos))
-            }
-            // Without an operand these are plain names (TopLevel's `typeof`, `delete`, `throw`).
-            TokenKind::Keyword(k @ (Keyword::Typeof | Keyword::Delete | Keyword::Throw)) => {
-                let name = k.as_str().to_string();
-                let pos = self.bump();
-                Ok(self.expr_node(ExprKind::Ident(name), pos))
+                Ok(self.node(ExprKind::This, pos))
             }
             TokenKind::Keyword(Keyword::Function) => self.function_expr(),
             TokenKind::Keyword(Keyword::New) => self.new_expr(),
@@ -1000,10 +1121,16 @@ impl Parser {
                 let open = self.bump();
                 let inner = self.expr()?;
                 let close = self.expect(&TokenKind::ParenClose)?;
-                Ok(self.expr_node(ExprKind::Paren(Box::new(inner)), open.union(close)))
+                Ok(self.node(ExprKind::Paren(Box::new(inner)), open.union(close)))
             }
             TokenKind::BraceOpen => self.object_literal(),
             TokenKind::BracketOpen => self.array_literal(),
+            // MTASC reads `#include "x"` here as an empty object with no position.
+            TokenKind::Sharp => {
+                self.skip_include()?;
+                let pos = Pos::unknown(self.file);
+                Ok(self.node(ExprKind::Object(Vec::new()), pos))
+            }
             _ => Err(self.unexpected()),
         }
     }
@@ -1013,11 +1140,17 @@ impl Parser {
         let kind = match token {
             TokenKind::Int(text) => int_literal(&text),
             TokenKind::Float(text) => float_literal(&text),
-            TokenKind::Str { value, .. } => ExprKind::String(value),
+            TokenKind::Str(raw) => match lexer::unescape(&raw) {
+                Ok(value) => ExprKind::String(value),
+                Err((byte, value)) => {
+                    self.bad_escapes.push((pos, byte));
+                    ExprKind::String(value)
+                }
+            },
             TokenKind::Ident(name) => named_constant(&name).unwrap_or(ExprKind::Ident(name)),
             _ => unreachable!("constant() is called on literal tokens only"),
         };
-        self.expr_node(kind, pos)
+        self.node(kind, pos)
     }
 
     /// `function (a:T, b):R body` — MTASC has no named function expressions.
@@ -1029,22 +1162,20 @@ impl Parser {
         let body = self.body_block()?;
         let pos = start.union(body.pos);
         let func = Function { name: None, params, ret, body: Some(body), pos };
-        Ok(self.expr_node(ExprKind::Function(Box::new(func)), pos))
+        Ok(self.node(ExprKind::Function(Box::new(func)), pos))
     }
 
-    /// `new a.b.C(args)` or `new C`: the class is a primary with `.`/`[]` suffixes.
+    /// `new rest`: MTASC takes the whole expression after `new`; a call is the class and
+    /// its arguments, anything else the class (`new C().x` is `new (C().x)`).
     fn new_expr(&mut self) -> PResult<Expr> {
         let start = self.bump();
-        self.enter()?;
-        let callee = self.primary().and_then(|p| self.suffixes(p, false));
-        self.leave();
-        let callee = callee?;
-        let (args, end) = if self.eat(&TokenKind::ParenOpen).is_some() {
-            self.call_args()?
-        } else {
-            (Vec::new(), callee.pos)
+        let rest = self.expr()?;
+        let pos = start.union(rest.pos);
+        let kind = match rest.kind {
+            ExprKind::Call(callee, args) => ExprKind::New(callee, args),
+            _ => ExprKind::New(Box::new(rest), Vec::new()),
         };
-        Ok(self.expr_node(ExprKind::New(Box::new(callee), args), start.union(end)))
+        Ok(self.node(kind, pos))
     }
 
     /// `{a: 1, b: 2}`: MTASC takes identifiers only as keys, and no trailing comma.
@@ -1052,14 +1183,14 @@ impl Parser {
         let open = self.bump();
         let mut fields = Vec::new();
         if let Some(close) = self.eat(&TokenKind::BraceClose) {
-            return Ok(self.expr_node(ExprKind::Object(fields), open.union(close)));
+            return Ok(self.node(ExprKind::Object(fields), open.union(close)));
         }
         loop {
-            let (key, _) = self.expect_ident()?;
+            let (key, _) = self.expect_name()?;
             self.expect(&TokenKind::Colon)?;
             fields.push((key, self.expr()?));
             if let Some(close) = self.eat(&TokenKind::BraceClose) {
-                return Ok(self.expr_node(ExprKind::Object(fields), open.union(close)));
+                return Ok(self.node(ExprKind::Object(fields), open.union(close)));
             }
             self.expect(&TokenKind::Comma)?;
         }
@@ -1070,159 +1201,121 @@ impl Parser {
         let open = self.bump();
         let mut items = Vec::new();
         if let Some(close) = self.eat(&TokenKind::BracketClose) {
-            return Ok(self.expr_node(ExprKind::Array(items), open.union(close)));
+            return Ok(self.node(ExprKind::Array(items), open.union(close)));
         }
         loop {
             items.push(self.expr()?);
             if let Some(close) = self.eat(&TokenKind::BracketClose) {
-                return Ok(self.expr_node(ExprKind::Array(items), open.union(close)));
+                return Ok(self.node(ExprKind::Array(items), open.union(close)));
             }
             self.expect(&TokenKind::Comma)?;
         }
     }
 }
 
-// ---- node numbering ---------------------------------------------------------------
+/// Rebuilds `e` with `wrap` applied to its leftmost operand, found by going down left
+/// operands while `descend` says so; each node passed through gets `repos` of its
+/// position. MTASC's tree rewrites (`make_binop`, `make_unop`, ...) all have this shape;
+/// done in a loop, a long chain needs no deep recursion.
+fn rewrite_leftmost(
+    mut e: Expr,
+    descend: impl Fn(&Expr) -> bool,
+    wrap: impl FnOnce(Expr) -> Expr,
+    repos: impl Fn(Pos) -> Pos,
+) -> Expr {
+    let mut spine = Vec::new();
+    while descend(&e) {
+        let placeholder = Expr { id: e.id, kind: ExprKind::Null, pos: e.pos };
+        let inner = std::mem::replace(left_operand(&mut e.kind), placeholder);
+        spine.push(e);
+        e = inner;
+    }
+    let mut result = wrap(e);
+    while let Some(mut parent) = spine.pop() {
+        parent.pos = repos(parent.pos);
+        *left_operand(&mut parent.kind) = result;
+        result = parent;
+    }
+    result
+}
 
-/// Gives every expression its id: 0, 1, 2... in source order (a node before its parts,
-/// parts left to right).
-fn number_nodes(module: &mut Module) {
-    let mut n = Numbering { next: 0 };
-    for member in &mut module.class.members {
-        match member {
-            Member::Var(v) => n.opt_expr(&mut v.init),
-            Member::Function(f) => n.function(&mut f.func),
+/// A statement made of an expression: MTASC's `throw x` is a call to `throw`.
+fn expression_statement(e: Expr, pos: Pos) -> Stmt {
+    match e.kind {
+        ExprKind::Call(callee, mut args) if args.len() == 1 && matches!(&callee.kind, ExprKind::Ident(n) if n == "throw") => {
+            Stmt { kind: StmtKind::Throw(args.remove(0)), pos }
         }
+        kind => Stmt { kind: StmtKind::Expr(Expr { kind, ..e }), pos },
     }
 }
 
-struct Numbering {
-    next: u32,
+// ---- MTASC's check of statements ----------------------------------------------------
+
+/// MTASC's `check_sign`, run on each file once parsed: an expression standing as a
+/// statement must do something (assign, call, `++`/`--`, `?:`); `x;`, `new C();`,
+/// `a + b;` are `parse error Invalid Expression`. Function expressions' bodies are not
+/// looked into, as in MTASC.
+fn check_module(module: &Module) -> PResult<()> {
+    for class in std::iter::once(&module.class).chain(&module.more_classes) {
+        for member in &class.members {
+            if let Member::Function(f) = member {
+                if let Some(body) = &f.func.body {
+                    check_block(&body.stmts)?;
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
-impl Numbering {
-    fn function(&mut self, f: &mut Function) {
-        if let Some(body) = &mut f.body {
-            self.block(body);
-        }
-    }
+fn check_block(stmts: &[Stmt]) -> PResult<()> {
+    stmts.iter().try_for_each(check_statement)
+}
 
-    fn block(&mut self, b: &mut Block) {
-        for s in &mut b.stmts {
-            self.stmt(s);
+fn check_statement(s: &Stmt) -> PResult<()> {
+    match &s.kind {
+        StmtKind::Expr(e) => check_effect(e),
+        StmtKind::Block(b) => check_block(&b.stmts),
+        StmtKind::For { init, body, .. } => {
+            if let Some(ForInit::Exprs(exprs)) = init {
+                exprs.iter().try_for_each(check_effect)?;
+            }
+            check_statement(body)
         }
+        StmtKind::ForIn { body, .. } | StmtKind::While { body, .. } | StmtKind::DoWhile { body, .. } | StmtKind::With { body, .. } => {
+            check_statement(body)
+        }
+        StmtKind::If { then, otherwise, .. } => {
+            check_statement(then)?;
+            otherwise.as_deref().map_or(Ok(()), check_statement)
+        }
+        StmtKind::Switch { cases, .. } => cases.iter().try_for_each(|c| check_block(&c.body)),
+        StmtKind::Try { body, catches, finally } => {
+            check_block(&body.stmts)?;
+            catches.iter().try_for_each(|c| check_block(&c.body.stmts))?;
+            finally.as_ref().map_or(Ok(()), |f| check_block(&f.stmts))
+        }
+        StmtKind::Function(f) => f.body.as_ref().map_or(Ok(()), |b| check_block(&b.stmts)),
+        StmtKind::Empty
+        | StmtKind::Var(_)
+        | StmtKind::Break
+        | StmtKind::Continue
+        | StmtKind::Return(_)
+        | StmtKind::Throw(_) => Ok(()),
     }
+}
 
-    fn opt_expr(&mut self, e: &mut Option<Expr>) {
-        if let Some(e) = e {
-            self.expr(e);
-        }
-    }
-
-    fn var_decls(&mut self, decls: &mut [VarDecl]) {
-        for d in decls {
-            self.opt_expr(&mut d.init);
-        }
-    }
-
-    fn stmt(&mut self, s: &mut Stmt) {
-        match &mut s.kind {
-            StmtKind::Empty | StmtKind::Break | StmtKind::Continue => {}
-            StmtKind::Var(decls) => self.var_decls(decls),
-            StmtKind::Expr(e) | StmtKind::Throw(e) => self.expr(e),
-            StmtKind::Return(e) => self.opt_expr(e),
-            StmtKind::Block(b) => self.block(b),
-            StmtKind::Function(f) => self.function(f),
-            StmtKind::If { cond, then, otherwise } => {
-                self.expr(cond);
-                self.stmt(then);
-                if let Some(o) = otherwise {
-                    self.stmt(o);
-                }
-            }
-            StmtKind::While { cond, body } => {
-                self.expr(cond);
-                self.stmt(body);
-            }
-            StmtKind::DoWhile { body, cond } => {
-                self.stmt(body);
-                self.expr(cond);
-            }
-            StmtKind::For { init, cond, update, body } => {
-                match init {
-                    Some(ForInit::Var(decls)) => self.var_decls(decls),
-                    Some(ForInit::Exprs(exprs)) => exprs.iter_mut().for_each(|e| self.expr(e)),
-                    None => {}
-                }
-                self.opt_expr(cond);
-                update.iter_mut().for_each(|e| self.expr(e));
-                self.stmt(body);
-            }
-            StmtKind::ForIn { target, object, body } => {
-                match target {
-                    ForInTarget::Var(d) => self.opt_expr(&mut d.init),
-                    ForInTarget::Expr(e) => self.expr(e),
-                }
-                self.expr(object);
-                self.stmt(body);
-            }
-            StmtKind::Switch { subject, cases } => {
-                self.expr(subject);
-                for case in cases {
-                    self.opt_expr(&mut case.test);
-                    case.body.iter_mut().for_each(|s| self.stmt(s));
-                }
-            }
-            StmtKind::Try { body, catches, finally } => {
-                self.block(body);
-                catches.iter_mut().for_each(|c| self.block(&mut c.body));
-                if let Some(f) = finally {
-                    self.block(f);
-                }
-            }
-            StmtKind::With { object, body } => {
-                self.expr(object);
-                self.stmt(body);
-            }
-        }
-    }
-
-    fn expr(&mut self, e: &mut Expr) {
-        e.id = NodeId(self.next);
-        self.next += 1;
-        match &mut e.kind {
-            ExprKind::Int(_)
-            | ExprKind::Float(_)
-            | ExprKind::String(_)
-            | ExprKind::Bool(_)
-            | ExprKind::Null
-            | ExprKind::Undefined
-            | ExprKind::This
-            | ExprKind::Super
-            | ExprKind::Ident(_) => {}
-            ExprKind::Field(inner, _) | ExprKind::Unary(_, inner) | ExprKind::Paren(inner) => self.expr(inner),
-            ExprKind::Update { target, .. } => self.expr(target),
-            ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
-                self.expr(a);
-                self.expr(b);
-            }
-            ExprKind::Assign { target, value, .. } => {
-                self.expr(target);
-                self.expr(value);
-            }
-            ExprKind::Call(callee, args) | ExprKind::New(callee, args) => {
-                self.expr(callee);
-                args.iter_mut().for_each(|a| self.expr(a));
-            }
-            ExprKind::Conditional(c, a, b) => {
-                self.expr(c);
-                self.expr(a);
-                self.expr(b);
-            }
-            ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter_mut().for_each(|i| self.expr(i)),
-            ExprKind::Object(fields) => fields.iter_mut().for_each(|(_, v)| self.expr(v)),
-            ExprKind::Function(f) => self.function(f),
-        }
+/// MTASC's `check_val`. `typeof`, `delete` and `instanceof` are calls to MTASC, so they pass.
+fn check_effect(e: &Expr) -> PResult<()> {
+    match &e.kind {
+        ExprKind::Assign { .. }
+        | ExprKind::Call(..)
+        | ExprKind::Update { .. }
+        | ExprKind::Conditional(..)
+        | ExprKind::Unary(UnaryOp::TypeOf | UnaryOp::Delete, _)
+        | ExprKind::Binary(BinaryOp::InstanceOf, ..) => Ok(()),
+        ExprKind::Paren(inner) => check_effect(inner),
+        _ => Err(Diagnostic::error(Phase::Parse, e.pos, "Invalid Expression")),
     }
 }
 
@@ -1265,7 +1358,7 @@ mod tests {
             Field(o, f) => format!("{}.{f}", show(o)),
             Index(o, i) => format!("{}[{}]", show(o), show(i)),
             Call(f, args) => format!("{}({})", show(f), list(args)),
-            New(c, args) => format!("new {}({})", show(c), list(args)),
+            New(c, args) => format!("new[{}]({})", show(c), list(args)),
             Unary(op, x) => format!("({op:?} {})", show(x)),
             Update { op, prefix, target } => format!("({op:?}{} {})", if *prefix { "Pre" } else { "Post" }, show(target)),
             Binary(op, a, b) => format!("({} {} {})", show(a), crate::lexer::binop_str(*op), show(b)),
@@ -1298,12 +1391,14 @@ mod tests {
         }
     }
 
+    /// The tree of an expression, read as a `var`'s initialiser (MTASC refuses most
+    /// expressions as statements).
     fn expr_of(src: &str) -> std::string::String {
-        let stmts = body_of(src);
+        let stmts = body_of(&format!("var v = {src}"));
         assert_eq!(stmts.len(), 1, "one statement expected in {src:?}");
         match &stmts[0].kind {
-            StmtKind::Expr(e) => show(e),
-            other => panic!("expected an expression statement, got {other:?}"),
+            StmtKind::Var(decls) if decls.len() == 1 => show(decls[0].init.as_ref().expect("an initialiser")),
+            other => panic!("expected one var, got {other:?}"),
         }
     }
 
@@ -1440,12 +1535,12 @@ class Ch14_07 extends MovieClip
     }
 
     #[test]
-    fn node_ids_are_sequential_in_source_order() {
+    fn node_ids_are_given_as_nodes_are_made() {
         let stmts = body_of("a = b + c;");
         let StmtKind::Expr(assign) = &stmts[0].kind else { panic!("expression expected") };
         let ExprKind::Assign { target, value, .. } = &assign.kind else { panic!("assign expected") };
         let ExprKind::Binary(_, b, c) = &value.kind else { panic!("binary expected") };
-        let ids = [assign.id, target.id, value.id, b.id, c.id];
+        let ids = [target.id, b.id, c.id, value.id, assign.id];
         assert_eq!(ids, [NodeId(0), NodeId(1), NodeId(2), NodeId(3), NodeId(4)]);
     }
 
@@ -1553,18 +1648,124 @@ class Ch14_07 extends MovieClip
     fn calls_fields_indexes_and_new() {
         assert_eq!(expr_of("f(a)(b)[c].d"), "f(a)(b)[c].d");
         assert_eq!(expr_of("f()"), "f()");
-        assert_eq!(expr_of("new a.b.C(1, 2).d"), "new a.b.C(1, 2).d");
-        assert_eq!(expr_of("new C"), "new C()");
-        assert_eq!(expr_of("new C().f()"), "new C().f()");
-        assert_eq!(expr_of("new this.cls[i](x)"), "new this.cls[i](x)");
-        assert_eq!(expr_of("x = new Array(3)"), "(x = new Array(3))");
+        assert_eq!(expr_of("new a.b.C(1, 2)"), "new[a.b.C](1, 2)");
+        assert_eq!(expr_of("new C"), "new[C]()");
+        assert_eq!(expr_of("new this.cls[i](x)"), "new[this.cls[i]](x)");
+        assert_eq!(expr_of("x = new Array(3)"), "(x = new[Array](3))");
         assert_eq!(expr_of("f(a;)"), "f(a)");
+    }
+
+    #[test]
+    fn new_takes_the_whole_expression_after_it() {
+        // MTASC: `new C().x` is `new (C().x)`, a call of the class C: its typer refuses it.
+        assert_eq!(expr_of("new C().x"), "new[C().x]()");
+        assert_eq!(expr_of("new C().f()"), "new[C().f]()");
+        assert_eq!(expr_of("new C(1) + 2"), "new[(C(1) + 2)]()");
+        assert_eq!(expr_of("a + new C(1)"), "(a + new[C](1))");
+    }
+
+    #[test]
+    fn typeof_takes_the_conditional_but_not_binary_operators() {
+        assert_eq!(expr_of("typeof a == \"number\" ? 1 : 2"), "(TypeOf ((a == \"number\") ? 1 : 2))");
+        assert_eq!(expr_of("typeof a == \"number\""), "((TypeOf a) == \"number\")");
+        assert_eq!(expr_of("typeof a + b == c"), "(((TypeOf a) + b) == c)");
+        assert_eq!(expr_of("x = typeof a"), "(x = (TypeOf a))");
+        assert_eq!(expr_of("delete o.k || f"), "((Delete o.k) || f)");
+        assert_eq!(expr_of("typeof"), "typeof");
+    }
+
+    #[test]
+    fn prefix_operators_take_the_leftmost_operand_after_them() {
+        assert_eq!(expr_of("!a instanceof B"), "(Not (a instanceof B))");
+        assert_eq!(expr_of("-a instanceof B"), "(Neg (a instanceof B))");
+        assert_eq!(expr_of("!a = b"), "((Not a) = b)");
+        assert_eq!(expr_of("- typeof a + b"), "((Neg (TypeOf a)) + b)");
+        assert_eq!(expr_of("++a * b ? c : d"), "(((IncrementPre a) * b) ? c : d)");
+    }
+
+    #[test]
+    fn throw_is_a_call_on_the_leftmost_operand() {
+        assert_eq!(stmts_of("throw e;"), ["throw e"]);
+        assert_eq!(stmts_of("throw a ? b : c;"), ["throw (a ? b : c)"]);
+        // `throw "a" + b` is `(throw "a") + b`: not a statement MTASC takes.
+        assert_eq!(body_error("throw \"a\" + b;"), "A.as:3: characters 0-13 : parse error Invalid Expression");
+    }
+
+    #[test]
+    fn statements_must_do_something() {
+        assert_eq!(body_error("new C();"), "A.as:3: characters 0-7 : parse error Invalid Expression");
+        assert_eq!(body_error("x;"), "A.as:3: character 0-1 : parse error Invalid Expression".replace("character 0-1", "characters 0-1"));
+        assert_eq!(body_error("a.b;"), "A.as:3: characters 0-3 : parse error Invalid Expression");
+        assert_eq!(body_error("a == b;"), "A.as:3: characters 0-6 : parse error Invalid Expression");
+        assert_eq!(body_error("(a + 1);"), "A.as:3: characters 1-6 : parse error Invalid Expression");
+        assert_eq!(body_error("!f();"), "A.as:3: characters 0-4 : parse error Invalid Expression");
+        assert_eq!(body_error("if (a) { [1]; }"), "A.as:3: characters 9-12 : parse error Invalid Expression");
+        assert_eq!(body_error("for (i; i < 2; i++) {}"), "A.as:3: characters 5-6 : parse error Invalid Expression");
+        assert_eq!(body_error("function () {};"), "A.as:3: characters 0-14 : parse error Invalid Expression");
+        assert_eq!(
+            stmts_of("f(); a = 1; a++; --a; c ? d() : e(); typeof a; delete o.k; a instanceof B; (f());"),
+            ["f()", "(a = 1)", "(IncrementPost a)", "(DecrementPre a)", "(c ? d() : e())", "(TypeOf a)", "(Delete o.k)", "(a instanceof B)", "<f()>"]
+        );
+        // Function expressions' bodies are not looked into.
+        assert_eq!(stmts_of("f = function () { x; };"), ["(f = function/0)"]);
+    }
+
+    #[test]
+    fn the_first_error_is_the_first_token_the_parser_reaches() {
+        // The lexer runs only as far as the parser has read: a parse error before an
+        // unterminated string or a bad character further down wins.
+        assert_eq!(body_error("x = ;\ny = \"abc"), "A.as:3: characters 4-5 : parse error Unexpected ;");
+        assert_eq!(body_error("x = );\n@"), "A.as:3: characters 4-5 : parse error Unexpected )");
+        assert_eq!(body_error("x = 1 @ 2;\ny = ;"), "A.as:3: character 6 : syntax error Invalid character '@'");
+        assert_eq!(error_line("class A {\n} @"), "A.as:2: character 2 : syntax error Invalid character '@'");
+        assert_eq!(error_line("class A {\n} }"), "A.as:2: characters 2-3 : parse error Unexpected }");
+    }
+
+    #[test]
+    fn bad_escapes_are_kept_for_code_generation() {
+        let m = parse("class A {\nfunction f() { s = \"C:\\temp\\q\"; t = 'ok\\n'; }\n}");
+        let found: Vec<(u32, u32, char)> = m.bad_escapes.iter().map(|(p, b)| (p.min, p.max, *b as char)).collect();
+        assert_eq!(found, [(29, 40, 'q')]);
+    }
+
+    #[test]
+    fn reserved_words_cannot_be_names() {
+        assert_eq!(body_error("var on = 1;"), "A.as:3: characters 4-6 : parse error Unexpected on");
+        assert_eq!(body_error("x = a or b;"), "A.as:3: characters 6-8 : parse error Unexpected or");
+        assert_eq!(body_error("void(0);"), "A.as:3: characters 0-4 : parse error Unexpected void");
+    }
+
+    #[test]
+    fn several_classes_parse_for_the_typer_to_refuse() {
+        let m = parse("class A {}\nclass B {\n}\n");
+        assert_eq!(m.class.path.name, "A");
+        let more: Vec<(String, u32, u32)> = m.more_classes.iter().map(|c| (c.path.name.clone(), c.body_pos.min, c.body_pos.max)).collect();
+        assert_eq!(more, [("B".to_string(), 19, 22)]);
+    }
+
+    #[test]
+    fn var_positions_run_from_var_to_the_last_name() {
+        let stmts = body_of("var a:Number = 1, b = 2;");
+        let StmtKind::Var(decls) = &stmts[0].kind else { panic!("var expected") };
+        let text = "class A { function f() { var a:Number = 1, b = 2; } }";
+        let at = text.find("var a").unwrap() as u32;
+        assert!(decls.iter().all(|d| (d.pos.min, d.pos.max) == (at, at + 19)), "{decls:?}");
+        assert_eq!((stmts[0].pos.min, stmts[0].pos.max), (at, at + 19));
+        let m = parse("class A {\n  static var x:Number = 5;\n}");
+        let Member::Var(x) = &m.class.members[0] else { panic!("var expected") };
+        assert_eq!((x.pos.min, x.pos.max), (19, 24));
+    }
+
+    #[test]
+    fn integer_literals_are_pushed_as_mtasc_reads_them() {
+        assert_eq!(expr_of("[0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 0x100000000]"), "[2147483647, -2147483648, -1, 4294967296.0]");
+        assert_eq!(expr_of("[010, 0777, 2147483647, 2147483648, 99999999999]"), "[10, 777, 2147483647, 2147483648.0, 99999999999.0]");
     }
 
     #[test]
     fn literals() {
         assert_eq!(expr_of("[true, false, null, undefined, this, super]"), "[true, false, null, undefined, this, super]");
-        assert_eq!(expr_of("[0xFF, 2147483647, 2147483648, 0xFFFFFFFF]"), "[255, 2147483647, 2147483648.0, 4294967295.0]");
+        assert_eq!(expr_of("[0xFF, 2147483647, 2147483648, 0xFFFFFFFF]"), "[255, 2147483647, 2147483648.0, -1]");
         assert_eq!(expr_of("[1.5, .25, 1., 1e3, 2.5E-1, 1.e2]"), "[1.5, 0.25, 1.0, 1000.0, 0.25, 100.0]");
         assert_eq!(expr_of("['a\\tb', \"c\"]"), "[\"a\\tb\", \"c\"]");
         assert_eq!(expr_of("[[], {}, [1, [2]]]"), "[[], {}, [1, [2]]]");
@@ -1707,13 +1908,23 @@ class Ch14_07 extends MovieClip
             ["try {a()} catch(e:Error) {b()} catch(f) {} finally {c()}"]
         );
         assert_eq!(stmts_of("try { a(); } finally { }"), ["try {a()} finally {}"]);
-        assert_eq!(stmts_of("throw new Error(\"x\");"), ["throw new Error(\"x\")"]);
+        assert_eq!(stmts_of("throw new Error(\"x\");"), ["throw new[Error](\"x\")"]);
         assert_eq!(stmts_of("with (mc) { _x = 1; }"), ["with <mc> {(_x = 1)}"]);
     }
 
     #[test]
-    fn include_is_skipped() {
-        assert_eq!(stmts_of("#include \"x.as\"\n a();"), ["a()"]);
+    fn include_among_members_is_skipped_with_a_warning() {
+        let text = "class A {\n#include \"../core/ComponentVersion.as\"\n#include \"x.as\"\nfunction f() {}\n}";
+        let m = parse(text);
+        assert_eq!(m.class.members.len(), 1);
+        let warnings: Vec<String> = m.warnings.iter().map(|w| render_error(text, w)).collect();
+        assert_eq!(warnings, ["A.as:3: characters 0-15 : Warning unsupported #include"]);
+    }
+
+    #[test]
+    fn include_in_a_function_is_an_expression_without_position() {
+        // MTASC's parse_eval reads it as an empty object at null_pos, refused as a statement.
+        assert_eq!(body_error("#include \"x.as\"\n a();"), "(unknown) : parse error Invalid Expression");
     }
 
     #[test]
@@ -1859,6 +2070,7 @@ class Ch14_07 extends MovieClip
             }
         }
         assert!(ids.len() > 50);
+        ids.sort_unstable();
         let expected: Vec<u32> = (0..ids.len() as u32).collect();
         assert_eq!(ids, expected);
     }
@@ -1874,8 +2086,9 @@ class Ch14_07 extends MovieClip
     #[test]
     fn unexpected_end_of_file() {
         assert_eq!(error_line("class A {\n  var x = 1;\n"), "A.as:3: character 0 : parse error Unexpected <end of file>");
-        assert_eq!(error_line(""), "A.as:1: character 0 : parse error Unexpected <end of file>");
-        assert_eq!(error_line("import a.b.C;"), "A.as:1: character 13 : parse error Unexpected <end of file>");
+        // A file without a class parses; MTASC's typer then finds nothing in it.
+        assert_eq!(error_line(""), "A.as:1: character 0 : type error Missing class definition");
+        assert_eq!(error_line("import a.b.C;"), "A.as:1: character 0 : type error Missing class definition");
         assert_eq!(error_line("[Meta(\n"), "A.as:2: character 0 : parse error Unexpected <end of file>");
         assert_eq!(error_line("class A {\nfunction f() {\nif (a"), "A.as:3: character 5 : parse error Unexpected <end of file>");
     }
@@ -1897,7 +2110,7 @@ class Ch14_07 extends MovieClip
         assert_eq!(error_line("class {}"), "A.as:1: characters 6-7 : parse error Unexpected {");
         assert_eq!(error_line("class A extends {}"), "A.as:1: characters 16-17 : parse error Unexpected {");
         assert_eq!(error_line("intrinsic interface I {}"), "A.as:1: characters 10-19 : parse error Unexpected interface");
-        assert_eq!(error_line("class A {} class B {}"), "A.as:1: characters 11-16 : parse error Unexpected class");
+        assert_eq!(error_line("class A {} function"), "A.as:1: characters 11-19 : parse error Unexpected function");
         assert_eq!(error_line("import a.;"), "A.as:1: characters 9-10 : parse error Unexpected ;");
         assert_eq!(error_line("var x;"), "A.as:1: characters 0-3 : parse error Unexpected var");
     }
@@ -1927,7 +2140,6 @@ class Ch14_07 extends MovieClip
         assert_eq!(body_error("if (a) b(); else ;"), "A.as:3: characters 17-18 : parse error Unexpected ;");
         assert_eq!(body_error("with (o);"), "A.as:3: characters 8-9 : parse error Unexpected ;");
         assert_eq!(body_error("for (a, b in c) {}"), "A.as:3: characters 10-12 : parse error Unexpected in");
-        assert_eq!(body_error("for (var a, b in c) {}"), "A.as:3: characters 14-16 : parse error Unexpected in");
         assert_eq!(body_error("{a: 1}"), "A.as:3: characters 2-3 : parse error Unexpected :");
         assert_eq!(body_error("else"), "A.as:3: characters 0-4 : parse error Unexpected else");
         assert_eq!(body_error("switch (x) { case 1: else }"), "A.as:3: characters 21-25 : parse error Unexpected else");
