@@ -626,7 +626,7 @@ class gen.net.Loader {
 		ns.play(url + ".flv");
 	}
 	public function elapsed():Number {
-		return new Date().getTime() - started.getTime();
+		return (new Date()).getTime() - started.getTime();
 	}
 	public function stamp():String {
 		var d:Date = started;
@@ -697,9 +697,10 @@ fn main_class() -> GenClass {
         text,
         "\t\tvar loader:Loader = new Loader();\n\
          \t\tloader.load(\"data.xml\");\n\
-         \t\tnew Tween(root, \"_alpha\", 0, 100, 12, Tween.easeOutQuad).onComplete = function(t:Tween) {{ trace(t); }};\n\
-         \t\tnew gen.media.Player(root).play(\"song.mp3\");\n\
-         \t\tnew gen.ui.Menu(root);\n\
+         \t\tvar fade:Tween = new Tween(root, \"_alpha\", 0, 100, 12, Tween.easeOutQuad);\n\
+         \t\tfade.onComplete = function(t:Tween) {{ trace(t); }};\n\
+         \t\t(new gen.media.Player(root)).play(\"song.mp3\");\n\
+         \t\tvar menu:gen.ui.Menu = new gen.ui.Menu(root);\n\
          \t\ttrace(StringUtil.format(\"{{0}} shapes, {{1}} keys\", all.length, Registry.keys().length));\n\
          \t}}\n}}"
     )

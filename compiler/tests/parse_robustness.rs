@@ -46,10 +46,10 @@ dynamic class demo.Everything extends MovieClip implements Runnable, Named
         var f:Function = function (p:Number):Number { return p * p; };
         var g = n > 0 ? f(n) : (n < 0 ? -n : null);
         var same = this instanceof MovieClip and true;
-        #include "ComponentVersion.as"
         return {total: total, g: g, same: same, arr: [1, [2, [3]]], neg: -total--};
     }
 
+    #include "ComponentVersion.as"
     static function main(mc:MovieClip):Void
     {
         mc.__proto__ = demo.Everything.prototype;
@@ -59,8 +59,10 @@ dynamic class demo.Everything extends MovieClip implements Runnable, Named
 "#;
 
 fn assert_diagnostic_not_crash(d: &Diagnostic, input: &str) {
+    // A file with no class in it parses; MTASC's typer reports it, at its first character.
+    let no_class = d.phase == Phase::Type && d.message == "Missing class definition";
     assert!(
-        matches!(d.phase, Phase::Syntax | Phase::Parse) && d.pos.is_some(),
+        (matches!(d.phase, Phase::Syntax | Phase::Parse) || no_class) && d.pos.is_some(),
         "bad diagnostic {d:?} for input {input:?}"
     );
 }

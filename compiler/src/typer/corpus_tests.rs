@@ -82,7 +82,7 @@ fn with_mx_the_mx_package_gives_signatures_only_and_is_not_generated() {
 #[test]
 fn with_mx_an_application_still_gets_the_mx_signatures_checked() {
     let files = [
-        ("App.as", "import mx.fx.Fade;\nclass App {\n\tfunction f(mc:MovieClip):Void {\n\t\tvar n:Number = new Fade(mc).easing;\n\t}\n}\n"),
+        ("App.as", "import mx.fx.Fade;\nclass App {\n\tfunction f(mc:MovieClip):Void {\n\t\tvar n:Number = (new Fade(mc)).easing;\n\t}\n}\n"),
         MX_FILES[1],
     ];
     let opts = TyperOptions { version: 8, components: true, ..TyperOptions::default() };

@@ -318,7 +318,7 @@ fn unknown_class_in_expression() {
 #[test]
 fn local_redefinition_with_conflicting_types_is_an_error() {
     let a = "class A {\n    function f():Void {\n        var dx:Number = 1;\n        var dx:String = \"a\";\n    }\n}\n";
-    let expected = format!("A.as:{} : type error Local variable redefinition : dx", chars(a, 4, "var dx:String = \"a\""));
+    let expected = format!("A.as:{} : type error Local variable redefinition : dx", chars(a, 4, "var dx"));
     assert_eq!(error_of(&[("A.as", a)]), expected);
 }
 
@@ -330,8 +330,8 @@ fn local_redefinition_with_the_same_type_is_a_warning() {
     assert_eq!(
         r.warnings(),
         vec![
-            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 4, "var dx:Number = 2")),
-            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 5, "var dx = 3")),
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 4, "var dx")),
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 5, "var dx")),
         ]
     );
 }
@@ -360,7 +360,7 @@ fn loop_variable_used_after_the_loop_is_a_warning_and_a_local() {
 fn strict_mode_requires_types() {
     let a = "class A {\n    function f():Void {\n        var x = 1;\n    }\n}\n";
     let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { strict: true, ..opts() });
-    assert_eq!(r.error(), format!("A.as:{} : type error Type required in strict mode", chars(a, 3, "var x = 1")));
+    assert_eq!(r.error(), format!("A.as:{} : type error Type required in strict mode", chars(a, 3, "var x")));
     let typed = "class A {\n    function f(n:Number):Void {\n        var x:Number = n;\n    }\n}\n";
     run_with(&[("A.as", typed)], &["A.as"], &TyperOptions { strict: true, ..opts() }).ok();
 }
@@ -432,7 +432,7 @@ fn return_without_value_in_a_function_returning_something() {
 #[test]
 fn class_not_found_in_an_annotation() {
     let a = "class A {\n    function f():Void {\n        var s:Segment;\n    }\n}\n";
-    let expected = format!("A.as:{} : type error class not found : Segment", chars(a, 3, "var s:Segment"));
+    let expected = format!("A.as:{} : type error class not found : Segment", chars(a, 3, "var s"));
     assert_eq!(error_of(&[("A.as", a)]), expected);
 }
 

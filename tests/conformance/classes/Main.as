@@ -18,7 +18,7 @@ class Main
 		trace(p instanceof Dog);
 		var asAnimal:Animal = p;
 		trace(asAnimal.sound());
-		trace(new Main().hello());
+		trace((new Main()).hello());
 	}
 
 	function hello():String

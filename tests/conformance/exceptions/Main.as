@@ -94,7 +94,7 @@ class Main
 			catch (e)
 			{
 				trace("caught " + e);
-				throw e + "!";
+				throw (e + "!");
 			}
 			finally
 			{

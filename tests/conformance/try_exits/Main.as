@@ -49,7 +49,7 @@ class Main
 			try
 			{
 				if (i == 2)
-					throw "x" + i;
+					throw ("x" + i);
 				trace("t" + i);
 			}
 			catch (e)

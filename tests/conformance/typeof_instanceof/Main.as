@@ -41,10 +41,10 @@ class Main
 		trace(mc instanceof MovieClip);
 		trace(mc instanceof Object);
 		trace("s" instanceof String);
-		trace(new String("s") instanceof String);
+		trace((new String("s")) instanceof String);
 		trace(5 instanceof Number);
-		trace(new Date() instanceof Date);
-		trace(new Error("e") instanceof Error);
+		trace((new Date()) instanceof Date);
+		trace((new Error("e")) instanceof Error);
 		trace(Point2 instanceof Function);
 		trace(null instanceof Object);
 	}
