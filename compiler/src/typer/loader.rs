@@ -46,27 +46,34 @@ impl<'a> Typer<'a> {
         let Some((shown, text)) = self.cp.find(requested) else { return Ok(None) };
         let file = self.sources.add(SourceFile::new(shown, text));
         let module = parser::parse_module(file, &self.sources.get(file).text)?;
+        self.warnings.extend(module.warnings.iter().cloned());
         let declared = module.class.path.clone();
         if declared != *requested && !from_argv {
             if declared.dotted().eq_ignore_ascii_case(&requested.dotted()) {
                 // A file system ignoring case found `a.b` for `A.b`: not this class.
                 return Ok(None);
             }
-            return Err(self.error(
-                module.class.name_pos,
-                format!("class name mistake : should be {}", requested.dotted()),
-            ));
+            return Err(class_name_mistake(self, &module.class, requested));
         }
         if self.classes.lookup(&declared).is_some() {
             return Err(self.error(
-                module.class.name_pos,
+                module.class.pos,
                 format!(
                     "Redefinition of class {}, please check using -v that the file is not referenced several times",
                     declared.dotted()
                 ),
             ));
         }
-        self.define_class(file, module).map(Some)
+        let more_classes = module.more_classes.clone();
+        let id = self.define_class(file, module)?;
+        // MTASC's typer takes a file's classes in turn once the first is built.
+        if let Some(more) = more_classes.first() {
+            if more.path != *requested && !from_argv {
+                return Err(class_name_mistake(self, more, requested));
+            }
+            return Err(self.error(more.pos, "Cannot declare several classes in same file"));
+        }
+        Ok(Some(id))
     }
 
     fn define_class(&mut self, file: crate::error::FileId, module: Module) -> R<ClassId> {
@@ -120,17 +127,19 @@ impl<'a> Typer<'a> {
         Ok(())
     }
 
-    /// Superclass and interfaces, with MTASC's checks.
+    /// Superclass and interfaces, with MTASC's checks, reported (as MTASC does) over
+    /// the class body.
     fn resolve_heritage(&mut self, id: ClassId, decl: &ClassDecl) -> R<()> {
         let is_interface = decl.is_interface;
+        let at = decl.body_pos;
         if !is_interface && decl.extends.len() > 1 {
-            return Err(self.error(decl.extends[1].pos, "Multiple inheritance is not allowed"));
+            return Err(self.error(at, "Multiple inheritance is not allowed"));
         }
         let mut extended = Vec::new();
         for t in &decl.extends {
-            let c = self.resolve_type(&t.path, t.pos)?;
+            let c = self.resolve_type(&t.path, at)?;
             if is_interface && !self.classes.get(c).interface {
-                return Err(self.error(t.pos, "Interface cannot extends a class"));
+                return Err(self.error(at, "Interface cannot extends a class"));
             }
             if self.classes.is_super(id, c) || c == id {
                 return Err(self.error(t.pos, format!("Cyclic inheritance : {}", decl.path.dotted())));
@@ -144,17 +153,17 @@ impl<'a> Typer<'a> {
         };
         if let Some(s) = superclass {
             if self.classes.get(s).interface && !is_interface {
-                return Err(self.error(decl.extends[0].pos, "Cannot extends an interface"));
+                return Err(self.error(at, "Cannot extends an interface"));
             }
         }
         let mut interfaces: Vec<ClassId> = extended.iter().skip(1).copied().collect();
         for t in &decl.implements {
-            let c = self.resolve_type(&t.path, t.pos)?;
+            let c = self.resolve_type(&t.path, at)?;
             if is_interface {
-                return Err(self.error(t.pos, "Interface cannot implements another interface, use extends"));
+                return Err(self.error(at, "Interface cannot implements another interface, use extends"));
             }
             if !self.classes.get(c).interface {
-                return Err(self.error(t.pos, "Cannot implements a class"));
+                return Err(self.error(at, "Cannot implements a class"));
             }
             interfaces.push(c);
         }
@@ -497,4 +506,9 @@ fn check_duplicate_imports(typer: &Typer, module: &Module) -> R<()> {
         }
     }
     Ok(())
+}
+
+/// MTASC's `class name mistake`, over the body of the class declared in the wrong file.
+fn class_name_mistake(typer: &Typer, declared: &ClassDecl, requested: &TypePath) -> Diagnostic {
+    typer.error(declared.body_pos, format!("class name mistake : should be {}", requested.dotted()))
 }

@@ -440,8 +440,19 @@ fn class_not_found_in_an_annotation() {
 fn class_name_must_match_the_file() {
     let a = "class A {\n    var b:B;\n}\n";
     let b = "class C {\n}\n";
-    let expected = format!("B.as:{} : type error class name mistake : should be B", chars(b, 1, "C"));
-    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+    // MTASC reports it over the class body.
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), "B.as:1: lines 1-2 : type error class name mistake : should be B");
+}
+
+#[test]
+fn a_file_holds_one_class() {
+    let a = "class A {\n    var b:B;\n}\n";
+    let two = "class B {\n}\nclass C {\n}\n";
+    assert_eq!(error_of(&[("A.as", a), ("B.as", two)]), "B.as:3: lines 3-4 : type error class name mistake : should be B");
+    let twice = "class B {\n}\nclass B {\n}\n";
+    assert_eq!(error_of(&[("A.as", a), ("B.as", twice)]), "B.as:3: lines 3-4 : type error Cannot declare several classes in same file");
+    let root = "class A {\n}\nclass C {\n}\n";
+    assert_eq!(error_of(&[("A.as", root)]), "A.as:3: lines 3-4 : type error Cannot declare several classes in same file");
 }
 
 #[test]
@@ -654,11 +665,12 @@ fn implementing_a_class_or_extending_an_interface() {
     let i = "interface I {\n}\n";
     let b = "class B {\n}\n";
     let a = "class A implements B {\n}\n";
-    let expected = format!("A.as:{} : type error Cannot implements a class", chars(a, 1, "B"));
-    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+    // MTASC reports these over the class body.
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), "A.as:1: lines 1-2 : type error Cannot implements a class");
     let a = "class A extends I {\n}\n";
-    let expected = format!("A.as:{} : type error Cannot extends an interface", chars(a, 1, "I"));
-    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), expected);
+    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), "A.as:1: lines 1-2 : type error Cannot extends an interface");
+    let a = "class A extends Missing {\n}\n";
+    assert_eq!(error_of(&[("A.as", a)]), "A.as:1: lines 1-2 : type error class not found : Missing");
 }
 
 #[test]
