@@ -20,7 +20,8 @@
 //!
 //! SWF 6 output uses only Flash Player 6 actions: functions are `DefineFunction` with
 //! every local a variable, `super` goes through `prototype.__proto__`/`__constructor__`,
-//! casts to classes pass the value unchanged, and try/catch/throw are refused.
+//! casts to classes pass the value unchanged. `try`/`throw` are written as at SWF 7, as
+//! MTASC writes them (a Flash Player 6 cannot run them; later players run the SWF).
 
 pub mod asm;
 pub mod func;
@@ -31,7 +32,7 @@ use crate::ast::{AccessorKind, FunctionMember, Member, TypePath};
 use crate::error::{Diagnostic, Phase, Pos, SourceMap};
 use crate::options::{Options, TraceMode};
 use crate::swfgen::{ClassBlock, GROUP_EXPORT_NAME, MAIN_MARKER};
-use crate::tast::{TypedClass, TypedProgram};
+use crate::tast::{Binding, TypedClass, TypedProgram};
 
 use asm::{Assembler, PushValue};
 use func::{FnGen, FunctionKind, CLASS_REGISTER, PROTOTYPE_REGISTER};
@@ -102,9 +103,71 @@ pub fn generate(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptio
         .iter()
         .filter(|c| !c.module.class.is_intrinsic && !opts.is_excluded(&c.path))
         .collect();
+    let classes = initialisation_order(&classes);
+    refuse_bad_escapes(&classes)?;
     let blocks = if opts.group { vec![group_block(&classes, sources, opts)?] } else { separate_blocks(&classes, sources, opts)? };
     let main = if opts.main { Some(main_block(program, sources, opts)?) } else { None };
     Ok(Generated { classes: blocks, main })
+}
+
+/// The order classes are written in, and so the order their static initialisers run:
+/// MTASC's `generate_class`, a class after its superclass, its interfaces and the classes
+/// its static initialisers name (not looking into function expressions), the rest in the
+/// order given.
+fn initialisation_order<'p>(classes: &[&'p TypedClass]) -> Vec<&'p TypedClass> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum State {
+        NotYet,
+        Generating,
+        Done,
+    }
+    fn visit<'p>(i: usize, classes: &[&'p TypedClass], state: &mut [State], out: &mut Vec<&'p TypedClass>) {
+        if state[i] != State::NotYet {
+            return;
+        }
+        state[i] = State::Generating;
+        let class = classes[i];
+        let index_of = |path: &TypePath| classes.iter().position(|c| c.path == *path);
+        let heritage = class.superclass.iter().chain(&class.interfaces);
+        for j in heritage.filter_map(|p| index_of(p)) {
+            visit(j, classes, state, out);
+        }
+        for member in &class.module.class.members {
+            let Member::Var(v) = member else { continue };
+            let Some(init) = v.init.as_ref().filter(|_| v.is_static) else { continue };
+            let mut pending = vec![init];
+            while let Some(e) = pending.pop() {
+                let named = match class.bindings.get(&e.id) {
+                    Some(Binding::Class(path)) | Some(Binding::Static { class: path, .. }) => index_of(path),
+                    _ => None,
+                };
+                if let Some(j) = named.filter(|&j| j != i) {
+                    visit(j, classes, state, out);
+                }
+                let mut children = e.children();
+                children.reverse();
+                pending.extend(children);
+            }
+        }
+        state[i] = State::Done;
+        out.push(class);
+    }
+    let mut state = vec![State::NotYet; classes.len()];
+    let mut out = Vec::with_capacity(classes.len());
+    for i in 0..classes.len() {
+        visit(i, classes, &mut state, &mut out);
+    }
+    out
+}
+
+/// MTASC resolves a string's escapes as it writes the string's code, and stops at the
+/// first it cannot read (`"C:\temp\q"`: `syntax error Invalid character 'q'`, over the
+/// string): so the first such string of the first class generated is the error.
+fn refuse_bad_escapes(classes: &[&TypedClass]) -> Result<(), Diagnostic> {
+    match classes.iter().find_map(|c| c.module.bad_escapes.first()) {
+        Some(&(pos, byte)) => Err(Diagnostic::error(Phase::Syntax, pos, crate::lexer::invalid_character(byte))),
+        None => Ok(()),
+    }
 }
 
 fn separate_blocks(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptions) -> Result<Vec<ClassBlock>, Diagnostic> {

@@ -501,16 +501,39 @@ fn version_6_writes_only_flash_player_6_actions() {
 }
 
 #[test]
-fn version_6_refuses_try_with_its_position() {
-    let dir = TempDir::new("v6try");
-    dir.write("Main.as", "class Main {\n    static function main(mc:MovieClip):Void {\n        try { trace(1); } catch (e) { trace(e); }\n    }\n}\n");
-    let out = dir.join("out.swf");
-    let run = as2c(&["-header", "100:100:12", "-main", "-version", "6", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Main.as"]);
+fn an_unknown_escape_is_refused_when_code_is_written() {
+    let dir = TempDir::new("escape");
+    dir.write("Main.as", "class Main {\n    static function main(mc:MovieClip):Void {\n        trace(\"C:\\temp\\q\");\n    }\n}\n");
+    let out = dir.s("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-cp", &dir.s(""), "-out", &out, "Main.as"]);
     assert_eq!(run.status.code(), Some(1));
-    let message = stderr(&run);
-    assert!(message.contains("Main.as:3: characters 8-"), "{message}");
-    assert!(message.contains(" : type error try/catch/finally is not supported by Flash Player 6 (use -version 7 or higher)"), "{message}");
-    assert!(!out.exists(), "no output on error");
-    let run7 = as2c(&["-header", "100:100:12", "-main", "-version", "7", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Main.as"]);
-    assert!(run7.status.success(), "{}", stderr(&run7));
+    assert_eq!(stderr(&run).trim_end(), format!("{}:3: characters 14-25 : syntax error Invalid character 'q'", dir.s("Main.as")));
+    assert!(!std::path::Path::new(&out).exists(), "no output on error");
+    // Without an output MTASC writes no code, and so finds nothing wrong.
+    let check = as2c(&["-cp", &dir.s(""), "Main.as"]);
+    assert!(check.status.success(), "{}", stderr(&check));
+}
+
+#[test]
+fn version_6_compiles_try_as_mtasc_does() {
+    // MTASC writes Try and Throw at -version 6 (Pixlib builds so); Flash Player 7 and later run it.
+    let dir = TempDir::new("v6try");
+    dir.write(
+        "Main.as",
+        "class Main {\n    static function main(mc:MovieClip):Void {\n        try { fail(); } catch (e) { trace(e); }\n    }\n    static function fail():Void { throw 1; }\n}\n",
+    );
+    let out = dir.s("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-version", "6", "-cp", &dir.s(""), "-out", &out, "Main.as"]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let buf = swf::decompress_swf(&fs::read(&out).unwrap()[..]).unwrap();
+    let swf = swf::parse_swf(&buf).unwrap();
+    assert_eq!(swf.header.version(), 6);
+    let mut all = Vec::new();
+    for tag in &swf.tags {
+        if let Tag::DoInitAction { action_data, .. } | Tag::DoAction(action_data) = tag {
+            opcodes(action_data, &mut all);
+        }
+    }
+    assert!(all.contains(&0x8F) && all.contains(&0x2A), "Try and Throw written: {all:?}");
+    assert!(!all.contains(&0x8E), "still no DefineFunction2 at SWF 6");
 }

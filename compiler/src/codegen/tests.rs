@@ -226,7 +226,11 @@ fn value_text(value: &Value, pool: &[String]) -> String {
 
 /// The listing of the one method `name` of the first class (its body lines, unindented).
 fn method_listing(generated: &Generated, name: &str) -> Vec<String> {
-    let lines = listing(&generated.classes[0].actions);
+    method_listing_in(&generated.classes[0].actions, name)
+}
+
+fn method_listing_in(actions: &[u8], name: &str) -> Vec<String> {
+    let lines = listing(actions);
     let start = lines.iter().position(|l| l.starts_with(&format!("push r2, '{name}'")) || l.ends_with(&format!("'{name}'"))).expect("method stored");
     let header = lines[start + 1..].iter().position(|l| l.starts_with("function(")).expect("function") + start + 1;
     let mut body = vec![lines[header].clone()];
@@ -951,12 +955,14 @@ fn swf6_movie_has_no_swf7_action() {
 #[test]
 fn swf6_functions_keep_locals_in_variables() {
     let generated = compile(vec![child_class(), base_class()], &swf6_options());
-    let run = method_listing(&generated, "run");
+    // Written superclass first, whatever the order given (MTASC's generate_class).
+    assert_eq!(generated.classes.iter().map(|c| c.export_name.as_str()).collect::<Vec<_>>(), ["__Packages.Base", "__Packages.Child"]);
+    let run = method_listing_in(&generated.classes[1].actions, "run");
     assert_eq!(run[0], "function() v1");
     assert_eq!(&run[1..4], ["push 'c', 3, 1, 'Child'", "NewObject", "DefineLocal"]);
     assert!(!run.iter().any(|l| l.starts_with("store r")), "no register in the function: {run:#?}");
     assert!(run.iter().any(|l| l == "DefineLocal"), "{run:#?}");
-    let constructor = listing(&generated.classes[1].actions);
+    let constructor = listing(&generated.classes[0].actions);
     assert!(constructor.iter().any(|l| l == "function(n0) v1"), "{constructor:#?}");
     // this and n (a member) through GetVariable "this".
     assert!(constructor.join("\n").contains("  push 'this'\n  GetVariable\n  push 'n', 'n0'\n  GetVariable\n  SetMember"), "{constructor:#?}");
@@ -986,22 +992,22 @@ fn swf6_program_runs() {
 }
 
 #[test]
-fn swf6_refuses_try_and_throw() {
+fn swf6_writes_try_and_throw_as_mtasc() {
     for with_try in [true, false] {
         let mut b = Build::default();
         let value = b.str("boom");
         let throw = stmt(StmtKind::Throw(value));
         let body = if with_try {
-            stmt(StmtKind::Try { body: block(vec![]), catches: vec![], finally: Some(block(vec![])) })
+            stmt(StmtKind::Try { body: block(vec![throw]), catches: vec![], finally: Some(block(vec![])) })
         } else {
             throw
         };
         let program = TypedProgram { classes: vec![class(b, "T", None, vec![method("f", true, function(&[], vec![body]))])], main_class: None };
-        let error = generate(&program, &sources(), &swf6_options()).expect_err("refused");
-        let construct = if with_try { "try/catch/finally" } else { "throw" };
-        assert_eq!(error.message, format!("{construct} is not supported by Flash Player 6 (use -version 7 or higher)"));
-        assert!(error.pos.is_some(), "the error names its position");
-        assert!(generate(&program, &sources(), &options()).is_ok(), "SWF 8 accepts it");
+        let generated = generate(&program, &sources(), &swf6_options()).expect("SWF 6 takes try and throw, as MTASC");
+        let text = listing(&generated.classes[0].actions).join("\n");
+        // The listing shows a Try's bodies as bytes: the throw inside is ActionThrow, 0x2A.
+        let expected = if with_try { "try_body: [150, 2, 0, 8, 4, 42" } else { "  push 'boom'\n  Throw" };
+        assert!(text.contains(expected), "{text}");
     }
 }
 

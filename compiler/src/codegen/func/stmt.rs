@@ -6,7 +6,6 @@ use super::place::Target;
 use super::{Flow, FlowKind, FnGen, R, SCRATCH};
 use crate::ast::{Block, Catch, Expr, ForInTarget, ForInit, Stmt, StmtKind, SwitchCase, TypePath};
 use crate::codegen::asm::{Label, PushValue};
-use crate::error::Pos;
 
 impl<'c, 'p> FnGen<'c, 'p> {
     pub fn block(&mut self, block: &Block) -> R {
@@ -34,25 +33,14 @@ impl<'c, 'p> FnGen<'c, 'p> {
             StmtKind::Continue => self.continue_stmt(stmt.pos),
             StmtKind::Return(value) => self.return_stmt(value.as_ref()),
             StmtKind::Throw(e) => {
-                self.require_swf7(stmt.pos, "throw")?;
                 self.expr(e, true)?;
                 self.op(Action::Throw);
                 Ok(())
             }
-            StmtKind::Try { body, catches, finally } => {
-                self.require_swf7(stmt.pos, "try/catch/finally")?;
-                self.try_stmt(body, catches, finally.as_ref())
-            }
+            // At SWF 6 too, as MTASC: Flash Player 6 has no Try and Throw, later players run them.
+            StmtKind::Try { body, catches, finally } => self.try_stmt(body, catches, finally.as_ref()),
             StmtKind::With { object, body } => self.with_stmt(object, body),
         }
-    }
-
-    /// Flash Player 6 has no Try and Throw actions: a construct needing them is refused.
-    fn require_swf7(&self, pos: Pos, construct: &str) -> R {
-        if self.named_functions() {
-            return Err(self.error(pos, &format!("{construct} is not supported by Flash Player 6 (use -version 7 or higher)")));
-        }
-        Ok(())
     }
 
     fn var_decl(&mut self, name: &str, init: Option<&Expr>) -> R {

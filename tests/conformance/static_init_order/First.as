@@ -1,0 +1,3 @@
+class First {
+	static var value:Number = Second.base + 1;
+}

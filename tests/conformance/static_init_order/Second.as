@@ -1,0 +1,3 @@
+class Second {
+	static var base:Number = 41;
+}

@@ -1,0 +1,3 @@
+class Third extends Second {
+	static var label:String = "third " + First.value;
+}
