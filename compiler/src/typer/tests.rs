@@ -333,7 +333,7 @@ fn unknown_class_in_expression() {
 #[test]
 fn local_redefinition_with_conflicting_types_is_an_error() {
     let a = "class A {\n    function f():Void {\n        var dx:Number = 1;\n        var dx:String = \"a\";\n    }\n}\n";
-    let expected = format!("A.as:{} : type error Local variable redefinition : dx", chars(a, 4, "var dx:String = \"a\""));
+    let expected = format!("A.as:{} : type error Local variable redefinition : dx", chars(a, 4, "var dx"));
     assert_eq!(error_of(&[("A.as", a)]), expected);
 }
 
@@ -345,8 +345,8 @@ fn local_redefinition_with_the_same_type_is_a_warning() {
     assert_eq!(
         r.warnings(),
         vec![
-            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 4, "var dx:Number = 2")),
-            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 5, "var dx = 3")),
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 4, "var dx")),
+            format!("A.as:{} : Warning Local variable redefinition : dx", chars(a, 5, "var dx")),
         ]
     );
 }
@@ -478,7 +478,7 @@ fn every_use_of_an_ended_local_is_warned() {
 fn strict_mode_requires_types() {
     let a = "class A {\n    function f():Void {\n        var x = 1;\n    }\n}\n";
     let r = run_with(&[("A.as", a)], &["A.as"], &TyperOptions { strict: true, ..opts() });
-    assert_eq!(r.error(), format!("A.as:{} : type error Type required in strict mode", chars(a, 3, "var x = 1")));
+    assert_eq!(r.error(), format!("A.as:{} : type error Type required in strict mode", chars(a, 3, "var x")));
     let typed = "class A {\n    function f(n:Number):Void {\n        var x:Number = n;\n    }\n}\n";
     run_with(&[("A.as", typed)], &["A.as"], &TyperOptions { strict: true, ..opts() }).ok();
 }
@@ -550,7 +550,7 @@ fn return_without_value_in_a_function_returning_something() {
 #[test]
 fn class_not_found_in_an_annotation() {
     let a = "class A {\n    function f():Void {\n        var s:Segment;\n    }\n}\n";
-    let expected = format!("A.as:{} : type error class not found : Segment", chars(a, 3, "var s:Segment"));
+    let expected = format!("A.as:{} : type error class not found : Segment", chars(a, 3, "var s"));
     assert_eq!(error_of(&[("A.as", a)]), expected);
 }
 
@@ -558,8 +558,19 @@ fn class_not_found_in_an_annotation() {
 fn class_name_must_match_the_file() {
     let a = "class A {\n    var b:B;\n}\n";
     let b = "class C {\n}\n";
-    let expected = format!("B.as:{} : type error class name mistake : should be B", chars(b, 1, "C"));
-    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+    // MTASC reports it over the class body.
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), "B.as:1: lines 1-2 : type error class name mistake : should be B");
+}
+
+#[test]
+fn a_file_holds_one_class() {
+    let a = "class A {\n    var b:B;\n}\n";
+    let two = "class B {\n}\nclass C {\n}\n";
+    assert_eq!(error_of(&[("A.as", a), ("B.as", two)]), "B.as:3: lines 3-4 : type error class name mistake : should be B");
+    let twice = "class B {\n}\nclass B {\n}\n";
+    assert_eq!(error_of(&[("A.as", a), ("B.as", twice)]), "B.as:3: lines 3-4 : type error Cannot declare several classes in same file");
+    let root = "class A {\n}\nclass C {\n}\n";
+    assert_eq!(error_of(&[("A.as", root)]), "A.as:3: lines 3-4 : type error Cannot declare several classes in same file");
 }
 
 #[test]
@@ -772,11 +783,12 @@ fn implementing_a_class_or_extending_an_interface() {
     let i = "interface I {\n}\n";
     let b = "class B {\n}\n";
     let a = "class A implements B {\n}\n";
-    let expected = format!("A.as:{} : type error Cannot implements a class", chars(a, 1, "B"));
-    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), expected);
+    // MTASC reports these over the class body.
+    assert_eq!(error_of(&[("A.as", a), ("B.as", b)]), "A.as:1: lines 1-2 : type error Cannot implements a class");
     let a = "class A extends I {\n}\n";
-    let expected = format!("A.as:{} : type error Cannot extends an interface", chars(a, 1, "I"));
-    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), expected);
+    assert_eq!(error_of(&[("A.as", a), ("I.as", i)]), "A.as:1: lines 1-2 : type error Cannot extends an interface");
+    let a = "class A extends Missing {\n}\n";
+    assert_eq!(error_of(&[("A.as", a)]), "A.as:1: lines 1-2 : type error class not found : Missing");
 }
 
 #[test]
