@@ -4,6 +4,11 @@ use std::process::ExitCode;
 
 use as2c::options::{usage, Options};
 
+// The compiler allocates many small, short-lived values (tokens, tree nodes, action
+// items): mimalloc serves them in a fraction of the system allocator's time.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let options = match Options::parse(&args) {

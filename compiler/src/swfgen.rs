@@ -141,7 +141,8 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
         None => Header::default_with_swf_version(version),
     };
     header.version = version;
-    header.compression = Compression::Zlib;
+    // Written uncompressed, then compressed here (see `zlib_compressed`).
+    header.compression = Compression::None;
     if let Some(spec) = plan.header {
         header.stage_size = Rectangle {
             x_min: Twips::ZERO,
@@ -163,7 +164,35 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
 
     let mut bytes = Vec::new();
     swf::write::write_swf_raw_tags(&header, &out, &mut bytes).map_err(|e| SwfError::Corrupt(e.to_string()))?;
-    Ok(bytes)
+    zlib_compressed(&bytes)
+}
+
+/// zlib's best level with its largest hash memory: on the examples and the real libraries
+/// the output is as small as miniz_oxide's best (within 0.05 %, smaller than MTASC's) in
+/// about half the time (figures: bench/README.md).
+const DEFLATE: zlib_rs::DeflateConfig = zlib_rs::DeflateConfig {
+    level: 9,
+    method: zlib_rs::Method::Deflated,
+    window_bits: 15,
+    mem_level: 9,
+    strategy: zlib_rs::Strategy::Default,
+};
+
+/// An uncompressed SWF (`FWS`) as a zlib one (`CWS`): the same 8-byte header, whose length
+/// stays the uncompressed one, then the rest deflated (deterministic: the same bytes in,
+/// the same bytes out).
+fn zlib_compressed(swf: &[u8]) -> Result<Vec<u8>, SwfError> {
+    let (head, body) = swf.split_at(8);
+    let mut out = vec![0; 8 + zlib_rs::compress_bound(body.len())];
+    let (compressed, code) = zlib_rs::compress_slice(&mut out[8..], body, DEFLATE);
+    if code != zlib_rs::ReturnCode::Ok {
+        return Err(SwfError::Corrupt(format!("deflate failed: {code:?}")));
+    }
+    let compressed_len = compressed.len();
+    out.truncate(8 + compressed_len);
+    out[..8].copy_from_slice(head);
+    out[0] = b'C';
+    Ok(out)
 }
 
 /// A new SWF: background colour, `frame` frames, classes in the last one.
