@@ -28,7 +28,8 @@ pub mod pool;
 pub mod scope;
 
 use crate::ast::{AccessorKind, FunctionMember, Member, TypePath};
-use crate::error::{Diagnostic, Phase, Pos, SourceMap};
+use crate::classpath::Excludes;
+use crate::error::{Diagnostic, Pos, SourceMap};
 use crate::options::{Options, TraceMode};
 use crate::swfgen::{ClassBlock, GROUP_EXPORT_NAME, MAIN_MARKER};
 use crate::tast::{TypedClass, TypedProgram};
@@ -48,24 +49,13 @@ pub struct CodegenOptions {
     pub trace: TraceMode,
     pub main: bool,
     pub group: bool,
-    /// `-exclude` entries: `a.b.C` or `a.b.*`.
-    pub excluded: Vec<String>,
+    /// `-exclude`: classes checked but not generated.
+    pub excluded: Excludes,
 }
 
 impl CodegenOptions {
-    pub fn from_options(opts: &Options, version: u8, excluded: Vec<String>) -> CodegenOptions {
+    pub fn from_options(opts: &Options, version: u8, excluded: Excludes) -> CodegenOptions {
         CodegenOptions { version, trace: opts.trace.clone(), main: opts.main, group: opts.group, excluded }
-    }
-
-    fn is_excluded(&self, path: &TypePath) -> bool {
-        let full = path.dotted();
-        self.excluded.iter().any(|entry| match entry.strip_suffix(".*") {
-            Some(package) => {
-                let dotted_package = path.package.join(".");
-                dotted_package == package || dotted_package.starts_with(&format!("{package}."))
-            }
-            None => *entry == full,
-        })
     }
 }
 
@@ -100,7 +90,7 @@ pub fn generate(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptio
     let classes: Vec<&TypedClass> = program
         .classes
         .iter()
-        .filter(|c| !c.module.class.is_intrinsic && !opts.is_excluded(&c.path))
+        .filter(|c| !c.module.class.is_intrinsic && !opts.excluded.contains(&c.path))
         .collect();
     let blocks = if opts.group { vec![group_block(&classes, sources, opts)?] } else { separate_blocks(&classes, sources, opts)? };
     let main = if opts.main { Some(main_block(program, sources, opts)?) } else { None };
@@ -166,7 +156,7 @@ fn finish_block(ctx: &BlockCtx, asm: &Assembler) -> Result<Vec<u8>, Diagnostic> 
 fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<String>>) -> Result<(), Diagnostic> {
     let decl = &class.module.class;
     let already_defined = gen.asm.new_label();
-    gen.push_class(&class.path);
+    gen.push_class(&class.path, false);
     gen.asm.action(Action::Not);
     gen.asm.action(Action::Not);
     gen.asm.jump_if(already_defined);
@@ -200,7 +190,7 @@ fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<S
     // Flash Player 6 has no ImplementsOp: the interfaces are not recorded at run time.
     if !class.interfaces.is_empty() && gen.ctx.opts.version >= 7 {
         for interface in &class.interfaces {
-            gen.push_class(interface);
+            gen.push_class(interface, false);
         }
         gen.asm.push(vec![PushValue::Int(class.interfaces.len() as i32), PushValue::Register(CLASS_REGISTER)]);
         gen.asm.action(Action::ImplementsOp);
@@ -281,7 +271,7 @@ fn inherit(gen: &mut FnGen, superclass: &TypePath) {
             push_name(gen, "prototype");
             gen.asm.action(Action::GetMember);
             push_name(gen, field);
-            gen.push_class(superclass);
+            gen.push_class(superclass, false);
             if of_prototype {
                 push_name(gen, "prototype");
                 gen.asm.action(Action::GetMember);
@@ -290,7 +280,7 @@ fn inherit(gen: &mut FnGen, superclass: &TypePath) {
         }
     } else {
         gen.asm.push_one(PushValue::Register(CLASS_REGISTER));
-        gen.push_class(superclass);
+        gen.push_class(superclass, false);
         gen.asm.action(Action::Extends);
     }
 }
@@ -377,7 +367,7 @@ fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions
     push_name(&mut gen, "this");
     gen.asm.action(Action::GetVariable);
     gen.asm.push_one(PushValue::Int(1));
-    gen.push_class(&main);
+    gen.push_class(&main, false);
     push_name(&mut gen, "main");
     gen.asm.action(Action::CallMethod);
     gen.asm.action(Action::Pop);
@@ -385,22 +375,11 @@ fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions
     finish_block(&ctx, &asm)
 }
 
-/// The typer's main class, or the one class with a `static function main`.
+/// The typer's main class, or else the first class with a `static function main`.
 fn find_main(program: &TypedProgram) -> Result<TypePath, Diagnostic> {
-    if let Some(main) = &program.main_class {
-        return Ok(main.clone());
-    }
-    let with_main: Vec<&TypedClass> = program
-        .classes
-        .iter()
-        .filter(|c| {
-            c.module.class.members.iter().any(|m| matches!(m, Member::Function(f) if f.is_static && f.name == "main" && f.kind == AccessorKind::Normal && f.func.body.is_some()))
-        })
-        .collect();
-    match with_main.as_slice() {
-        [] => Err(Diagnostic::plain("Main entry point not found")),
-        [one] => Ok(one.path.clone()),
-        [a, b, ..] => Err(Diagnostic { phase: Phase::Plain, message: format!("Duplicate main entry point : {} and {}", a.path.dotted(), b.path.dotted()), pos: None, warning: false }),
+    match &program.main_class {
+        Some(main) => Ok(main.clone()),
+        None => crate::tast::find_main(program.classes.iter().map(|c| (&c.path, &c.module.class))),
     }
 }
 

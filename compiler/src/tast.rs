@@ -5,17 +5,21 @@
 //! resolved, a [`Binding`] keyed by the node's [`NodeId`]. A `Field` node whose whole
 //! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
-use crate::ast::{Module, NodeId, TypePath};
-use crate::error::FileId;
+use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
+use crate::error::{Diagnostic, FileId};
 
 /// What a name in an expression refers to.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Binding {
     /// A parameter or `var` of the enclosing function, or of a function enclosing it
-    /// (a closure's captured variable). Flash 8 scopes a `var` to its whole function.
+    /// (a closure's captured variable): live there, or (Flash 8's leniency, warned) one
+    /// whose block has ended when the name means nothing else.
     Local(String),
+    /// Inside `with`, a name the `with` object may hold: looked up by name through the
+    /// scope chain at run time, the object first.
+    With(String),
     /// An instance member of the current class or an ancestor, intrinsic ones included
     /// (`seg0`, `_xmouse`, `onEnterFrame`): compiled as `this.name`.
     Member(String),
@@ -54,6 +58,9 @@ pub struct TypedClass {
     /// `__set__name` (its `Class.is_getset`, which looks no further up).
     pub super_accessors: Vec<String>,
     pub bindings: HashMap<NodeId, Binding>,
+    /// Class and static references whose first package name is a live local there: MTASC
+    /// reaches them through `_global`.
+    pub package_hidden: HashSet<NodeId>,
     /// Types of the expressions the typer typed, where the code generator may care.
     pub types: HashMap<NodeId, Type>,
 }
@@ -65,4 +72,25 @@ pub struct TypedProgram {
     pub classes: Vec<TypedClass>,
     /// With `-main`: the class whose `static function main` is called from the frame.
     pub main_class: Option<TypePath>,
+}
+
+/// MTASC's entry point for `-main`: the first of `classes` (in generation order) declaring
+/// `static function main` with a body; a second one is an error.
+pub fn find_main<'a>(classes: impl IntoIterator<Item = (&'a TypePath, &'a ClassDecl)>) -> Result<TypePath, Diagnostic> {
+    let declares_main = |class: &ClassDecl| {
+        class.members.iter().any(|m| {
+            matches!(m, Member::Function(f) if f.name == "main" && f.is_static && f.kind == AccessorKind::Normal && f.func.body.is_some())
+        })
+    };
+    let mut found: Option<&TypePath> = None;
+    for (path, class) in classes {
+        if !declares_main(class) {
+            continue;
+        }
+        if let Some(first) = found {
+            return Err(Diagnostic::plain(format!("Duplicate main entry point : {} and {}", first.dotted(), path.dotted())));
+        }
+        found = Some(path);
+    }
+    found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
 }
