@@ -51,11 +51,20 @@ pub struct CodegenOptions {
     pub group: bool,
     /// `-exclude`: classes checked but not generated.
     pub excluded: Excludes,
+    /// Threads generating classes side by side (the output is the same for any number).
+    pub threads: usize,
 }
 
 impl CodegenOptions {
     pub fn from_options(opts: &Options, version: u8, excluded: Excludes) -> CodegenOptions {
-        CodegenOptions { version, trace: opts.trace.clone(), main: opts.main, group: opts.group, excluded }
+        CodegenOptions {
+            version,
+            trace: opts.trace.clone(),
+            main: opts.main,
+            group: opts.group,
+            excluded,
+            threads: crate::parallel::default_threads(),
+        }
     }
 }
 
@@ -97,18 +106,18 @@ pub fn generate(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptio
     Ok(Generated { classes: blocks, main })
 }
 
+/// One block per class, each with its own constant pool: independent, so generated in
+/// parallel; the first error in class order is the one reported, as when generated in turn.
 fn separate_blocks(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptions) -> Result<Vec<ClassBlock>, Diagnostic> {
-    classes
-        .iter()
-        .map(|class| {
-            let mut ctx = BlockCtx { pool: ConstantPool::new(), opts, sources, class };
-            let mut gen = FnGen::top_level(&mut ctx);
-            class_code(&mut gen, class, &mut Vec::new())?;
-            let asm = std::mem::take(&mut gen.asm);
-            let actions = finish_block(&ctx, &asm)?;
-            Ok(ClassBlock { export_name: format!("__Packages.{}", class.path.dotted()), actions })
-        })
-        .collect()
+    let class_block = |class: &&TypedClass| {
+        let mut ctx = BlockCtx { pool: ConstantPool::new(), opts, sources, class };
+        let mut gen = FnGen::top_level(&mut ctx);
+        class_code(&mut gen, class, &mut Vec::new())?;
+        let asm = std::mem::take(&mut gen.asm);
+        let actions = finish_block(&ctx, &asm)?;
+        Ok(ClassBlock { export_name: format!("__Packages.{}", class.path.dotted()), actions })
+    };
+    crate::parallel::map_in_order(classes, opts.threads, class_block).into_iter().collect()
 }
 
 fn group_block(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptions) -> Result<ClassBlock, Diagnostic> {

@@ -19,6 +19,7 @@ pub mod codegen;
 pub mod swfgen;
 pub mod options;
 pub mod stack;
+pub mod parallel;
 
 use std::path::PathBuf;
 use std::time::Instant;

@@ -18,18 +18,24 @@ pub fn deep<R: Send>(work: impl FnOnce() -> R + Send) -> R {
     if ON_DEEP_STACK.with(Cell::get) {
         return work();
     }
-    std::thread::scope(|scope| {
-        let worker = std::thread::Builder::new()
-            .stack_size(DEEP_STACK_BYTES)
-            .spawn_scoped(scope, || {
-                ON_DEEP_STACK.with(|flag| flag.set(true));
-                work()
-            })
-            .expect("cannot start the compiler thread");
-        match worker.join() {
-            Ok(result) => result,
-            // A panic is a bug: let it surface as one, not as a wrong answer.
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
+    std::thread::scope(|scope| match spawn_deep(scope, work).join() {
+        Ok(result) => result,
+        // A panic is a bug: let it surface as one, not as a wrong answer.
+        Err(panic) => std::panic::resume_unwind(panic),
     })
+}
+
+/// A scoped thread with a deep stack, running `work` (the compiler's thread, and the
+/// workers of [`crate::parallel`]).
+pub fn spawn_deep<'scope, R: Send + 'scope>(
+    scope: &'scope std::thread::Scope<'scope, '_>,
+    work: impl FnOnce() -> R + Send + 'scope,
+) -> std::thread::ScopedJoinHandle<'scope, R> {
+    std::thread::Builder::new()
+        .stack_size(DEEP_STACK_BYTES)
+        .spawn_scoped(scope, || {
+            ON_DEEP_STACK.with(|flag| flag.set(true));
+            work()
+        })
+        .expect("cannot start a compiler thread")
 }

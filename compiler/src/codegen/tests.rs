@@ -142,7 +142,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
 }
 
 fn options() -> CodegenOptions {
-    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default() }
+    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default(), threads: 1 }
 }
 
 fn sources() -> SourceMap {
