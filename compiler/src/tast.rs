@@ -46,7 +46,8 @@ pub enum Type {
 #[derive(Clone, Debug)]
 pub struct TypedClass {
     pub file: FileId,
-    pub module: Module,
+    /// The syntax tree, shared with the typer rather than copied.
+    pub module: Arc<Module>,
     /// Full path of the class itself.
     pub path: TypePath,
     /// Full path of the superclass (`None` for a root class, `Object` itself, interfaces).

@@ -281,7 +281,7 @@ impl<'a> Typer<'a> {
             let c = self.classes.get_mut(id);
             classes.push(TypedClass {
                 file: c.file,
-                module: (*c.module).clone(),
+                module: std::sync::Arc::clone(&c.module),
                 path: c.path.clone(),
                 superclass,
                 interfaces,

@@ -117,7 +117,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
     let path = path(dotted);
     TypedClass {
         file: FileId(0),
-        module: Module {
+        module: std::sync::Arc::new(Module {
             imports: Vec::new(),
             class: ClassDecl {
                 path: path.clone(),
@@ -130,7 +130,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
                 pos: p(),
                 name_pos: p(),
             },
-        },
+        }),
         path,
         superclass: superclass.map(self::path),
         interfaces: Vec::new(),

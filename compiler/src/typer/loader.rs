@@ -2,7 +2,7 @@
 //! class's fields from its member signatures, and the interface check.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
-use std::rc::Rc;
+use std::sync::Arc;
 
 use super::types::{ClassId, ClassInfo, Field, ImportPath, ImportWild, Imports, Ty};
 use super::{Pending, Typer, R};
@@ -93,7 +93,7 @@ impl<'a> Typer<'a> {
             bindings: HashMap::new(),
             package_hidden: HashSet::new(),
             types: HashMap::new(),
-            module: Rc::new(module),
+            module: Arc::new(module),
         };
         let id = self.classes.insert(info);
         let saved = std::mem::replace(&mut self.current, id);

@@ -1,7 +1,7 @@
 //! The typer's own view of types and classes, with MTASC's subtyping rules.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
-use std::rc::Rc;
+use std::sync::Arc;
 
 use crate::ast::{Module, NodeId, TypePath};
 use crate::error::{FileId, Pos};
@@ -64,7 +64,7 @@ impl Imports {
 pub struct ClassInfo {
     pub path: TypePath,
     pub file: FileId,
-    pub module: Rc<Module>,
+    pub module: Arc<Module>,
     pub intrinsic: bool,
     pub interface: bool,
     pub dynamic: bool,
