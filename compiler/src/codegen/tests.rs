@@ -117,7 +117,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
     let path = path(dotted);
     TypedClass {
         file: FileId(0),
-        module: Module {
+        module: std::sync::Arc::new(Module {
             imports: Vec::new(),
             class: ClassDecl {
                 path: path.clone(),
@@ -134,7 +134,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
             more_classes: Vec::new(),
             bad_escapes: Vec::new(),
             warnings: Vec::new(),
-        },
+        }),
         path,
         superclass: superclass.map(self::path),
         interfaces: Vec::new(),
@@ -146,7 +146,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
 }
 
 fn options() -> CodegenOptions {
-    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default() }
+    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default(), threads: 1 }
 }
 
 fn sources() -> SourceMap {
