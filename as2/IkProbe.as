@@ -7,7 +7,12 @@
  * 1. Turns parameters into Numbers. FlashVars (numSegments=5, segLength=80,
  *    grav, bounce, vx, vy, ...) arrive on the root timeline as strings; every
  *    string property that reads as a number becomes that Number, so the
- *    example's arithmetic works on it as on its own variables.
+ *    example's arithmetic works on it as on its own variables. The book's
+ *    variables in limits() keep to the bounds the page gives them: a value
+ *    outside is brought to the nearest bound, a count to a whole number, and a
+ *    value that is not a finite number is deleted, so the example's own value
+ *    stands. Each of these is trace()d. So a movie played on its own, with any
+ *    FlashVars, cannot be made to attach a million segments.
  *
  * 2. Adds segments. If mc.numSegments is larger than the number of clips
  *    seg0, seg1, ... on stage, it attaches the missing ones from the library
@@ -56,11 +61,33 @@ class IkProbe
         flash.external.ExternalInterface.addCallback(CALLBACK_NAME, null, IkProbe.snapshot);
     }
 
+    // The book's variables a FlashVar may set, with the kinds and bounds of the
+    // page's table, web/parameters.js (tests/unit/parameters.test.js checks
+    // that the two agree).
+    static function limits():Array
+    {
+        return [
+            {name: "numSegments", kind: "integer", min: 1, max: 200},
+            {name: "segLength", kind: "number", min: 5, max: 200},
+            {name: "vx", kind: "number", min: -30, max: 30},
+            {name: "vy", kind: "number", min: -30, max: 30},
+            {name: "grav", kind: "number", min: -2, max: 2},
+            {name: "bounce", kind: "number", min: -1.5, max: 0}
+        ];
+    }
+
     static function numbersFromFlashVars(mc:MovieClip):Void
     {
+        var limits:Array = IkProbe.limits();
+        var limited:Object = new Object();
+        for (var i:Number = 0; i < limits.length; i++)
+        {
+            limited[limits[i].name] = true;
+            keepWithin(mc, limits[i]);
+        }
         for (var name in mc)
         {
-            if (typeof(mc[name]) == "string")
+            if (limited[name] != true && typeof(mc[name]) == "string")
             {
                 var text:String = mc[name];
                 if (text.length > 0 && !isNaN(Number(text)))
@@ -69,6 +96,54 @@ class IkProbe
                 }
             }
         }
+    }
+
+    // Makes the FlashVar limit.name a Number within the limit, or deletes it.
+    static function keepWithin(mc:MovieClip, limit:Object):Void
+    {
+        var name:String = limit.name;
+        if (typeof(mc[name]) != "string")
+        {
+            return;
+        }
+        var value:Number = Number(mc[name]);
+        var text:String = shown(mc[name]);
+        if (text.length == 0 || !isFinite(value))
+        {
+            delete mc[name];
+            refuse(name + " \"" + text + "\" is not a finite number: ignored");
+            return;
+        }
+        var whole:Number = limit.kind == "integer" ? Math.round(value) : value;
+        if (whole < limit.min)
+        {
+            mc[name] = limit.min;
+            refuse(name + " " + text + " is below " + limit.min + ": using " + limit.min);
+        }
+        else if (whole > limit.max)
+        {
+            mc[name] = limit.max;
+            refuse(name + " " + text + " is above " + limit.max + ": using " + limit.max);
+        }
+        else
+        {
+            mc[name] = whole;
+            if (whole != value)
+            {
+                refuse(name + " " + text + " is not a whole number: using " + whole);
+            }
+        }
+    }
+
+    // A FlashVar as the trace shows it: a long one is cut.
+    static function shown(text:String):String
+    {
+        return text.length > 40 ? text.substr(0, 40) + "..." : text;
+    }
+
+    static function refuse(what:String):Void
+    {
+        trace("IkProbe: FlashVar " + what);
     }
 
     static function countSegments(mc:MovieClip):Number

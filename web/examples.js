@@ -5,13 +5,12 @@
 //   "drag"    – a chain pulled by its free end; no fixed base, no reach target
 //   "reach"   – the chapter's reaching method: tx, ty handed up the chain to a fixed base
 //   "cosines" – two segments solved with the law of cosines from a fixed base (seg1)
-// params are the book's variables that a movie reads from FlashVars; defaults are the book's values.
+// params are the book's variables that a movie reads from FlashVars, from the table in parameters.js.
 // segLength is what the overlays use for a segment's length when an example has no such variable.
 
-export const STAGE = Object.freeze({ width: 550, height: 400, fps: 24 });
+import { parametersOf } from "./parameters.js";
 
-const segLengthParam = (book) => ({ name: "segLength", label: "segLength", default: book, min: 5, max: 200, step: 1 });
-const numSegmentsParam = (book, max = 60) => ({ name: "numSegments", label: "numSegments", default: book, min: 1, max, step: 1 });
+export const STAGE = Object.freeze({ width: 550, height: 400, fps: 24 });
 
 export const PARTS = [
   "Reaching and dragging single segments",
@@ -20,86 +19,82 @@ export const PARTS = [
   "Using the standard inverse kinematics method",
 ];
 
-export const EXAMPLES = [
+const CATALOGUE = [
   {
     name: "ch14_01", className: "Ch14_01", part: PARTS[0],
     section: "Reaching with a single segment", figure: "14-1",
     description: "One segment pivots on its fixed end and turns to point at the mouse with Math.atan2.",
-    kind: "rotate", segLength: 120, params: [],
+    kind: "rotate", segLength: 120,
   },
   {
     name: "ch14_02", className: "Ch14_02", part: PARTS[0],
     section: "Dragging with a single segment", figure: null,
     description: "The segment turns toward the mouse and then moves so its far pivot sits right on the pointer.",
-    kind: "drag", params: [segLengthParam(120)],
+    kind: "drag",
   },
   {
     name: "drag_two_segments_inline", className: "DragTwoSegmentsInline", part: PARTS[1],
     section: "Dragging two segments", figure: null, variant: "copy-and-paste listing",
     description: "Two half-size segments: the second is dragged to the first with a pasted copy of the same code.",
-    kind: "drag", params: [segLengthParam(60)],
+    kind: "drag",
   },
   {
     name: "ch14_03", className: "Ch14_03", part: PARTS[1],
     section: "Dragging two segments", figure: null, variant: "the drag function",
     description: "The duplicated block becomes drag(seg, x, y): seg0 follows the mouse, seg1 follows seg0.",
-    kind: "drag", params: [segLengthParam(60)],
+    kind: "drag",
   },
   {
     name: "ch14_04", className: "Ch14_04", part: PARTS[1],
     section: "Dragging more segments", figure: "14-2",
     description: "Six segments, each dragged by a for loop onto the pivot of the one before it.",
-    kind: "drag", params: [segLengthParam(60)],
+    kind: "drag",
   },
   {
     name: "ch14_05", className: "Ch14_05", part: PARTS[1],
     section: "Dragging more segments", figure: "14-3", variant: "50 segments",
     description: "The same drag loop over fifty small segments attached at run time: a long, supple chain.",
-    kind: "drag", params: [numSegmentsParam(50, 200), segLengthParam(24)],
+    kind: "drag",
   },
   {
     name: "ch14_06", className: "Ch14_06", part: PARTS[2],
     section: "Reaching for the mouse", figure: "14-4",
     description: "seg0 turns to the mouse, its wished-for position tx, ty becomes seg1's target, then seg0 is put back on seg1's end.",
-    kind: "reach", params: [segLengthParam(60)],
+    kind: "reach",
   },
   {
     name: "reach_with_reach_function", className: "ReachWithReachFunction", part: PARTS[2],
     section: "Reaching for the mouse", figure: null, variant: "the reach() function",
     description: "The turning code moves into reach(seg, x, y), which returns the next target {tx, ty} for a loop to pass on.",
-    kind: "reach", params: [numSegmentsParam(2), segLengthParam(60)],
+    kind: "reach",
   },
   {
     name: "ch14_07", className: "Ch14_07", part: PARTS[2],
     section: "Reaching for the mouse", figure: "14-5", variant: "reach() and position()",
     description: "reach() climbs from the free end to the base, position() walks back down: an arm of any length.",
-    kind: "reach", params: [numSegmentsParam(2), segLengthParam(60)],
+    kind: "reach",
   },
   {
     name: "ch14_08", className: "Ch14_08", part: PARTS[2],
     section: "Reaching for an object · Adding some interaction", figure: "14-6",
     description: "The arm reaches for a bouncing ball instead of the mouse and flicks it upward whenever its tip touches it.",
     kind: "reach", target: "ball",
-    params: [
-      numSegmentsParam(2), segLengthParam(60),
-      { name: "vx", label: "vx", default: 5, min: -30, max: 30, step: 0.5 },
-      { name: "grav", label: "grav", default: 0.5, min: -2, max: 2, step: 0.05 },
-      { name: "bounce", label: "bounce", default: -0.9, min: -1.5, max: 0, step: 0.05 },
-    ],
   },
   {
     name: "ch14_09", className: "Ch14_09", part: PARTS[3],
     section: "ActionScripting the law of cosines", figure: "14-7 – 14-9",
     description: "Sides a, b, c and angles B, C, D, E of the triangle place both segments exactly; the elbow bends one way.",
-    kind: "cosines", params: [segLengthParam(60)],
+    kind: "cosines",
   },
   {
     name: "law_of_cosines_bend_other", className: "LawOfCosinesBendOther", part: PARTS[3],
     section: "ActionScripting the law of cosines", figure: null, variant: "bending the other way",
     description: "The same triangle with B and C subtracted instead of added, so the elbow bends the opposite way.",
-    kind: "cosines", params: [segLengthParam(60)],
+    kind: "cosines",
   },
 ];
+
+export const EXAMPLES = CATALOGUE.map((example) => ({ ...example, params: parametersOf(example.name) }));
 
 // Suggested side-by-side pairs for the comparison view.
 export const COMPARISONS = [

@@ -2,6 +2,7 @@
 
 import { EXAMPLES, bookSegLength, compareUrl, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
 import { el, query, showFailure } from "./dom.js";
+import { checkQuery, shown } from "/web/parameters.js";
 import { createControls } from "./controls.js";
 import { segmentEnd } from "./geometry.js";
 import { createMovieView } from "./movie-view.js";
@@ -76,10 +77,14 @@ async function main() {
   const app = document.getElementById("app");
   const unknown = [names.a, names.b].filter((name, index) => !examples[index]);
   if (unknown.length) {
-    showFailure(app, `No example named ${unknown.map((name) => `"${name}"`).join(" or ")}`,
+    showFailure(app, `No example named ${unknown.map((name) => JSON.stringify(shown(name))).join(" or ")}`,
       `Known examples: ${EXAMPLES.map((example) => example.name).join(", ")}.`);
     return;
   }
+  // The view takes no parameters: a name it does not read, or a or b given twice, is said above it.
+  const { notices } = checkQuery([], location.search, { pageKeys: ["a", "b"], owner: "the side-by-side view", listed: ["a", "b"] });
+  document.querySelector(".compare-bar").after(el("ul", { id: "page-notices", class: "notices", role: "status",
+    hidden: notices.length === 0 }, notices.map((text) => el("li", { text }))));
   pageClock();
   document.title = `${names.a} ↔ ${names.b} · Chapter 14`;
   document.getElementById("pickers").replaceChildren(

@@ -6,9 +6,17 @@ import { createControls } from "./controls.js";
 import { overlaysFor } from "./geometry.js";
 import { STYLE } from "./overlay.js";
 import { createMovieView } from "./movie-view.js";
-import { createParamsForm, flashvarsFor, paramsFromSearch, searchWith } from "./params.js";
+import { createParamsForm, flashvarsFor, searchWith } from "./params.js";
+import { checkQuery, checkValue, shown } from "/web/parameters.js";
 import { showSource } from "./source.js";
+import { DEFAULT_TIMEOUT_MS } from "./stage.js";
 import { createTransport, pageClock } from "./transport.js";
+
+// The page's own options in its URL, beside name= and the example's parameters.
+const PAGE_KEYS = ["name", "paused", "timeout"];
+// ?timeout=ms: how long a load may take before the page says it failed (the tests shorten it).
+const TIMEOUT_OPTION = { name: "timeout", kind: "integer", min: 100, max: 120000, default: DEFAULT_TIMEOUT_MS,
+  defaultOf: "the page's" };
 
 const OVERLAY_LAYERS = [
   { name: "joints", label: "joints", color: STYLE.joint },
@@ -56,9 +64,13 @@ function lengthFor(example, values) {
   return values.segLength ?? bookSegLength(example);
 }
 
-function timeoutFromQuery() {
-  const ms = Number(query("timeout"));
-  return Number.isFinite(ms) && ms > 0 ? ms : undefined;
+// The example's parameters and the page's timeout from the URL, with a notice for each value not
+// taken as given.
+function readUrl(example) {
+  const { values, notices } = checkQuery(example.params, location.search, { pageKeys: PAGE_KEYS, owner: example.name });
+  const timeoutText = query("timeout");
+  const timeout = timeoutText === null ? { value: TIMEOUT_OPTION.default, notice: null } : checkValue(TIMEOUT_OPTION, timeoutText);
+  return { values, timeoutMs: timeout.value, notices: timeout.notice ? [...notices, timeout.notice] : notices };
 }
 
 async function main() {
@@ -66,7 +78,7 @@ async function main() {
   const app = document.getElementById("app");
   if (!example) {
     const names = EXAMPLES.map((entry) => entry.name).join(", ");
-    showFailure(app, `No example named "${query("name") ?? ""}"`, `Known examples: ${names}.`);
+    showFailure(app, `No example named ${JSON.stringify(shown(query("name") ?? ""))}`, `Known examples: ${names}.`);
     return;
   }
   pageClock();
@@ -76,7 +88,8 @@ async function main() {
   renderOverlayToggles(document.getElementById("overlay-toggles"), example, view);
   showSource(document.getElementById("source"), example.className);
 
-  let values = paramsFromSearch(example.params, location.search);
+  const url = readUrl(example);
+  let values = url.values;
   const transport = createTransport([view], {
     onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
     onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
@@ -93,7 +106,7 @@ async function main() {
     controls.setFrame("frame –");
     if (playing) transport.play(); else await transport.pause();
     try {
-      await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: timeoutFromQuery(),
+      await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: url.timeoutMs,
         length: lengthFor(example, values) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
@@ -104,7 +117,7 @@ async function main() {
     }
   }
 
-  createParamsForm(document.getElementById("params-slot"), example.params, values, (next) => {
+  createParamsForm(document.getElementById("params-slot"), example.params, values, url.notices, (next) => {
     values = next;
     history.replaceState(null, "", searchWith(example.params, values, location.search));
     start();

@@ -1,18 +1,10 @@
-// Parameter controls: the book's variables an example reads from FlashVars. The page URL holds the
-// current values so a setting can be shared; only values that differ from the book's go to FlashVars.
+// Parameter controls: the book's variables an example reads from FlashVars (web/parameters.js). The page
+// URL holds the current values so a setting can be shared; only values that differ from the book's go
+// to FlashVars. A value from the URL or the form goes through the same bounds (checkValue); what was
+// not taken as given is said in the notices beside the form.
 
 import { el } from "./dom.js";
-
-export function paramsFromSearch(params, search) {
-  const query = new URLSearchParams(search);
-  const values = {};
-  for (const param of params) {
-    const raw = query.get(param.name);
-    const number = raw === null || raw.trim() === "" ? NaN : Number(raw);
-    values[param.name] = Number.isFinite(number) ? number : param.default;
-  }
-  return values;
-}
+import { checkValue } from "/web/parameters.js";
 
 export function flashvarsFor(params, values) {
   const flashvars = {};
@@ -31,10 +23,16 @@ export function searchWith(params, values, search) {
   return `?${query}`;
 }
 
-// Builds the form; onApply(values) is called with the new values when the reader applies them.
-export function createParamsForm(container, params, values, onApply) {
+function noticeList(notices) {
+  return el("ul", { id: "param-notices", class: "notices", role: "status", hidden: notices.length === 0 },
+    notices.map((text) => el("li", { text })));
+}
+
+// Builds the form beside the notices about the URL's values; onApply(values) is called with the new
+// values when the reader applies them.
+export function createParamsForm(container, params, values, notices, onApply) {
   if (params.length === 0) {
-    container.replaceChildren(el("p", { class: "muted", text: "This listing has no variables to change." }));
+    container.replaceChildren(noticeList(notices), el("p", { class: "muted", text: "This listing has no variables to change." }));
     return;
   }
   const inputs = params.map((param) => el("input", {
@@ -43,16 +41,19 @@ export function createParamsForm(container, params, values, onApply) {
   }));
   const fields = params.map((param, index) => el("label", { class: "param", for: `param-${param.name}` },
     el("code", { text: param.name }), inputs[index],
-    el("span", { class: "muted", text: `book: ${param.default}` })));
-  const read = () => Object.fromEntries(params.map((param, index) => {
-    const number = Number(inputs[index].value);
-    return [param.name, Number.isFinite(number) && inputs[index].value !== "" ? number : param.default];
-  }));
-  const form = el("form", { class: "params", id: "params" }, fields,
+    el("span", { class: "muted", text: `book: ${param.default} · ${param.min} to ${param.max}` })));
+  // The browser's own validation would silently refuse to submit; checkValue says what it changed.
+  const apply = () => {
+    const checked = params.map((param, index) => checkValue(param, inputs[index].value));
+    checked.forEach(({ value }, index) => { inputs[index].value = value; });
+    container.querySelector("#param-notices").replaceWith(noticeList(checked.map(({ notice }) => notice).filter(Boolean)));
+    onApply(Object.fromEntries(params.map((param, index) => [param.name, checked[index].value])));
+  };
+  const form = el("form", { class: "params", id: "params", novalidate: true }, fields,
     el("div", { class: "param-buttons" },
       el("button", { type: "submit", id: "apply-params", text: "Apply (reloads the movie)" }),
       el("button", { type: "button", id: "book-params", text: "Book values",
-        onclick: () => { params.forEach((param, index) => { inputs[index].value = param.default; }); onApply(read()); } })));
-  form.addEventListener("submit", (event) => { event.preventDefault(); onApply(read()); });
-  container.replaceChildren(form);
+        onclick: () => { params.forEach((param, index) => { inputs[index].value = param.default; }); apply(); } })));
+  form.addEventListener("submit", (event) => { event.preventDefault(); apply(); });
+  container.replaceChildren(noticeList(notices), form);
 }
