@@ -1,6 +1,6 @@
 // The compiler's conformance suite, played in Ruffle at every SWF version as2c writes.
 // For each tests/conformance/<name>/ (Main.as + expected.txt) and each version V in 6, 7, 8:
-//   target/release/as2c -header 100:100:24 -main -version V \
+//   as2c -header 100:100:24 -main -version V \
 //     -cp tests/conformance/<name> -out <tmp>/<name>.swfV.swf Main.as
 // then play it and compare its trace() lines with the expected lines, line for line.
 //
@@ -20,13 +20,22 @@ import { fileURLToPath } from "node:url";
 import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepTime, traces } from "./helpers.js";
 
 const ROOT = fileURLToPath(new URL("../..", import.meta.url));
-const AS2C = path.join(ROOT, "target/release/as2c");
+const AS2C = as2cPath();
 const SUITE = path.join(ROOT, "tests/conformance");
 const VERSIONS = [6, 7, 8];
 const FRAME_MS = 1000 / 24;
 // Most cases trace on frame 1; some wait for onEnterFrame or intervals.
 const MAX_FRAMES = 48;
 const QUIET_FRAMES = 6;
+
+// as2c where cargo put it: AS2C when set (ant test sets it), else cargo's target directory
+// (CARGO_TARGET_DIR and .cargo/config.toml count), else target/.
+function as2cPath() {
+  if (process.env.AS2C) return process.env.AS2C;
+  const metadata = spawnSync("cargo", ["metadata", "--format-version", "1", "--no-deps"], { cwd: ROOT, encoding: "utf8" });
+  const targetDir = metadata.status === 0 ? JSON.parse(metadata.stdout).target_directory : path.join(ROOT, "target");
+  return path.join(targetDir, "release", "as2c");
+}
 
 function listCases() {
   if (!fs.existsSync(SUITE)) return [];
@@ -131,7 +140,7 @@ test.describe("conformance suite in Ruffle", () => {
       const refusal = refusalFile(name, version);
       const title = refusal ? `${name} (SWF ${version}, refused)` : `${name} (SWF ${version})`;
       test(title, async ({ page }) => {
-        test.skip(!haveCompiler, `target/release/as2c is not built (cargo build --release -p as2c)`);
+        test.skip(!haveCompiler, `${AS2C} is not built (cargo build --release --locked -p as2c)`);
         const result = compiled.get(`${name}@${version}`);
         if (refusal) expectRefused(name, version, result, refusal);
         else await playAndCompare(page, name, version, result);
