@@ -3,13 +3,16 @@
 //
 // Options: SWF_DIR (default "swf") is the directory whose SWFs are tested,
 // e.g. SWF_DIR=/tmp/mtasc-build npx playwright test; PW_PORT (default 47331) is
-// the test server's port, for two suites running side by side.
+// the test server's port, for two suites running side by side; WORKERS (default
+// 2, one per core) is how many browsers run tests at once, WORKERS=1 one test
+// at a time on a loaded machine.
 import fs from "node:fs";
 import path from "node:path";
 import { defineConfig } from "@playwright/test";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
 const PORT = Number(process.env.PW_PORT || 47331);
+const WORKERS = Number(process.env.WORKERS || 2);
 const swfDir = path.resolve(process.env.SWF_DIR || "swf");
 
 // Flags Chromium needs to run as root here without reaching for the network.
@@ -28,9 +31,10 @@ if (fs.existsSync(SYSTEM_CHROMIUM)) launchOptions.executablePath = SYSTEM_CHROMI
 
 export default defineConfig({
   testDir: "tests/browser",
-  // Two shared cores: one browser, tests one after another.
-  workers: 1,
-  fullyParallel: false,
+  // Each worker has its own browser; they share the one static server. Every test opens its own
+  // page and steps its own movie, so any test may run beside any other.
+  workers: WORKERS,
+  fullyParallel: true,
   timeout: 120_000,
   reporter: process.env.CI ? [["list"]] : [["list"]],
   snapshotPathTemplate: "{testDir}/__screenshots__/{arg}{ext}",

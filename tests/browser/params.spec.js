@@ -10,10 +10,10 @@ import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepFrame, trac
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
-// script. The movie itself then starts in a second or two on an idle machine, in up to a minute on a
-// crowded one.
-const ANSWER_MS = 15000;
-const MOVIE_MS = 60000;
+// script; the movie then starts. On an idle machine each takes a second or two; the bounds leave room
+// for a machine crowded with other builds, and each opening prints how long it took.
+const ANSWER_MS = 30000;
+const MOVIE_MS = 90000;
 test.describe.configure({ timeout: 240_000 });
 
 // Opens a page: it must answer (what answered(page) finds is visible, and script runs) within
@@ -26,6 +26,7 @@ async function openWithin(page, url, answered) {
   const took = Date.now() - started;
   expect(took, `${url} answered after ${took} ms`).toBeLessThan(ANSWER_MS);
   if (answered !== failure) await expect(readyStage(page)).toBeVisible({ timeout: MOVIE_MS });
+  console.log(`${url.slice(0, 100)}: answered in ${took} ms, movie ${answered === failure ? "not played" : `ready in ${Date.now() - started} ms`}`);
 }
 
 const readyStage = (page) => page.locator(".stage[data-state=ready]").first();

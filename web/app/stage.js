@@ -56,7 +56,7 @@ export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAUL
   const url = swfUrl(name);
   await withTimeout(checkSwf(url), timeoutMs, () => new MovieLoadError(url, `no answer from the server in ${timeoutMs / 1000} s`));
   const loading = Promise.resolve()
-    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas" }))
+    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas", timeoutMs }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
   // loadMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,

@@ -9,6 +9,7 @@
 //     flashvars: { numSegments: 5 },  // object or "a=1&b=2"; values reach _root as strings
 //     renderer: "canvas",             // Ruffle's preferredRenderer ("canvas" unless told)
 //     waitForProbe: true,             // false for SWFs without IkProbe
+//     timeoutMs: 15000,               // how long Ruffle may take to start it, and the probe to register
 //     onTrace: (line) => {},          // optional; set as soon as Ruffle allows, so
 //                                     // frame 1's traces are seen too
 //   });
@@ -153,7 +154,8 @@ export function parseProbe(values) {
 }
 
 export async function loadMovie(container, url, options = {}) {
-  const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace } = options;
+  const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace,
+    timeoutMs = LOAD_TIMEOUT_MS } = options;
   await checkSwfReachable(url);
   const RufflePlayer = await loadRuffleScript();
   const player = RufflePlayer.newest().createPlayer();
@@ -165,8 +167,8 @@ export async function loadMovie(container, url, options = {}) {
   const metadataArrived = waitForEvent(
     player,
     "loadedmetadata",
-    LOAD_TIMEOUT_MS,
-    `loadMovie: Ruffle did not start ${url} within ${LOAD_TIMEOUT_MS} ms`,
+    timeoutMs,
+    `loadMovie: Ruffle did not start ${url} within ${timeoutMs} ms`,
   );
   await player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer) });
   // Ruffle keeps a trace observer only once load() has resolved.
@@ -177,12 +179,12 @@ export async function loadMovie(container, url, options = {}) {
   const frameRate = player.ruffle().metadata?.frameRate || 24;
   if (clock) clock.setFrameRate(frameRate);
 
-  const movie = makeMovie(player, url, clock, frameRate);
+  const movie = makeMovie(player, url, clock, frameRate, timeoutMs);
   if (waitForProbe) await movie.waitForProbe();
   return movie;
 }
 
-function makeMovie(player, url, clock, frameRate) {
+function makeMovie(player, url, clock, frameRate, timeoutMs) {
   const hasProbe = () => typeof player[PROBE_CALLBACK] === "function";
 
   function readProbe() {
@@ -199,8 +201,8 @@ function makeMovie(player, url, clock, frameRate) {
   async function waitForProbe() {
     const started = Date.now();
     while (!hasProbe()) {
-      if (Date.now() - started > LOAD_TIMEOUT_MS) {
-        throw new Error(`loadMovie: ${url} registered no IkProbe callback within ${LOAD_TIMEOUT_MS} ms`);
+      if (Date.now() - started > timeoutMs) {
+        throw new Error(`loadMovie: ${url} registered no IkProbe callback within ${timeoutMs} ms`);
       }
       if (clock && !clock.playing) clock.advance(clock.frameMs / 4);
       await nextTask();
