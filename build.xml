@@ -172,7 +172,14 @@
 
   <!-- The browser Ruffle plays in for the browser suite: Debian's Chromium, installed when run as root. -->
   <target name="chromium" description="Checks for Chromium (/usr/bin/chromium, or -Dchromium=...); installs Debian's with apt-get when run as root">
-    <available property="chromium.found" file="${chromium}"/>
+    <!-- Playwright's own browsers, when installed (npx playwright install chromium), serve as well. -->
+    <condition property="chromium.found">
+      <or>
+        <available file="${chromium}"/>
+        <available file="${env.PLAYWRIGHT_BROWSERS_PATH}" type="dir"/>
+        <available file="${user.home}/.cache/ms-playwright" type="dir"/>
+      </or>
+    </condition>
     <condition property="may.apt">
       <and><not><isset property="chromium.found"/></not><equals arg1="${user.name}" arg2="root"/></and>
     </condition>

@@ -32,6 +32,7 @@ function run(command, args, { cwd = ROOT, env = {}, path: pathDirs } = {}) {
   const fullEnv = { ...process.env, ...env, [INSIDE]: "1" };
   // Set by node --test for its children; the clone's own node --test would then run no files.
   delete fullEnv.NODE_TEST_CONTEXT;
+  for (const [name, value] of Object.entries(fullEnv)) if (value === undefined) delete fullEnv[name];
   if (pathDirs) fullEnv.PATH = pathDirs.join(":");
   const result = spawnSync(command, args, { cwd, env: fullEnv, encoding: "utf8", timeout: 600_000 });
   const output = `${result.stdout}${result.stderr}`;
@@ -205,7 +206,9 @@ test("without npm, ant play in a clone without node_modules says in one line wha
 });
 
 test("without Chromium and not root, the browser suite's set-up says in one line what to run", { skip }, () => {
-  const { status, output } = run("ant", ["chromium", `-Dchromium=${path.join(work, "no-chromium")}`, "-Duser.name=reader"]);
+  // Not root, and no Playwright browsers either (they would serve).
+  const { status, output } = run("ant", ["chromium", `-Dchromium=${path.join(work, "no-chromium")}`, "-Duser.name=reader",
+    `-Duser.home=${work}`], { env: { PLAYWRIGHT_BROWSERS_PATH: undefined } });
   assertNoStackTrace(output, "ant chromium");
   assert.notEqual(status, 0);
   assert.equal(failureLine(output), "Chromium is needed for the browser suite: sudo apt-get install -y chromium");
