@@ -1,16 +1,16 @@
-// Static file server for the teach-along pages and the browser tests.
+// The local server of the teach-along pages and the browser tests: the pages' files, and Test Movie.
 //
 // API (kept stable; the pages and the test suite depend on it):
 //
 //   import { startServer } from "./web/server.js";
-//   const { url, close } = await startServer({ port, root, swfDir, host });
+//   const { url, close } = await startServer({ port, root, swfDir, host, compile });
 //     port    TCP port; 0 (the default) picks a free one.
-//     root    directory served at "/"; default: the repository root, so /swf/,
-//             /web/ and /node_modules/@ruffle-rs/ruffle/ are all reachable.
+//     root    the repository served at "/"; default: this one.
 //     swfDir  optional directory served at "/swf/" instead of <root>/swf
 //             (lets a page or test play another build's SWFs unchanged).
-//     host    default "127.0.0.1"; the server never listens on other interfaces
-//             unless told.
+//     host    "127.0.0.1" (the default) or another loopback address; nothing else is accepted.
+//     compile optional settings of Test Movie: { timeoutMs, running, waiting, tempRoot, tools },
+//             tools = { as2c, fla2swf } (default: found in cargo's target directory).
 //     url     "http://127.0.0.1:<port>/" (always ends with "/").
 //     close() resolves once the server has stopped.
 //
@@ -18,64 +18,244 @@
 //   node web/server.js [--port N] [--root DIR] [--swf-dir DIR]
 // prints "Serving <root> at <url>" and stops cleanly on SIGINT or SIGTERM.
 //
-// Files are served uncached (sirv dev mode) because SWFs are rebuilt while a
-// page is open; ".wasm" gets application/wasm so Ruffle can stream-compile it.
+// What it answers, and to whom:
+// - Only requests whose Host is a loopback name with this server's port (127.0.0.1, localhost,
+//   [::1]); others get 403, so a page elsewhere cannot reach it by rebinding its DNS name.
+// - GET and HEAD of what the pages need (PUBLIC below); no dotfiles; 405 for other methods.
+// - GET /test-movie: {"testMovie": true}, so a page knows it can compile (a plain static server of
+//   the same files answers 404 there).
+// - POST /test-movie/<example name> with the class's text as the body: compiled by web/compile.js;
+//   only from the page's own Origin (403), at most 256 KiB (413). The request names an example,
+//   never a file: the server chooses every path. The answer is JSON:
+//     200 {ok: true, swf: <base64>, size, compileMs, messages: [warning lines]}
+//     422 {ok: false, messages: [as2c's lines, as MTASC prints them], compileMs}
+//     4xx/5xx {ok: false, error: "what is wrong"}   (504: the compiler ran too long and was killed;
+//                                                   503: two compiles running and the queue full)
+//
+// Files are served uncached (sirv dev mode) because SWFs are rebuilt while a page is open; ".wasm"
+// gets application/wasm so Ruffle can stream-compile it.
 
 import http from "node:http";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { parseArgs as parseCommandLine } from "node:util";
 import sirv from "sirv";
+import { findExample } from "./examples.js";
+import { PAGE_PACKAGES } from "./vendor.js";
+import { findTools } from "./cargo-tools.js";
+import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
+const LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]"];
+const LOOPBACK_ADDRESSES = ["127.0.0.1", "::1", "localhost"];
+export const MAX_SOURCE_BYTES = 256 * 1024;
+const TEST_MOVIE = "/test-movie";
 
-function notFound(req, res) {
-  res.statusCode = 404;
-  res.setHeader("Content-Type", "text/plain; charset=utf-8");
-  res.end(`Not found: ${req.url}\n`);
+// What the pages load: their own files, the movies, the example sources, and the npm packages.
+const PUBLIC = [
+  /^\/web\/[\w-]+\.(html|css)$/,
+  /^\/web\/examples\.js$/,
+  /^\/web\/(app|lib)\/[\w-]+\.js$/,
+  /^\/swf\/[\w-]+\.swf$/,
+  /^\/as2\/[\w-]+\.as$/,
+];
+const PUBLIC_PACKAGES = PAGE_PACKAGES.map((name) => `/node_modules/${name}/`);
+
+export function isPublicPath(pathname) {
+  const segments = pathname.split("/").slice(1);
+  // No dotfile or dot-directory anywhere (.git, .env, ..), no empty segment, no backslash.
+  if (segments.some((segment) => segment === "" || segment.startsWith(".") || /[\\\0]/.test(segment))) return false;
+  return PUBLIC.some((pattern) => pattern.test(pathname)) || PUBLIC_PACKAGES.some((prefix) => pathname.startsWith(prefix));
 }
 
-function makeHandler(root, swfDir) {
-  const serveRoot = sirv(root, { dev: true, etag: false });
-  const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false }) : null;
-  return (req, res) => {
-    // The teach-along index is the front page.
-    if (req.url === "/" || req.url === "/index.html") {
-      res.statusCode = 302;
-      res.setHeader("Location", "/web/index.html");
-      res.end();
+function answer(res, status, body, headers = {}) {
+  const json = typeof body !== "string";
+  res.writeHead(status, {
+    "Content-Type": json ? "application/json; charset=utf-8" : "text/plain; charset=utf-8",
+    "Cache-Control": "no-store",
+    ...headers,
+  });
+  res.end(json ? JSON.stringify(body) : `${body}\n`);
+}
+
+const refuse = (res, status, error, headers) => answer(res, status, { ok: false, error }, headers);
+
+// The Host header must name this very server by a loopback name.
+function hostAllowed(host, port) {
+  if (typeof host !== "string") return false;
+  return LOOPBACK_HOSTS.some((name) => host.toLowerCase() === `${name}:${port}`);
+}
+
+// The body, up to limit bytes; null when it is longer (the rest is not read).
+function readBody(req, limit) {
+  return new Promise((resolve, reject) => {
+    const chunks = [];
+    let size = 0;
+    req.on("data", (chunk) => {
+      size += chunk.length;
+      if (size > limit) {
+        resolve(null);
+        req.pause();
+        return;
+      }
+      chunks.push(chunk);
+    });
+    req.on("end", () => resolve(Buffer.concat(chunks)));
+    req.on("error", reject);
+  });
+}
+
+function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, waiting = 4, tempRoot, tools }) {
+  const queue = createCompileQueue({ running, waiting });
+  let toolsFound = null;
+  const locateTools = () => {
+    toolsFound ??= tools ? Promise.resolve(tools) : findTools(root);
+    // A failure (tools not built yet) is not remembered: the reader may build them and retry.
+    toolsFound.catch(() => { toolsFound = null; });
+    return toolsFound;
+  };
+
+  return async function handle(req, res, pathname, search) {
+    if (pathname === TEST_MOVIE && (req.method === "GET" || req.method === "HEAD")) {
+      answer(res, 200, { testMovie: true, maxSourceBytes: MAX_SOURCE_BYTES, timeoutMs });
       return;
     }
-    if (serveSwf && req.url.startsWith("/swf/")) {
-      // sirv resolves against req.url, so strip the mount point first.
-      const original = req.url;
-      req.url = original.slice("/swf".length);
-      serveSwf(req, res, () => {
-        req.url = original;
-        notFound(req, res);
-      });
+    if (req.method !== "POST") {
+      refuse(res, 405, `${req.method} is not allowed here: Test Movie is POST ${TEST_MOVIE}/<example>`, { Allow: "POST" });
       return;
     }
-    serveRoot(req, res, () => notFound(req, res));
+    // Same origin only: another page open in the browser must not run the compiler.
+    const origin = req.headers.origin;
+    if (origin !== `http://${req.headers.host}`) {
+      refuse(res, 403, `Test Movie answers only the page's own origin (http://${req.headers.host}), not ${origin ?? "a request without Origin"}`);
+      return;
+    }
+    const name = decodeURIComponent(pathname.slice(TEST_MOVIE.length + 1));
+    if (search || !/^[\w-]+$/.test(name)) {
+      refuse(res, 400, "a Test Movie request names an example (POST /test-movie/ch14_07), never a file or a path");
+      return;
+    }
+    const example = findExample(name);
+    if (!example) {
+      refuse(res, 404, `no example named ${JSON.stringify(name)}`);
+      return;
+    }
+    const declared = Number(req.headers["content-length"]);
+    if (declared > MAX_SOURCE_BYTES) {
+      refuse(res, 413, `the class is ${declared} bytes; Test Movie takes at most ${MAX_SOURCE_BYTES} (256 KiB)`, { Connection: "close" });
+      return;
+    }
+    const body = await readBody(req, MAX_SOURCE_BYTES);
+    if (body === null) {
+      refuse(res, 413, `the class is longer than ${MAX_SOURCE_BYTES} bytes (256 KiB), the most Test Movie takes`, { Connection: "close" });
+      return;
+    }
+    let source;
+    try {
+      source = new TextDecoder("utf-8", { fatal: true }).decode(body);
+    } catch {
+      refuse(res, 400, "the class is not UTF-8 text");
+      return;
+    }
+    let toolPaths;
+    try {
+      toolPaths = await locateTools();
+    } catch (error) {
+      refuse(res, 503, `Test Movie cannot compile: ${error.message}`);
+      return;
+    }
+    let result;
+    try {
+      result = await queue.schedule(() =>
+        compileExample({ example, source, tools: toolPaths, repoRoot: root, timeoutMs, tempRoot }));
+    } catch (error) {
+      if (error instanceof BusyError) refuse(res, 503, `the compiler is busy (${error.message}); try again`, { "Retry-After": "1" });
+      else refuse(res, 500, `Test Movie failed: ${error.message}`);
+      return;
+    }
+    if (result.status === "compiled") {
+      answer(res, 200, { ok: true, swf: result.swf.toString("base64"), size: result.swf.length,
+        compileMs: result.compileMs, messages: result.messages });
+    } else if (result.status === "rejected") {
+      answer(res, 422, { ok: false, messages: result.messages, compileMs: result.compileMs });
+    } else {
+      refuse(res, result.status === "timeout" ? 504 : 500, result.error);
+    }
   };
 }
 
-export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = "127.0.0.1" } = {}) {
+function makeHandler({ root, swfDir, port, compile }) {
+  const serveRoot = sirv(root, { dev: true, etag: false, dotfiles: false });
+  const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false, dotfiles: false }) : null;
+  const testMovie = createTestMovie({ root, ...compile });
+  const notFound = (res, pathname) => answer(res, 404, `Not found: ${pathname}`);
+
+  return (req, res) => {
+    if (!hostAllowed(req.headers.host, port())) {
+      answer(res, 403, `Forbidden: this server answers only http://127.0.0.1:${port()}/ (or localhost, [::1]), not Host ${JSON.stringify(req.headers.host ?? "")}`);
+      return;
+    }
+    let pathname;
+    let search;
+    try {
+      const url = new URL(req.url, "http://loopback");
+      pathname = decodeURIComponent(url.pathname);
+      search = url.search;
+    } catch {
+      answer(res, 400, "Bad request: the path is not a valid URL");
+      return;
+    }
+    if (pathname === TEST_MOVIE || pathname.startsWith(`${TEST_MOVIE}/`)) {
+      testMovie(req, res, pathname, search).catch((error) => {
+        if (!res.headersSent) refuse(res, 500, `Test Movie failed: ${error.message}`);
+      });
+      return;
+    }
+    if (req.method !== "GET" && req.method !== "HEAD") {
+      answer(res, 405, `Method ${req.method} not allowed: this server only serves files (GET, HEAD)`, { Allow: "GET, HEAD" });
+      return;
+    }
+    // The teach-along index is the front page.
+    if (pathname === "/" || pathname === "/index.html") {
+      res.writeHead(302, { Location: "/web/index.html" });
+      res.end();
+      return;
+    }
+    if (!isPublicPath(pathname)) {
+      notFound(res, pathname);
+      return;
+    }
+    if (serveSwf && pathname.startsWith("/swf/")) {
+      // sirv resolves against req.url, so strip the mount point first.
+      req.url = req.url.slice("/swf".length);
+      serveSwf(req, res, () => notFound(res, pathname));
+      return;
+    }
+    serveRoot(req, res, () => notFound(res, pathname));
+  };
+}
+
+export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = "127.0.0.1", compile = {} } = {}) {
+  if (!LOOPBACK_ADDRESSES.includes(host)) {
+    return Promise.reject(new Error(`the server listens on a loopback address only (127.0.0.1, ::1), not ${host}`));
+  }
   const resolvedRoot = path.resolve(root);
   const resolvedSwfDir = swfDir ? path.resolve(resolvedRoot, swfDir) : null;
-  const server = http.createServer(makeHandler(resolvedRoot, resolvedSwfDir));
+  let actualPort = port;
+  const server = http.createServer(makeHandler({ root: resolvedRoot, swfDir: resolvedSwfDir, port: () => actualPort, compile }));
   return new Promise((resolve, reject) => {
     server.once("error", reject);
     server.listen(port, host, () => {
       server.off("error", reject);
-      const actualPort = server.address().port;
+      actualPort = server.address().port;
       const close = () =>
         new Promise((done) => {
           server.close(() => done());
           // Keep-alive connections would otherwise hold close() open.
           server.closeAllConnections?.();
         });
-      resolve({ url: `http://${host}:${actualPort}/`, close, root: resolvedRoot });
+      const shown = host.includes(":") ? `[${host}]` : host;
+      resolve({ url: `http://${shown}:${actualPort}/`, close, root: resolvedRoot, port: actualPort });
     });
   });
 }
