@@ -6,14 +6,15 @@
 // test's own arithmetic on the movie's readings, never from the page's code.
 
 import { test, expect } from "@playwright/test";
-import { mkdirSync, readFileSync } from "node:fs";
-import { dirname, join } from "node:path";
-import { fileURLToPath } from "node:url";
+import { mkdirSync } from "node:fs";
+import { join } from "node:path";
 import { classifyLines } from "../../web/app/book-lines.js";
 import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
-
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
+import {
+  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, stageBox, step, tipOf,
+  watchProblems,
+} from "./page-helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
 const BOOK = [
@@ -33,103 +34,6 @@ const BOOK = [
 
 // The pages are laid out for a desktop window: the movie and the code side by side.
 test.use({ viewport: { width: 1280, height: 900 } });
-
-// ---------- helpers ----------
-
-// Console errors, uncaught exceptions and any request that leaves the local server.
-function watchProblems(page, { allowFailedLoads = false } = {}) {
-  const problems = [];
-  page.on("console", (message) => {
-    if (message.type() !== "error") return;
-    if (allowFailedLoads && /Failed to load resource/.test(message.text())) return;
-    problems.push(`console error: ${message.text()}`);
-  });
-  page.on("pageerror", (error) => problems.push(`page error: ${error.message}`));
-  page.on("request", (request) => {
-    const url = new URL(request.url());
-    if (!/^https?:$/.test(url.protocol)) return;
-    if (!["127.0.0.1", "localhost", "[::1]"].includes(url.hostname)) problems.push(`network: ${request.url()}`);
-  });
-  return problems;
-}
-
-async function openExample(page, name, search = "") {
-  await page.goto(`/web/example.html?name=${name}${search}`);
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
-  await expect(page.locator("#frame-counter")).toHaveText(/^frame \d+$/);
-}
-
-async function frameCount(page, selector = "#frame-counter") {
-  const text = await page.locator(selector).textContent();
-  const match = /frame (\d+)/.exec(text);
-  if (!match) throw new Error(`no frame number in ${JSON.stringify(text)}`);
-  return Number(match[1]);
-}
-
-async function pause(page) {
-  const toggle = page.locator("#play-pause");
-  if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();
-  await expect(toggle).toHaveAttribute("aria-pressed", "false");
-}
-
-async function step(page, times = 1) {
-  for (let i = 0; i < times; i++) {
-    const before = await frameCount(page);
-    await page.locator("#step").click();
-    await expect.poll(() => frameCount(page)).toBeGreaterThan(before);
-  }
-}
-
-// A fresh reading of the movie through the page's own probe connection.
-function probe(page, index = 0) {
-  return page.evaluate((i) => window.teachAlong.views[i].refresh(), index);
-}
-
-async function stageBox(page, index = 0) {
-  return page.locator(".stage").nth(index).boundingBox();
-}
-
-// Moves the real pointer to movie coordinates (x, y) of the index-th stage.
-async function pointAt(page, x, y, index = 0) {
-  const box = await stageBox(page, index);
-  await page.mouse.move(box.x + x, box.y + y, { steps: 4 });
-}
-
-// The largest overlay alpha within radius r of movie point (x, y) of the index-th stage.
-function overlayAlphaNear(page, x, y, r = 2, index = 0) {
-  return page.evaluate(({ x, y, r, index }) => {
-    const canvas = document.querySelectorAll(".stage .overlay")[index];
-    const ratio = canvas.width / canvas.clientWidth;
-    const context = canvas.getContext("2d");
-    const size = Math.ceil((2 * r + 1) * ratio);
-    const left = Math.round((x - r) * ratio);
-    const top = Math.round((y - r) * ratio);
-    const data = context.getImageData(left, top, size, size).data;
-    let max = 0;
-    for (let i = 3; i < data.length; i += 4) max = Math.max(max, data[i]);
-    return max;
-  }, { x, y, r, index });
-}
-
-const RAD = Math.PI / 180;
-const tipOf = (segment, length) => ({
-  x: segment.x + Math.cos(segment.rotation * RAD) * length,
-  y: segment.y + Math.sin(segment.rotation * RAD) * length,
-});
-const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
-
-// The book's lines of an AS2 file, counted here from the file itself.
-function bookLineCount(className) {
-  const lines = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8").split(/\r?\n/);
-  let inside = false;
-  let count = 0;
-  for (const line of lines) {
-    if (/^\s*\/\/ book: begin/.test(line)) inside = true;
-    else if (/^\s*\/\/ book: end/.test(line)) inside = false;
-    else if (inside) count++;
-  }
-  return count;
-}
 
 // ---------- the page's pure parts, without a browser ----------
 
@@ -199,23 +103,23 @@ for (const [name, className] of BOOK) {
     expect(reading.segments.length).toBeGreaterThan(0);
     await expect(page.locator("table.segments tbody tr")).toHaveCount(reading.segments.length);
 
+    // The class is in the editor, coloured: keywords are not in the plain text colour.
     const source = page.locator("#source");
-    await expect(source.locator(".source-lines .line").first()).toBeVisible();
-    expect(await source.locator(".hljs-keyword").count()).toBeGreaterThan(3);
-    // The highlighter's theme is loaded: keywords are not in the plain text colour.
-    const colours = await source.evaluate((node) => [
-      getComputedStyle(node.querySelector(".hljs-keyword")).color,
-      getComputedStyle(node.querySelector(".source-lines")).color,
-    ]);
+    const editor = source.getByLabel("ActionScript source");
+    await expect(editor.locator(".cm-line").first()).toBeVisible();
+    const colours = await editor.evaluate((node) => {
+      const keyword = [...node.querySelectorAll(".cm-line span")].find((span) => span.textContent === "function");
+      return [getComputedStyle(keyword).color, getComputedStyle(node).color];
+    });
     expect(colours[0]).not.toBe(colours[1]);
-    await expect(source.locator(".line-book")).toHaveCount(bookLineCount(className));
+    await expect(source.locator(".cm-line.line-book")).toHaveCount(bookLineCount(className));
     expect(problems).toEqual([]);
   });
 }
 
 test("the book's listing is what is marked: ch14_01's four lines of onEnterFrame are inside the marks", async ({ page }) => {
   await openExample(page, "ch14_01");
-  const marked = await page.locator("#source .line-book code").allTextContents();
+  const marked = await page.locator("#source .cm-line.line-book").allTextContents();
   const text = marked.map((line) => line.trim());
   for (const line of [
     "var dx:Number = _xmouse - seg0._x;",
@@ -451,8 +355,16 @@ test("a stalled AS2 file ends in a message in the code panel", async ({ page }) 
   await expect(page.locator("#source .failure")).toContainText("no answer");
 });
 
-test("without the highlighter the code is shown plain, book lines still marked", async ({ page }) => {
+test("without the highlighter the comparison page shows the code plain, book lines still marked", async ({ page }) => {
   watchProblems(page, { allowFailedLoads: true });
+  await page.route("**/highlight.js/lib/core.js", (route) => route.fulfill({ status: 404, body: "" }));
+  await page.goto("/web/compare.html?a=ch14_01&b=ch14_09");
+  const panel = page.locator("details.panel", { hasText: "Ch14_01.as" });
+  await panel.locator("summary").click();
+  await expect(panel.locator(".line-book")).toHaveCount(bookLineCount("Ch14_01"));
+  expect(await panel.locator(".hljs-keyword").count()).toBe(0);
+  await expect(panel.locator(".line-book code").first()).toContainText("function onEnterFrame():Void");
+});
   await page.route("**/highlight.js/lib/core.js", (route) => route.fulfill({ status: 404, body: "" }));
   await openExample(page, "ch14_01");
   await expect(page.locator("#source .line-book")).toHaveCount(bookLineCount("Ch14_01"));

@@ -10,7 +10,8 @@ export function createControls(container, { onToggle, onStep, onRestart }) {
   container.replaceChildren(toggle, step, restart, counter);
 
   document.addEventListener("keydown", (event) => {
-    if (event.target.closest?.("input, textarea, select")) return;
+    // Keys typed into a field or the code editor are the reader's text, not commands.
+    if (event.target.closest?.("input, textarea, select, [contenteditable]")) return;
     if (event.key === " ") { event.preventDefault(); onToggle(); }
     else if (event.key === "ArrowRight") { event.preventDefault(); onStep(); }
     else if (event.key === "r" || event.key === "R") onRestart();

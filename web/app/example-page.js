@@ -7,7 +7,8 @@ import { overlaysFor } from "./geometry.js";
 import { STYLE } from "./overlay.js";
 import { createMovieView } from "./movie-view.js";
 import { createParamsForm, flashvarsFor, paramsFromSearch, searchWith } from "./params.js";
-import { showSource } from "./source.js";
+import { createCodePanel } from "./code-panel.js";
+import { createOutput } from "./output.js";
 import { createTransport, pageClock } from "./transport.js";
 
 const OVERLAY_LAYERS = [
@@ -74,7 +75,9 @@ async function main() {
   const view = createMovieView(example, { tableContainer: document.getElementById("segment-table") });
   document.getElementById("stage-slot").replaceChildren(view.stage);
   renderOverlayToggles(document.getElementById("overlay-toggles"), example, view);
-  showSource(document.getElementById("source"), example.className);
+  const output = createOutput(document.getElementById("output-slot"));
+  // The movie Test Movie made last (a blob: URL), played instead of swf/<name>.swf from then on.
+  let testedUrl = null;
 
   let values = paramsFromSearch(example.params, location.search);
   const transport = createTransport([view], {
@@ -88,20 +91,32 @@ async function main() {
   });
 
   // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
-  async function start(playing = transport.playing) {
+  // Rejects when the movie does not start (Test Movie tells the reader so).
+  async function load(playing) {
     controls.setEnabled(false);
     controls.setFrame("frame –");
+    output.clear();
     if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: timeoutFromQuery(),
-        length: lengthFor(example, values) });
+        length: lengthFor(example, values), url: testedUrl ?? undefined, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
-    } catch {
+    } catch (error) {
       controls.setFrame("not loaded");
       controls.setRetryOnly();
+      throw error;
     }
+  }
+  const start = (playing = transport.playing) => load(playing).catch(() => {});
+
+  // Test Movie: the new SWF replaces the movie, played as Flash 8 played a tested movie, from its start.
+  async function playTested(swf) {
+    const previous = testedUrl;
+    testedUrl = URL.createObjectURL(new Blob([swf], { type: "application/x-shockwave-flash" }));
+    if (previous) URL.revokeObjectURL(previous);
+    await load(true);
   }
 
   createParamsForm(document.getElementById("params-slot"), example.params, values, (next) => {
@@ -110,8 +125,10 @@ async function main() {
     start();
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
-  window.teachAlong = { example, views: [view], transport };
+  window.teachAlong = { example, views: [view], transport, output };
+  const code = createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear() });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
+  window.teachAlong.code = await code;
 }
 
 main();

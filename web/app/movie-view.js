@@ -5,7 +5,7 @@ import { el, showFailure } from "./dom.js";
 import { STAGE } from "/web/examples.js";
 import { createOverlay } from "./overlay.js";
 import { createSegmentTable } from "./segment-table.js";
-import { openMovie, readProbeSafely } from "./stage.js";
+import { movieLabel, openMovie, readProbeSafely, swfUrl } from "./stage.js";
 
 export function createMovieView(example, { tableContainer = null, capturePointer = false, segLength: length = 60 } = {}) {
   const host = el("div", { class: "player-host" });
@@ -38,14 +38,16 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     overlay.draw(example.kind, null, segLength);
   }
 
-  async function load({ flashvars = {}, timeoutMs, length } = {}) {
+  // url: a SWF other than swf/<name>.swf (Test Movie's); onTrace(line): the movie's trace() lines.
+  async function load({ flashvars = {}, timeoutMs, length, url = swfUrl(example.name), onTrace } = {}) {
     const generation = ++loadCount;
     unload();
     if (length !== undefined) segLength = length;
     stage.dataset.state = "loading";
-    say(`Loading swf/${example.name}.swf…`);
+    stage.dataset.movie = url.startsWith("blob:") ? "tested" : "committed";
+    say(`Loading ${movieLabel(url)}…`);
     try {
-      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs });
+      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs, url, onTrace });
       if (generation !== loadCount) return null;
       movie = loaded;
       stage.dataset.state = "ready";
@@ -58,7 +60,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
       stage.dataset.state = "failed";
       message.hidden = false;
       message.className = "stage-message error";
-      showFailure(message, `Could not play swf/${example.name}.swf`, error.detail ?? error.message);
+      showFailure(message, `Could not play ${movieLabel(url)}`, error.detail ?? error.message);
       throw error;
     }
   }

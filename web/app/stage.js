@@ -11,9 +11,14 @@ export function swfUrl(name) {
   return `/swf/${name}.swf`;
 }
 
+// How a reader knows the file: swf/ch14_07.swf, or "the tested movie" for one made by Test Movie.
+export function movieLabel(url) {
+  return url.startsWith("blob:") ? "the tested movie" : url.replace(/^\//, "");
+}
+
 export class MovieLoadError extends Error {
   constructor(url, detail) {
-    super(`${url.replace(/^\//, "")}: ${detail}`);
+    super(`${movieLabel(url)}: ${detail}`);
     this.url = url;
     this.detail = detail;
   }
@@ -52,11 +57,11 @@ async function readProbeSafely(movie) {
   }
 }
 
-export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS } = {}) {
-  const url = swfUrl(name);
+// url: another SWF than the committed one (a Test Movie's blob: URL); onTrace(line) gets its trace() lines.
+export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS, url = swfUrl(name), onTrace } = {}) {
   await withTimeout(checkSwf(url), timeoutMs, () => new MovieLoadError(url, `no answer from the server in ${timeoutMs / 1000} s`));
   const loading = Promise.resolve()
-    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas" }))
+    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas", onTrace }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
   // loadMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,

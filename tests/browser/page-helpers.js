@@ -1,0 +1,105 @@
+// Shared by the specs of the teach-along pages: open an example page, drive its transport, read
+// its movie through the page's own probe connection, watch for errors and requests that leave the
+// local server.
+import { expect } from "@playwright/test";
+import { readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
+
+// Console errors, uncaught exceptions and any request that leaves the local server.
+export function watchProblems(page, { allowFailedLoads = false } = {}) {
+  const problems = [];
+  page.on("console", (message) => {
+    if (message.type() !== "error") return;
+    if (allowFailedLoads && /Failed to load resource/.test(message.text())) return;
+    problems.push(`console error: ${message.text()}`);
+  });
+  page.on("pageerror", (error) => problems.push(`page error: ${error.message}`));
+  page.on("request", (request) => {
+    const url = new URL(request.url());
+    if (!/^https?:$/.test(url.protocol)) return;
+    if (!["127.0.0.1", "localhost", "[::1]"].includes(url.hostname)) problems.push(`network: ${request.url()}`);
+  });
+  return problems;
+}
+
+export async function openExample(page, name, search = "") {
+  await page.goto(`/web/example.html?name=${name}${search}`);
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await expect(page.locator("#frame-counter")).toHaveText(/^frame \d+$/);
+}
+
+export async function frameCount(page, selector = "#frame-counter") {
+  const text = await page.locator(selector).textContent();
+  const match = /frame (\d+)/.exec(text);
+  if (!match) throw new Error(`no frame number in ${JSON.stringify(text)}`);
+  return Number(match[1]);
+}
+
+export async function pause(page) {
+  const toggle = page.locator("#play-pause");
+  if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();
+  await expect(toggle).toHaveAttribute("aria-pressed", "false");
+}
+
+export async function step(page, times = 1) {
+  for (let i = 0; i < times; i++) {
+    const before = await frameCount(page);
+    await page.locator("#step").click();
+    await expect.poll(() => frameCount(page)).toBeGreaterThan(before);
+  }
+}
+
+// A fresh reading of the movie through the page's own probe connection.
+export function probe(page, index = 0) {
+  return page.evaluate((i) => window.teachAlong.views[i].refresh(), index);
+}
+
+export async function stageBox(page, index = 0) {
+  return page.locator(".stage").nth(index).boundingBox();
+}
+
+// Moves the real pointer to movie coordinates (x, y) of the index-th stage.
+export async function pointAt(page, x, y, index = 0) {
+  const box = await stageBox(page, index);
+  await page.mouse.move(box.x + x, box.y + y, { steps: 4 });
+}
+
+// The largest overlay alpha within radius r of movie point (x, y) of the index-th stage.
+export function overlayAlphaNear(page, x, y, r = 2, index = 0) {
+  return page.evaluate(({ x, y, r, index }) => {
+    const canvas = document.querySelectorAll(".stage .overlay")[index];
+    const ratio = canvas.width / canvas.clientWidth;
+    const context = canvas.getContext("2d");
+    const size = Math.ceil((2 * r + 1) * ratio);
+    const left = Math.round((x - r) * ratio);
+    const top = Math.round((y - r) * ratio);
+    const data = context.getImageData(left, top, size, size).data;
+    let max = 0;
+    for (let i = 3; i < data.length; i += 4) max = Math.max(max, data[i]);
+    return max;
+  }, { x, y, r, index });
+}
+
+export const RAD = Math.PI / 180;
+export const tipOf = (segment, length) => ({
+  x: segment.x + Math.cos(segment.rotation * RAD) * length,
+  y: segment.y + Math.sin(segment.rotation * RAD) * length,
+});
+export const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+
+// The book's lines of an AS2 file, counted here from the file itself.
+export function bookLineCount(className) {
+  const lines = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8").split(/\r?\n/);
+  let inside = false;
+  let count = 0;
+  for (const line of lines) {
+    if (/^\s*\/\/ book: begin/.test(line)) inside = true;
+    else if (/^\s*\/\/ book: end/.test(line)) inside = false;
+    else if (inside) count++;
+  }
+  return count;
+}
+

@@ -1,0 +1,84 @@
+// The code editor of an example page: CodeMirror 6 with ActionScript 2 colours, line numbers, the
+// book's lines marked as in the read-only listing, compiler messages marked where they point, and
+// an optional view of what changed against the book's listing. Ctrl+Enter (Cmd+Enter) is Test Movie.
+
+import { Compartment, EditorState, Prec, RangeSetBuilder, StateField } from "@codemirror/state";
+import { Decoration, EditorView, drawSelection, highlightActiveLine, highlightActiveLineGutter, keymap, lineNumbers } from "@codemirror/view";
+import { defaultKeymap, history, historyKeymap } from "@codemirror/commands";
+import { bracketMatching, defaultHighlightStyle, indentOnInput, syntaxHighlighting } from "@codemirror/language";
+import { lintGutter, setDiagnostics } from "@codemirror/lint";
+import { unifiedMergeView } from "@codemirror/merge";
+import { actionscript2 } from "./as2-language.js";
+import { classifyLines } from "./book-lines.js";
+
+const LINE_CLASS = { book: "line-book", from: "line-from", marker: "line-marker" };
+
+function bookLineDecorations(doc) {
+  const builder = new RangeSetBuilder();
+  const kinds = classifyLines(doc.toString().split("\n"));
+  kinds.forEach((kind, index) => {
+    if (kind) builder.add(doc.line(index + 1).from, doc.line(index + 1).from, Decoration.line({ class: LINE_CLASS[kind] }));
+  });
+  return builder.finish();
+}
+
+// Recomputed on every change, so a line typed inside the markers is marked as the book's too.
+const bookLines = StateField.define({
+  create: (state) => bookLineDecorations(state.doc),
+  update: (decorations, transaction) => (transaction.docChanged ? bookLineDecorations(transaction.state.doc) : decorations),
+  provide: (field) => EditorView.decorations.from(field),
+});
+
+export function createEditor(parent, { doc, original, onChange = () => {}, onTestMovie = () => {} }) {
+  const diff = new Compartment();
+  const view = new EditorView({
+    parent,
+    state: EditorState.create({
+      doc,
+      extensions: [
+        lineNumbers(),
+        highlightActiveLineGutter(),
+        history(),
+        drawSelection(),
+        indentOnInput(),
+        bracketMatching(),
+        highlightActiveLine(),
+        syntaxHighlighting(defaultHighlightStyle),
+        actionscript2,
+        bookLines,
+        lintGutter(),
+        Prec.highest(keymap.of([{ key: "Mod-Enter", preventDefault: true, run: () => { onTestMovie(); return true; } }])),
+        keymap.of([...defaultKeymap, ...historyKeymap]),
+        EditorView.contentAttributes.of({ "aria-label": "ActionScript source" }),
+        EditorView.updateListener.of((update) => { if (update.docChanged) onChange(update.state.doc.toString()); }),
+        diff.of([]),
+      ],
+    }),
+  });
+
+  function text() {
+    return view.state.doc.toString();
+  }
+
+  // Replaces the whole text as one undoable change.
+  function setText(next) {
+    view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: next } });
+  }
+
+  // diagnostics: [{ from, to, severity, message }]; the first error (or warning) is scrolled into view.
+  function showDiagnostics(diagnostics) {
+    const spec = setDiagnostics(view.state, diagnostics);
+    const first = diagnostics.find((entry) => entry.severity === "error") ?? diagnostics[0];
+    view.dispatch(first ? { ...spec, effects: [...[spec.effects].flat(), EditorView.scrollIntoView(first.from, { y: "center" })] } : spec);
+  }
+
+  function showChanges(shown) {
+    view.dispatch({ effects: diff.reconfigure(shown ? unifiedMergeView({ original, mergeControls: false, gutter: true }) : []) });
+  }
+
+  function scrollToLine(number) {
+    view.dispatch({ effects: EditorView.scrollIntoView(view.state.doc.line(number).from, { y: "start" }) });
+  }
+
+  return { view, text, setText, showDiagnostics, showChanges, scrollToLine, focus: () => view.focus() };
+}
