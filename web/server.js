@@ -28,7 +28,8 @@
 //   only from the page's own Origin (403), at most 256 KiB (413). The request names an example,
 //   never a file: the server chooses every path. The answer is JSON:
 //     200 {ok: true, swf: <base64>, size, compileMs, messages: [warning lines]}
-//     422 {ok: false, messages: [as2c's lines, as MTASC prints them], compileMs}
+//     200 {ok: false, messages: [as2c's lines, as MTASC prints them], compileMs}   (the request was
+//         served; the class did not compile)
 //     4xx/5xx {ok: false, error: "what is wrong"}   (504: the compiler ran too long and was killed;
 //                                                   503: two compiles running and the queue full)
 //
@@ -177,7 +178,7 @@ function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, wa
       answer(res, 200, { ok: true, swf: result.swf.toString("base64"), size: result.swf.length,
         compileMs: result.compileMs, messages: result.messages });
     } else if (result.status === "rejected") {
-      answer(res, 422, { ok: false, messages: result.messages, compileMs: result.compileMs });
+      answer(res, 200, { ok: false, messages: result.messages, compileMs: result.compileMs });
     } else {
       refuse(res, result.status === "timeout" ? 504 : 500, result.error);
     }

@@ -259,12 +259,13 @@ test("the book's Ch14_07 compiles to a SWF byte-identical to swf/ch14_07.swf", {
   assert.deepEqual(leftInTemp(), []);
 });
 
-test("a broken class answers 422 with as2c's message as MTASC prints it, and no SWF", { skip: realToolsMissing || false }, async () => {
+test("a broken class answers ok: false with as2c's message as MTASC prints it, and no SWF", { skip: realToolsMissing || false }, async () => {
   const server = await serve();
   const broken = BOOK_CH14_07.replace("var segLength:Number = 60;", "var segLength:Number = 60 +;");
   assert.notEqual(broken, BOOK_CH14_07);
   const res = await testMovie(server, "ch14_07", broken);
-  assert.equal(res.status, 422);
+  assert.equal(res.status, 200);
+  assert.equal(res.json.ok, false);
   assert.deepEqual(res.json.messages, ["Ch14_07.as:18: characters 31-32 : parse error Unexpected ;"]);
   assert.equal(res.json.swf, undefined);
   assert.deepEqual(leftInTemp(), []);
