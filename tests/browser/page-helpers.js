@@ -103,3 +103,25 @@ export function bookLineCount(className) {
   return count;
 }
 
+// The editor draws only the lines near its viewport, so this scrolls it from top to bottom and
+// collects every line drawn: its number (by CodeMirror's own map from the DOM to the text) and
+// whether it carries the book's mark.
+export async function shownLines(page) {
+  await page.waitForFunction(() => window.teachAlong?.code?.editor);
+  return page.evaluate(async () => {
+    const view = window.teachAlong.code.editor.view;
+    const scroller = view.scrollDOM;
+    const seen = new Map();
+    const frame = () => new Promise((resolve) => setTimeout(resolve, 30));
+    for (let top = 0; ; top += scroller.clientHeight / 2) {
+      scroller.scrollTop = top;
+      await frame();
+      for (const line of view.contentDOM.querySelectorAll(".cm-line")) {
+        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, line.classList.contains("line-book"));
+      }
+      if (top >= scroller.scrollHeight) break;
+    }
+    const numbers = [...seen.keys()].sort((a, b) => a - b);
+    return { numbers, book: [...seen.values()].filter(Boolean).length };
+  });
+}

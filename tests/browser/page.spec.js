@@ -12,8 +12,8 @@ import { classifyLines } from "../../web/app/book-lines.js";
 import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 import {
-  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, stageBox, step, tipOf,
-  watchProblems,
+  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, stageBox, step,
+  tipOf, watchProblems,
 } from "./page-helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
@@ -112,7 +112,7 @@ for (const [name, className] of BOOK) {
       return [getComputedStyle(keyword).color, getComputedStyle(node).color];
     });
     expect(colours[0]).not.toBe(colours[1]);
-    await expect(source.locator(".cm-line.line-book")).toHaveCount(bookLineCount(className));
+    expect((await shownLines(page)).book).toBe(bookLineCount(className));
     expect(problems).toEqual([]);
   });
 }

@@ -11,7 +11,9 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import sirv from "sirv";
 import { EXAMPLES } from "../../web/examples.js";
-import { ROOT, bookLineCount, distance, frameCount, openExample, pause, pointAt, probe, step, watchProblems } from "./page-helpers.js";
+import {
+  ROOT, bookLineCount, distance, frameCount, openExample, pause, pointAt, probe, shownLines, step, watchProblems,
+} from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
 
@@ -194,9 +196,9 @@ for (const example of EXAMPLES) {
     await openExample(page, example.name);
     const file = readFileSync(join(ROOT, "as2", `${example.className}.as`), "utf8");
     await expect(editorOf(page)).toHaveAttribute("contenteditable", "true");
-    await expect(page.locator("#source .cm-gutter.cm-lineNumbers .cm-gutterElement", { hasText: /^\d+$/ }).last())
-      .toHaveText(String(file.split("\n").length));
-    await expect(page.locator("#source .cm-line.line-book")).toHaveCount(bookLineCount(example.className));
+    const shown = await shownLines(page);
+    expect(shown.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
+    expect(shown.book).toBe(bookLineCount(example.className));
     await pressTestMovie(page);
     await testOutcome(page, "playing");
     await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");

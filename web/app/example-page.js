@@ -126,9 +126,9 @@ async function main() {
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
   window.teachAlong = { example, views: [view], transport, output };
-  const code = createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear() });
+  createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear() })
+    .then((code) => { window.teachAlong.code = code; });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
-  window.teachAlong.code = await code;
 }
 
 main();
