@@ -365,12 +365,6 @@ test("without the highlighter the comparison page shows the code plain, book lin
   expect(await panel.locator(".hljs-keyword").count()).toBe(0);
   await expect(panel.locator(".line-book code").first()).toContainText("function onEnterFrame():Void");
 });
-  await page.route("**/highlight.js/lib/core.js", (route) => route.fulfill({ status: 404, body: "" }));
-  await openExample(page, "ch14_01");
-  await expect(page.locator("#source .line-book")).toHaveCount(bookLineCount("Ch14_01"));
-  expect(await page.locator("#source .hljs-keyword").count()).toBe(0);
-  await expect(page.locator("#source .line-book code").first()).toContainText("function onEnterFrame():Void");
-});
 
 test("an unknown example name says which names exist", async ({ page }) => {
   await page.goto("/web/example.html?name=ch14_99");
@@ -419,6 +413,9 @@ test("screenshot for the README (TEACH_ALONG_SCREENSHOT=1)", async ({ page }) =>
   test.skip(!process.env.TEACH_ALONG_SCREENSHOT, "set TEACH_ALONG_SCREENSHOT=1 to write docs/teach-along.png");
   await page.setViewportSize({ width: 1280, height: 960 });
   await openExample(page, "ch14_07");
+  // The book's code through Test Movie: the status shows its compile time and size, the list its warning.
+  await page.getByRole("button", { name: "Test Movie" }).click();
+  await expect(page.locator("#source")).toHaveAttribute("data-test-state", "playing", { timeout: 30000 });
   await page.locator("#overlay-pointer").check();
   // Caught while the pointer sweeps across the arm's reach, so tx, ty and the joints are apart.
   await pointAt(page, 300, 90);

@@ -40,7 +40,7 @@ export async function createCodePanel(container, example, { onMovie, onTestStart
   const testButton = el("button", { type: "button", id: "test-movie", class: "primary", text: "Test Movie",
     title: "Compile this class and play it (Ctrl+Enter, ⌘+Enter on a Mac)", disabled: !canCompile, onclick: () => run() });
   const bookButton = el("button", { type: "button", id: "book-code", text: "Book's code", title: "Put back the listing as committed",
-    onclick: () => { editor.setText(book); editor.focus(); } });
+    onclick: () => { editor.setText(book); showMessages([]); editor.focus(); } });
   const changesButton = el("button", { type: "button", id: "show-changes", text: "Changes against the book", "aria-pressed": "false",
     onclick: () => {
       const shown = changesButton.getAttribute("aria-pressed") !== "true";

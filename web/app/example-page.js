@@ -90,8 +90,8 @@ async function main() {
     onRestart: () => start(),
   });
 
-  // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
-  // Rejects when the movie does not start (Test Movie tells the reader so).
+  // Loads the movie (the tested one once there is one); rejects when it does not start, which Test
+  // Movie tells the reader.
   async function load(playing) {
     controls.setEnabled(false);
     controls.setFrame("frame –");
@@ -109,6 +109,8 @@ async function main() {
       throw error;
     }
   }
+  // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
+  // The stage itself shows why a movie did not start.
   const start = (playing = transport.playing) => load(playing).catch(() => {});
 
   // Test Movie: the new SWF replaces the movie, played as Flash 8 played a tested movie, from its start.
