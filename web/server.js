@@ -24,7 +24,7 @@
 // - GET and HEAD of what the pages need (PUBLIC below); no dotfiles; 405 for other methods.
 // - GET /test-movie: {"testMovie": true}, so a page knows it can compile (a plain static server of
 //   the same files answers 404 there).
-// - POST /test-movie/<example name> with the class's text as the body: compiled by web/compile.js;
+// - POST /test-movie/<example name> with the class's text as the body: compiled by web/server/compile.js;
 //   only from the page's own Origin (403), at most 256 KiB (413). The request names an example,
 //   never a file: the server chooses every path. The answer is JSON:
 //     200 {ok: true, swf: <base64>, size, compileMs, messages: [warning lines]}
@@ -42,9 +42,9 @@ import { fileURLToPath } from "node:url";
 import { parseArgs as parseCommandLine } from "node:util";
 import sirv from "sirv";
 import { findExample } from "./examples.js";
-import { PAGE_PACKAGES } from "./vendor.js";
-import { findTools } from "./cargo-tools.js";
-import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./compile.js";
+import { PAGE_PACKAGES } from "./server/vendor.js";
+import { findTools } from "./server/cargo-tools.js";
+import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]"];
@@ -53,9 +53,10 @@ export const MAX_SOURCE_BYTES = 256 * 1024;
 const TEST_MOVIE = "/test-movie";
 
 // What the pages load: their own files, the movies, the example sources, and the npm packages.
+// The server's own code (this file and web/server/) is not among them.
 const PUBLIC = [
   /^\/web\/[\w-]+\.(html|css)$/,
-  /^\/web\/examples\.js$/,
+  /^\/web\/(?!server\.js$)[\w-]+\.js$/,
   /^\/web\/(app|lib)\/[\w-]+\.js$/,
   /^\/swf\/[\w-]+\.swf$/,
   /^\/as2\/[\w-]+\.as$/,

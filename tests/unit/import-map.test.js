@@ -6,7 +6,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
-import { EDITOR_PACKAGES, PAGE_PACKAGES } from "../../web/vendor.js";
+import { EDITOR_PACKAGES, PAGE_PACKAGES } from "../../web/server/vendor.js";
 import { isPublicPath } from "../../web/server.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;

@@ -14,7 +14,7 @@ import http from "node:http";
 import os from "node:os";
 import { join } from "node:path";
 import { startServer } from "../../web/server.js";
-import { findTools } from "../../web/cargo-tools.js";
+import { findTools } from "../../web/server/cargo-tools.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const BOOK_CH14_07 = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8");
@@ -157,7 +157,7 @@ test("the pages' files are served; dotfiles, the server's own code and the rest 
     assert.equal(res.status, 200, `${path}: expected 200, got ${res.status}`);
   }
   for (const path of ["/.git/config", "/.git/HEAD", "/.gitignore", "/as2/.hidden.as", "/web/app/../../.git/config",
-    "/web/%2e%2e/.git/config", "/web/app/%2E%2E/%2E%2E/package.json", "/web/server.js", "/web/compile.js",
+    "/web/%2e%2e/.git/config", "/web/app/%2E%2E/%2E%2E/package.json", "/web/server.js", "/web/server/compile.js", "/web/server/vendor.js",
     "/package.json", "/build.xml", "/Cargo.toml", "/compiler/src/lib.rs", "/fla_equivalents/ch14_07.toml",
     "/node_modules/sirv/build.js", "/node_modules/.package-lock.json", "/target/release/as2c", "/etc/passwd"]) {
     const res = await request(server, { path });

@@ -1,6 +1,6 @@
 // The npm packages the pages load, served from node_modules (nothing is fetched from elsewhere):
 // Ruffle plays the movies, highlight.js colours the comparison page's code, CodeMirror is the editor
-// (the import map in example.html names each of its modules).
+// (the import map in web/example.html names each of its modules).
 
 export const EDITOR_PACKAGES = [
   "@codemirror/commands",
