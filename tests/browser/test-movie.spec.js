@@ -12,7 +12,8 @@ import { join } from "node:path";
 import sirv from "sirv";
 import { EXAMPLES } from "../../web/examples.js";
 import {
-  ROOT, bookLineCount, distance, frameCount, openExample, pause, pointAt, probe, shownLines, step, watchProblems,
+  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, step,
+  watchProblems,
 } from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
@@ -68,8 +69,11 @@ test("ch14_07 with segLength 100: after Test Movie the probe sees the two segmen
     const apart = distance(reading.segments[0], reading.segments[1]);
     expect(Math.abs(apart - 100), `frame ${reading.frame}: pivots ${apart} px apart`).toBeLessThan(0.15);
   }
-  // The live table follows the new movie.
+  // The overlays and the live table follow the new movie: a joint is drawn at seg0's tip, 100 px on.
   const reading = await probe(page);
+  const [seg0] = reading.segments;
+  const tip = { x: seg0.x + Math.cos(seg0.rotation * RAD) * 100, y: seg0.y + Math.sin(seg0.rotation * RAD) * 100 };
+  expect(await overlayAlphaNear(page, tip.x, tip.y)).toBeGreaterThan(150);
   const cells = await page.locator("table.segments tbody tr").first().locator("td").allTextContents();
   expect(Number(cells[1])).toBeCloseTo(reading.segments[0].x, 2);
 

@@ -15,9 +15,15 @@ function normalize(text) {
   return text.replace(/\r\n?/g, "\n");
 }
 
+// The value the class gives segLength (`var segLength:Number = 100;`), which the overlays draw with.
+function declaredSegLength(text) {
+  const match = /^\s*var\s+segLength\s*(?::\s*Number\s*)?=\s*(\d+(?:\.\d+)?)\s*;/m.exec(text);
+  return match ? Number(match[1]) : null;
+}
+
 const kilobytes = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
 
-// onMovie(swfBytes) loads a compiled movie and resolves once it plays; onTestStart() runs as the
+// onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart() runs as the
 // reader presses Test Movie (the page clears its Output panel).
 export async function createCodePanel(container, example, { onMovie, onTestStart = () => {} }) {
   const url = sourceUrl(example.className);
@@ -117,7 +123,7 @@ export async function createCodePanel(container, example, { onMovie, onTestStart
         container.dataset.testState = "rejected";
         return;
       }
-      await onMovie(result.swf);
+      await onMovie(result.swf, { segLength: declaredSegLength(editor.text()) });
       const playingMs = Date.now() - pressed;
       status.textContent = `compiled in ${result.compileMs} ms · ${kilobytes(result.size)} SWF · playing ${playingMs} ms after Test Movie`;
       container.dataset.testState = "playing";

@@ -53,8 +53,12 @@ function renderOverlayToggles(container, example, view) {
   container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...boxes);
 }
 
-function lengthFor(example, values) {
-  return values.segLength ?? bookSegLength(example);
+// The segment length the movie runs with, for the overlays: the FlashVar when the reader set one,
+// else the class's own (as the tested class declares it, after Test Movie), else the book's.
+function lengthFor(example, values, classLength) {
+  const book = bookSegLength(example);
+  if (values.segLength !== undefined && values.segLength !== book) return values.segLength;
+  return classLength ?? book;
 }
 
 function timeoutFromQuery() {
@@ -78,6 +82,7 @@ async function main() {
   const output = createOutput(document.getElementById("output-slot"));
   // The movie Test Movie made last (a blob: URL), played instead of swf/<name>.swf from then on.
   let testedUrl = null;
+  let testedSegLength = null;
 
   let values = paramsFromSearch(example.params, location.search);
   const transport = createTransport([view], {
@@ -99,7 +104,7 @@ async function main() {
     if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: timeoutFromQuery(),
-        length: lengthFor(example, values), url: testedUrl ?? undefined, onTrace: (line) => output.append(line) });
+        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
@@ -114,8 +119,9 @@ async function main() {
   const start = (playing = transport.playing) => load(playing).catch(() => {});
 
   // Test Movie: the new SWF replaces the movie, played as Flash 8 played a tested movie, from its start.
-  async function playTested(swf) {
+  async function playTested(swf, { segLength = null } = {}) {
     const previous = testedUrl;
+    testedSegLength = segLength;
     testedUrl = URL.createObjectURL(new Blob([swf], { type: "application/x-shockwave-flash" }));
     if (previous) URL.revokeObjectURL(previous);
     await load(true);
