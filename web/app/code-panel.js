@@ -3,12 +3,12 @@
 // kept in the browser with an "edited" marker and a view of what changed against the book, and the
 // compile time and size of the last tested movie.
 
-import { el, fetchWithin, showFailure } from "./dom.js";
+import { el, showFailure } from "./dom.js";
 import { countLines, classifyLines } from "./book-lines.js";
 import { createEditor } from "./editor.js";
 import { loadEdit, saveEdit } from "./edits.js";
 import { parseMessage, rangeOf } from "./mtasc-messages.js";
-import { sourceUrl } from "./source.js";
+import { fetchSource, sourceUrl } from "./source.js";
 import { NEEDS_PLAY, testMovie, testMovieAvailable } from "./test-movie.js";
 
 function normalize(text) {
@@ -23,17 +23,15 @@ function declaredSegLength(text) {
 
 const kilobytes = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
 
-// onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart() runs as the
-// reader presses Test Movie (the page clears its Output panel).
+// onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart()
+// runs as the reader presses Test Movie (the page clears its Output panel).
 export async function createCodePanel(container, example, { onMovie, onTestStart = () => {} }) {
   const url = sourceUrl(example.className);
   const fileName = `${example.className}.as`;
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
   let book;
   try {
-    const response = await fetchWithin(url);
-    if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-    book = normalize(await response.text());
+    book = normalize(await fetchSource(url));
   } catch (error) {
     showFailure(container, `Could not show ${url.slice(1)}`, error.message);
     return null;

@@ -9,7 +9,7 @@ export function sourceUrl(className) {
   return `/as2/${className}.as`;
 }
 
-async function fetchSource(url) {
+export async function fetchSource(url) {
   const response = await fetchWithin(url);
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
   return response.text();
