@@ -14,7 +14,7 @@ import http from "node:http";
 import os from "node:os";
 import { join } from "node:path";
 import { startServer } from "../../web/server.js";
-import { findTools } from "../../web/server/cargo-tools.js";
+import { cargoTargetDir, findTools } from "../../web/server/cargo-tools.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const BOOK_CH14_07 = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8");
@@ -245,6 +245,23 @@ test("many at once: two compile, four wait their turn, the rest get 503", async 
 });
 
 // ---------- the real compiler ----------
+
+test("the tools are looked for where cargo puts them: CARGO_TARGET_DIR is honoured", async (t) => {
+  const saved = process.env.CARGO_TARGET_DIR;
+  const elsewhere = join(scratch, "elsewhere-target");
+  process.env.CARGO_TARGET_DIR = elsewhere;
+  try {
+    try {
+      assert.equal(await cargoTargetDir(ROOT), elsewhere);
+    } catch (error) {
+      if (/cargo is not installed/.test(error.message)) { t.skip(error.message); return; }
+      throw error;
+    }
+    await assert.rejects(findTools(ROOT), (error) => error.message.includes(join(elsewhere, "release", "as2c")) && /not built/.test(error.message));
+  } finally {
+    if (saved === undefined) delete process.env.CARGO_TARGET_DIR; else process.env.CARGO_TARGET_DIR = saved;
+  }
+});
 
 test("the book's Ch14_07 compiles to a SWF byte-identical to swf/ch14_07.swf", { skip: realToolsMissing || false }, async () => {
   const server = await serve();
