@@ -8,8 +8,9 @@ import { STYLE } from "./overlay.js";
 import { createMovieView } from "./movie-view.js";
 import { createParamsForm, flashvarsFor, searchWith } from "./params.js";
 import { checkQuery, checkValue, shown } from "/web/parameters.js";
-import { showSource } from "./source.js";
 import { DEFAULT_TIMEOUT_MS } from "./stage.js";
+import { createCodePanel } from "./code-panel.js";
+import { createOutput } from "./output.js";
 import { createTransport, pageClock } from "./transport.js";
 
 // The page's own options in its URL, beside name= and the example's parameters.
@@ -60,8 +61,12 @@ function renderOverlayToggles(container, example, view) {
   container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...boxes);
 }
 
-function lengthFor(example, values) {
-  return values.segLength ?? bookSegLength(example);
+// The segment length the movie runs with, for the overlays: the FlashVar when the reader set one,
+// else the class's own (as the tested class declares it, after Test Movie), else the book's.
+function lengthFor(example, values, classLength) {
+  const book = bookSegLength(example);
+  if (values.segLength !== undefined && values.segLength !== book) return values.segLength;
+  return classLength ?? book;
 }
 
 // The example's parameters and the page's timeout from the URL, with a notice for each value not
@@ -86,7 +91,10 @@ async function main() {
   const view = createMovieView(example, { tableContainer: document.getElementById("segment-table") });
   document.getElementById("stage-slot").replaceChildren(view.stage);
   renderOverlayToggles(document.getElementById("overlay-toggles"), example, view);
-  showSource(document.getElementById("source"), example.className);
+  const output = createOutput(document.getElementById("output-slot"));
+  // The movie Test Movie made last (a blob: URL), played instead of swf/<name>.swf from then on.
+  let testedUrl = null;
+  let testedSegLength = null;
 
   const url = readUrl(example);
   let values = url.values;
@@ -100,21 +108,36 @@ async function main() {
     onRestart: () => start(),
   });
 
-  // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
-  async function start(playing = transport.playing) {
+  // Loads the movie (the tested one once there is one); rejects when it does not start, which Test
+  // Movie tells the reader.
+  async function load(playing) {
     controls.setEnabled(false);
     controls.setFrame("frame –");
+    output.clear();
     if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: url.timeoutMs,
-        length: lengthFor(example, values) });
+        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
-    } catch {
+    } catch (error) {
       controls.setFrame("not loaded");
       controls.setRetryOnly();
+      throw error;
     }
+  }
+  // Restarting keeps the movie playing or paused as it was; ?paused=1 opens it paused on its first frame.
+  // The stage itself shows why a movie did not start.
+  const start = (playing = transport.playing) => load(playing).catch(() => {});
+
+  // Test Movie: the new SWF replaces the movie, played as Flash 8 played a tested movie, from its start.
+  async function playTested(swf, { segLength = null } = {}) {
+    const previous = testedUrl;
+    testedSegLength = segLength;
+    testedUrl = URL.createObjectURL(new Blob([swf], { type: "application/x-shockwave-flash" }));
+    if (previous) URL.revokeObjectURL(previous);
+    await load(true);
   }
 
   createParamsForm(document.getElementById("params-slot"), example.params, values, url.notices, (next) => {
@@ -123,7 +146,9 @@ async function main() {
     start();
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
-  window.teachAlong = { example, views: [view], transport };
+  window.teachAlong = { example, views: [view], transport, output };
+  createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear() })
+    .then((code) => { window.teachAlong.code = code; });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
 }
 
