@@ -74,7 +74,7 @@
     </sequential>
   </macrodef>
 
-  <!-- The chapter's movies in the book's order. -->
+  <!-- The chapter's movies in the book's order, then the exercises. -->
   <macrodef name="all-examples">
     <attribute name="out" default="${swf.dir}"/>
     <sequential>
@@ -90,6 +90,10 @@
       <example out="@{out}" name="ch14_08" class="Ch14_08"/>
       <example out="@{out}" name="ch14_09" class="Ch14_09"/>
       <example out="@{out}" name="law_of_cosines_bend_other" class="LawOfCosinesBendOther"/>
+      <!-- Beyond the chapter: this project's answers to the exercises the chapter leaves open. -->
+      <example out="@{out}" name="bend_either_way" class="BendEitherWay"/>
+      <example out="@{out}" name="basketball" class="Basketball"/>
+      <example out="@{out}" name="two_arms_play_catch" class="TwoArmsPlayCatch"/>
     </sequential>
   </macrodef>
 

@@ -118,17 +118,19 @@ export class FrameChecker {
         this.fail(frame, "vx on a hit (change in [-1, 1))", `${kickedFrom} + [-1, 1)`, got.vx, context);
       }
     } else if (got.vx !== want.vx) {
-      this.fail(frame, "vx", want.vx, got.vx, `${context}; model saw no hit, tip ${expected.events?.dist} from the ball`);
+      const note = expected.events?.dist === undefined ? "" : `; model saw no hit, tip ${expected.events.dist} from the ball`;
+      this.fail(frame, "vx", want.vx, got.vx, `${context}${note}`);
     }
     if (got.vy !== want.vy) {
-      const note = hit ? "hit: vy changes by exactly -1" : `no hit, tip ${expected.events?.dist} from the ball`;
-      this.fail(frame, "vy", want.vy, got.vy, `${context}; ${note}`);
+      const note = hit ? "; hit: vy changes by exactly -1" : expected.events?.dist === undefined ? "" : `; no hit, tip ${expected.events.dist} from the ball`;
+      this.fail(frame, "vy", want.vy, got.vy, `${context}${note}`);
     }
   }
 }
 
 // Runs `path` on the open movie; every frame is checked. extraChecks(observed,
-// mouse, frameContext) may add checks of its own through checker.fail.
+// mouse, frameContext, expected) may add checks of its own through checker.fail
+// (expected: the model's prediction for the frame, with its events).
 export async function runPath(page, checker, first, path, extraChecks = () => {}) {
   let previous = first;
   let mouse = { x: first.mouseX, y: first.mouseY };
@@ -138,9 +140,10 @@ export async function runPath(page, checker, first, path, extraChecks = () => {}
     const observed = await stepFrame(page);
     const context = `${point.part}, pointer at ${point.x},${point.y}`;
     checker.checkMouse(observed, mouse, context);
-    checker.checkFrame(previous, observed, mouse, context);
-    extraChecks(observed, mouse, context);
-    previous = observed;
+    const expected = checker.checkFrame(previous, observed, mouse, context);
+    extraChecks(observed, mouse, context, expected);
+    // The movie's variables the probe doesn't show go on from the model's own prediction.
+    previous = expected.memory ? { ...observed, memory: expected.memory } : observed;
   }
   return previous;
 }

@@ -6,6 +6,7 @@ import { FrameChecker, runPath } from "./compare.js";
 import { collectConsoleErrors, expectNoConsoleErrors, openMovie } from "./helpers.js";
 import { standardPath, STAGE } from "./paths.js";
 import { exportedNames, swfPath } from "./swf-info.js";
+import { LENGTH_TOLERANCE, trackerFor } from "./exercises.js";
 import fs from "node:fs";
 
 // The stage builder's manifest (build/stage/<name>.json), when it was built:
@@ -37,6 +38,10 @@ function expectStageAsBuilt(name, first) {
 // lengths and the tip may be off by up to about 0.05 * sqrt(2) per segment.
 const GEOMETRY_TOLERANCE = 0.15;
 const FRAMES_FOR_THE_BALL = 720;
+// The ball games must show what they are within those frames.
+const BASKETS_AT_LEAST = 3;
+const PASSES_AT_LEAST = 8;
+const BALL_KINDS = ["ball", "basketball", "catch"];
 
 // What the tests run: each example with the book's values, and some with
 // FlashVars that IkProbe turns into the example's variables.
@@ -47,6 +52,9 @@ const RUNS = [
   { name: "ch14_07", flashvars: { numSegments: 5 } },
   { name: "reach_with_reach_function", flashvars: { numSegments: 3 } },
   { name: "ch14_08", flashvars: { vx: -3, vy: -4, grav: 0.3, bounce: -0.7 } },
+  { name: "bend_either_way", flashvars: { segLength: 70 } },
+  { name: "basketball", flashvars: { grav: 0.4, throwSpeed: 6, hoopX: 400, hoopY: 120, segLength: 65 } },
+  { name: "two_arms_play_catch", flashvars: { grav: 0.6, throwSpeed: 6, segLength: 55 } },
 ];
 
 function paramsOf(example, flashvars = {}) {
@@ -64,7 +72,7 @@ function segmentsUsed(params) {
 function pathFrame(example, params, first) {
   const n = segmentsUsed(params);
   const length = params.segLength ?? 120;
-  if (example.kind === "reach" || example.kind === "cosines" || example.kind === "ball") {
+  if (example.kind === "reach" || example.kind === "cosines" || BALL_KINDS.includes(example.kind)) {
     const base = first.segments[n - 1];
     return { base: { x: base.x, y: base.y }, reach: length * n };
   }
@@ -114,8 +122,9 @@ function lawOfCosinesHolds(checker, example, segLength, first) {
       const where = g.reachable ? "on the mouse" : "on the line to the mouse, 2 segments out";
       checker.fail(frame, `tip ${where} (px off)`, `<= ${GEOMETRY_TOLERANCE}`, g.tipError, context);
     }
-    // The bend only shows where the arm is clearly bent.
-    if (g.dist < 2 * segLength - 1 && Math.abs(g.elbowSide) > 1) {
+    // The bend only shows where the arm is clearly bent (bend_either_way's
+    // choice is checked by its tracker, tests/browser/exercises.js).
+    if (example.bend !== "either" && g.dist < 2 * segLength - 1 && Math.abs(g.elbowSide) > 1) {
       const side = Math.sign(g.elbowSide);
       if (side !== example.bend) {
         const name = (s) => (s > 0 ? "clockwise of base→mouse" : "counter-clockwise of base→mouse");
@@ -125,21 +134,71 @@ function lawOfCosinesHolds(checker, example, segLength, first) {
   };
 }
 
-function extraChecksFor(example, checker, params, first) {
+// The exercises' arms keep their segments' lengths (pivot to pivot, within a
+// twip per axis) and their bases where the stage put them.
+function armsHold(checker, params, first) {
+  const arms = first.segments.length / 2;
+  const bases = Array.from({ length: arms }, (_, arm) => 2 * arm + 1);
+  return (observed, mouse, context) => {
+    for (const b of bases) {
+      const base = observed.segments[b];
+      const seg = observed.segments[b - 1];
+      if (base.x !== first.segments[b].x || base.y !== first.segments[b].y) {
+        checker.fail(observed.frame, `seg${b} (a base) position`, `${first.segments[b].x},${first.segments[b].y}`, `${base.x},${base.y}`, context);
+      }
+      const length = Math.hypot(seg.x - base.x, seg.y - base.y);
+      if (!(Math.abs(length - params.segLength) <= LENGTH_TOLERANCE)) {
+        checker.fail(observed.frame, `seg${b} length (seg${b} to seg${b - 1})`, `${params.segLength} ± ${LENGTH_TOLERANCE}`, length, context);
+      }
+    }
+  };
+}
+
+// The exercise's own invariants (tests/browser/exercises.js), frame by frame.
+function exerciseHolds(checker, tracker) {
+  return (observed, mouse, context, expected) => {
+    for (const problem of tracker.frame(observed, mouse, expected)) checker.fail(observed.frame, "invariant", "none", problem, context);
+  };
+}
+
+function extraChecksFor(example, checker, params, first, tracker) {
   const n = segmentsUsed(params);
+  const all = (...checks) => (...args) => checks.forEach((check) => check(...args));
   if (example.kind === "reach") return baseStaysPut(checker, first, n);
   if (example.kind === "drag") return seg0OnTheMouse(checker, params.segLength);
+  if (example.kind === "cosines" && tracker) {
+    return all(lawOfCosinesHolds(checker, example, params.segLength, first), exerciseHolds(checker, tracker));
+  }
   if (example.kind === "cosines") return lawOfCosinesHolds(checker, example, params.segLength, first);
   if (example.kind === "ball") return baseStaysPut(checker, first, n);
+  if (example.kind === "basketball" || example.kind === "catch") {
+    return all(armsHold(checker, params, first), exerciseHolds(checker, tracker));
+  }
   return () => {};
+}
+
+// Around the base within reach, both ways round, and through the space below
+// it: the arm must flip to keep its elbow up, and keep its bend below.
+function bothBendsPath(base, reach) {
+  const around = (from, to, frames, part) => Array.from({ length: frames }, (_, i) => {
+    const angle = from + ((to - from) * (i + 1)) / frames;
+    return { x: base.x + reach * 0.6 * Math.cos(angle), y: base.y + reach * 0.6 * Math.sin(angle), part };
+  });
+  return [
+    ...around(0, -2 * Math.PI, 48, "around the base above it, counter-clockwise on screen"),
+    ...around(0, 2 * Math.PI, 48, "around the base, clockwise on screen"),
+    ...around(Math.PI / 2, Math.PI / 2 + 0.6, 8, "below the base"),
+    ...around(Math.PI / 2 + 0.6, Math.PI / 2 - 0.6, 16, "below the base, across"),
+  ];
 }
 
 function pathFor(example, params, first) {
   const { base, reach } = pathFrame(example, params, first);
   const path = standardPath(base, reach);
-  if (example.kind !== "ball") return path;
-  // The ball movie ignores the mouse; it gets moved anyway, for long enough
-  // that the arm hits the ball.
+  if (example.name === "bend_either_way") return [...path, ...bothBendsPath(base, reach)];
+  if (!BALL_KINDS.includes(example.kind)) return path;
+  // The ball movies ignore the mouse; it gets moved anyway, for long enough
+  // that the arm hits the ball (ch14_08), scores, or passes.
   const long = [];
   while (long.length < FRAMES_FOR_THE_BALL) long.push(...path);
   return long.slice(0, FRAMES_FOR_THE_BALL);
@@ -165,26 +224,44 @@ test.describe("every segment, every frame, against the model", () => {
       expectStageAsBuilt(run.name, first);
       const wanted = params.segments;
       expect(first.segments.length, `${run.name}: segments on stage after frame 1`).toBe(wanted);
-      expect(first.ball === null, `${run.name}: ball present`).toBe(example.kind !== "ball");
+      expect(first.ball === null, `${run.name}: ball present`).toBe(!BALL_KINDS.includes(example.kind));
       if (run.flashvars?.vx !== undefined) {
         expect(first.ball.vx, "vx from FlashVars, as a Number").toBeCloseTo(Number(run.flashvars.vx), 0);
       }
 
       const checker = new FrameChecker(run.name, params);
       const path = pathFor(example, params, first);
-      await runPath(page, checker, first, path, extraChecksFor(example, checker, params, first));
+      const tracker = trackerFor(run.name, params);
+      tracker?.frame(first, { x: first.mouseX, y: first.mouseY });
+      await runPath(page, checker, first, path, extraChecksFor(example, checker, params, first, tracker));
 
       const s = checker.stats;
       const summary =
         `${runTitle(run)}: ${s.frames} frames x ${first.segments.length} segments, ` +
         `${s.segmentValues} segment values, ${s.exactRotations}/${s.segmentValues / 3} rotations bit-exact, ` +
         `largest rotation difference ${s.maxRotationDifference}, ${s.ambiguousTwips} twip-boundary cases (${s.twipsOtherThanTruncation} not the plain truncation)` +
-        (example.kind === "ball" ? `, ${s.hits} hits` : "");
+        (example.kind === "ball" ? `, ${s.hits} hits` : "") +
+        (tracker ? `, ${Object.entries(tracker.counts).map(([k, v]) => `${v} ${k}`).join(", ")}` : "");
       testInfo.annotations.push({ type: "checked", description: summary });
       console.log(summary);
       expect(checker.failureCount, checker.report()).toBe(0);
       if (example.kind === "ball") {
         expect(s.hits, `${run.name}: the arm never hit the ball in ${s.frames} frames`).toBeGreaterThan(0);
+      }
+      const c = tracker?.counts;
+      if (example.bend === "either") {
+        expect(c.bookBend, `${runTitle(run)}: frames with ch14_09's bend`).toBeGreaterThan(0);
+        expect(c.otherBend, `${runTitle(run)}: frames with the other bend`).toBeGreaterThan(0);
+        expect(c.flips, `${runTitle(run)}: flips of the bend`).toBeGreaterThan(0);
+      }
+      if (example.kind === "basketball") {
+        expect(c.baskets, `${runTitle(run)}: baskets in ${s.frames} frames`).toBeGreaterThanOrEqual(BASKETS_AT_LEAST);
+        expect(c.modelBaskets, `${runTitle(run)}: the model's baskets`).toBe(c.baskets);
+        expect(c.throws, `${runTitle(run)}: throws`).toBeGreaterThanOrEqual(c.baskets);
+      }
+      if (example.kind === "catch") {
+        expect(c.passes, `${runTitle(run)}: passes in ${s.frames} frames`).toBeGreaterThanOrEqual(PASSES_AT_LEAST);
+        expect(c.drops, `${runTitle(run)}: catches by the arm the ball was not thrown to`).toBe(0);
       }
       expectNoConsoleErrors(errors);
     });

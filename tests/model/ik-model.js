@@ -382,6 +382,259 @@ export const EXAMPLES = {
   law_of_cosines_bend_other: cosinesExample("LawOfCosinesBendOther", -1),
 };
 
+// ---- beyond the chapter: the exercises the book leaves open ---------------
+//
+// This project's answers, not the book's code (as2/BendEitherWay.as,
+// Basketball.as, TwoArmsPlayCatch.as), modelled from the rules their page
+// text states. These movies keep variables the probe doesn't show (which way
+// the arm bends, whether the ball is held, the score ...): a state's `memory`
+// holds them; the tests carry it from one frame's prediction to the next
+// (a state without memory is the movie's first frame).
+
+// bend_either_way: the elbow stays up. The arm keeps its bend while that bend
+// keeps the elbow level with the base or above it (on screen, y grows down);
+// when it would drop the elbow and the other bend would not, it flips.
+export function elbowDrops(upperAngle) {
+  return Math.sin(upperAngle) > 0;
+}
+
+function lawOfCosinesEitherWay(seg0, seg1, mouse, segLength, memory) {
+  const dx = mouse.x - seg1._x;
+  const dy = mouse.y - seg1._y;
+  const dist = Math.sqrt(dx * dx + dy * dy);
+  const a = segLength;
+  const b = segLength;
+  const c = Math.min(dist, a + b);
+  const B = Math.acos((b * b - a * a - c * c) / (-2 * a * c));
+  const C = Math.acos((c * c - a * a - b * b) / (-2 * a * b));
+  const D = Math.atan2(dy, dx);
+  const flipped = elbowDrops(D + B * memory.bend) && !elbowDrops(D - B * memory.bend);
+  if (flipped) memory.bend = -memory.bend;
+  const bend = memory.bend;
+  const E = D + B * bend + Math.PI + C * bend;
+  seg1._rotation = ((D + B * bend) * 180) / Math.PI;
+  seg0._x = seg1._x + Math.cos(D + B * bend) * segLength;
+  seg0._y = seg1._y + Math.sin(D + B * bend) * segLength;
+  seg0._rotation = (E * 180) / Math.PI;
+  return { flipped, bend };
+}
+
+// The ball games share these rules (params as in the movies):
+//   the tip catches a flying ball when it is within the ball's radius and the
+//   ball has been in the air more than catchDelay frames (so the hand that
+//   threw it doesn't catch it again at once); a held ball sits on the tip;
+//   the arm carries it, easing toward its lift point (liftAngle degrees from
+//   its base, liftReach of the arm's length out: each frame it reaches for
+//   the point easing from the ball toward it) and throws it from within
+//   liftRange px of it; the throw reaches a point (x, y) in
+//   time = max(1, |dx| / throwSpeed) frames of moveBall (vy += grav first),
+//   so vx = dx / time, vy = dy / time - grav * (time + 1) / 2.
+
+function tipOf(seg0, segLength) {
+  const angle = (seg0._rotation * Math.PI) / 180;
+  return { x: seg0._x + Math.cos(angle) * segLength, y: seg0._y + Math.sin(angle) * segLength };
+}
+
+export function liftPoint(base, p, liftAngle = p.liftAngle) {
+  const angle = (liftAngle * Math.PI) / 180;
+  const length = p.numSegments * p.segLength * p.liftReach;
+  return { x: base._x + Math.cos(angle) * length, y: base._y + Math.sin(angle) * length };
+}
+
+// Where a held ball is to go next (not stored: the arm reaches there and the
+// ball is put on the tip afterwards).
+function carryPoint(ball, point, easing) {
+  return { x: ball._x + (point.x - ball._x) * easing, y: ball._y + (point.y - ball._y) * easing };
+}
+
+function holdBall(seg0, ball, segLength) {
+  const tip = tipOf(seg0, segLength);
+  ball._x = tip.x;
+  ball._y = tip.y;
+}
+
+function nearPoint(ball, point, range) {
+  const dx = point.x - ball._x;
+  const dy = point.y - ball._y;
+  return Math.sqrt(dx * dx + dy * dy) < range;
+}
+
+// The release velocity that puts the ball's arc through (x, y).
+export function throwVelocity(from, x, y, p) {
+  const dx = x - from.x;
+  const dy = y - from.y;
+  const time = Math.max(1, Math.abs(dx) / p.throwSpeed);
+  return { vx: dx / time, vy: dy / time - (p.grav * (time + 1)) / 2 };
+}
+
+function tipCatches(seg0, ball, airTime, p) {
+  const tip = tipOf(seg0, p.segLength);
+  const dx = tip.x - ball._x;
+  const dy = tip.y - ball._y;
+  const dist = Math.sqrt(dx * dx + dy * dy);
+  return dist < p.ballWidth / 2 && airTime > p.catchDelay;
+}
+
+function ballClip(state, options) {
+  return new Clip({ x: state.ball.x, y: state.ball.y, rotation: 0 }, "ball", options.resolve, options.ambiguities);
+}
+
+const BALL_GAME = {
+  vx: 5,
+  vy: 0,
+  grav: 0.5,
+  bounce: -0.9,
+  ballWidth: 40,
+  ballHeight: 40,
+  throwSpeed: 7,
+  easing: 0.2,
+  liftReach: 0.75,
+  liftRange: 2,
+  catchDelay: 10,
+  ...STAGE,
+};
+
+// basketball: one arm (seg0 on seg1, as ch14_08), a hoop at hoopX, hoopY;
+// a basket when a flying ball's centre crosses the hoop's line downward
+// within hoopWidth / 2 of its middle.
+function basketballStep(state, mouse, options) {
+  const p = options.params;
+  const n = p.numSegments;
+  const clips = clipsOf(state, options);
+  const ball = ballClip(state, options);
+  const motion = { vx: state.ball.vx, vy: state.ball.vy };
+  const memory = { ...(state.memory ?? { holding: false, airTime: 0, score: 0 }) };
+  const events = { caught: false, thrown: null, basket: false };
+  const lastY = ball._y;
+  let aim;
+  if (memory.holding) {
+    aim = carryPoint(ball, liftPoint(clips[n - 1], p), p.easing);
+  } else {
+    moveBall(ball, motion, p);
+    aim = { x: ball._x, y: ball._y };
+  }
+  reachAll(clips, aim.x, aim.y, n, p.segLength);
+  positionAll(clips, n, p.segLength);
+  if (memory.holding) {
+    holdBall(clips[0], ball, p.segLength);
+    if (nearPoint(ball, liftPoint(clips[n - 1], p), p.liftRange)) {
+      Object.assign(motion, throwVelocity(ball, p.hoopX, p.hoopY, p));
+      Object.assign(memory, { holding: false, airTime: 0 });
+      events.thrown = { from: { x: ball.x, y: ball.y }, vx: motion.vx, vy: motion.vy };
+    }
+  } else {
+    if (lastY < p.hoopY && ball._y >= p.hoopY && Math.abs(ball._x - p.hoopX) < p.hoopWidth / 2) {
+      memory.score++;
+      events.basket = true;
+    }
+    memory.airTime++;
+    if (tipCatches(clips[0], ball, memory.airTime, p)) {
+      memory.holding = true;
+      motion.vx = 0;
+      motion.vy = 0;
+      holdBall(clips[0], ball, p.segLength);
+      events.caught = true;
+    }
+  }
+  return withSegments(state, clips, options, { ball: { x: ball.x, y: ball.y, vx: motion.vx, vy: motion.vy }, memory, events });
+}
+
+// two_arms_play_catch: arm 0 is seg0 on seg1 (left), arm 1 seg2 on seg3
+// (right). The arm on whose side of the middle between the bases the ball is
+// reaches for it; the other reaches for its ready point (readyAngle, mirrored
+// for the right arm) and waits there. The holder carries the ball to its lift
+// point and throws it at the other arm's ready point.
+export function armAngle(arm, angle) {
+  return arm === 0 ? angle : -180 - angle;
+}
+
+function twoArmsStep(state, mouse, options) {
+  const p = { ...options.params, numSegments: 2 };
+  const clips = clipsOf(state, options);
+  const ball = ballClip(state, options);
+  const motion = { vx: state.ball.vx, vy: state.ball.vy };
+  const memory = { ...(state.memory ?? { holder: -1, thrownTo: -1, airTime: 0, passes: 0 }) };
+  const events = { caught: -1, thrownBy: -1, thrown: null, pass: false };
+  const tip = (arm) => clips[2 * arm];
+  const base = (arm) => clips[2 * arm + 1];
+  const reachWith = (arm, x, y) => {
+    const target = reach(tip(arm), x, y, p.segLength);
+    reach(base(arm), target.tx, target.ty, p.segLength);
+    position(base(arm), tip(arm), p.segLength);
+  };
+  const ready = (arm) => liftPoint(base(arm), p, armAngle(arm, p.readyAngle));
+  const lift = (arm) => liftPoint(base(arm), p, armAngle(arm, p.liftAngle));
+
+  let side = memory.holder;
+  if (memory.holder === -1) {
+    moveBall(ball, motion, p);
+    side = ball._x < (base(0)._x + base(1)._x) / 2 ? 0 : 1;
+    reachWith(side, ball._x, ball._y);
+  } else {
+    const carry = carryPoint(ball, lift(memory.holder), p.easing);
+    reachWith(memory.holder, carry.x, carry.y);
+  }
+  const other = ready(1 - side);
+  reachWith(1 - side, other.x, other.y);
+  if (memory.holder === -1) {
+    memory.airTime++;
+    if (tipCatches(tip(side), ball, memory.airTime, p)) {
+      if (side === memory.thrownTo) {
+        memory.passes++;
+        events.pass = true;
+      }
+      memory.holder = side;
+      motion.vx = 0;
+      motion.vy = 0;
+      holdBall(tip(side), ball, p.segLength);
+      events.caught = side;
+    }
+  } else {
+    const holder = memory.holder;
+    holdBall(tip(holder), ball, p.segLength);
+    if (nearPoint(ball, lift(holder), p.liftRange)) {
+      const catcher = 1 - holder;
+      const aim = ready(catcher);
+      Object.assign(motion, throwVelocity(ball, aim.x, aim.y, p));
+      Object.assign(memory, { holder: -1, thrownTo: catcher, airTime: 0 });
+      events.thrownBy = holder;
+      events.thrown = { from: { x: ball.x, y: ball.y }, to: aim, vx: motion.vx, vy: motion.vy };
+    }
+  }
+  return withSegments(state, clips, options, { ball: { x: ball.x, y: ball.y, vx: motion.vx, vy: motion.vy }, memory, events });
+}
+
+export const EXERCISES = {
+  bend_either_way: {
+    className: "BendEitherWay",
+    kind: "cosines",
+    bend: "either",
+    params: { segLength: 60, segments: 2 },
+    step(state, mouse, options) {
+      const memory = { ...(state.memory ?? { bend: 1 }) };
+      let events;
+      const next = moveSegments(state, options, (clips, p) => {
+        events = lawOfCosinesEitherWay(clips[0], clips[1], mouse, p.segLength, memory);
+      });
+      return { ...next, memory, events };
+    },
+  },
+  basketball: {
+    className: "Basketball",
+    kind: "basketball",
+    params: { segLength: 60, numSegments: 2, segments: 2, ...BALL_GAME, liftAngle: -60, hoopX: 450, hoopY: 150, hoopWidth: 50 },
+    step: basketballStep,
+  },
+  two_arms_play_catch: {
+    className: "TwoArmsPlayCatch",
+    kind: "catch",
+    params: { segLength: 60, segments: 4, ...BALL_GAME, throwSpeed: 5, liftAngle: -75, readyAngle: -30 },
+    step: twoArmsStep,
+  },
+};
+
+Object.assign(EXAMPLES, EXERCISES);
+
 // Runs one frame of example `name`; params override the book's values.
 // options.resolve(where, candidates): see Clip. The result lists the
 // ambiguous stores in `ambiguities`.
