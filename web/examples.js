@@ -5,6 +5,7 @@
 //   "drag"    – a chain pulled by its free end; no fixed base, no reach target
 //   "reach"   – the chapter's reaching method: tx, ty handed up the chain to a fixed base
 //   "cosines" – two segments solved with the law of cosines from a fixed base (seg1)
+//   "two-arms" – two reaching arms of two segments each: seg0 on seg1, seg2 on seg3
 // params are the book's variables that a movie reads from FlashVars; defaults are the book's values.
 // segLength is what the overlays use for a segment's length when an example has no such variable.
 
@@ -18,6 +19,15 @@ export const PARTS = [
   "Dragging multiple segments",
   "Reaching with multiple segments",
   "Using the standard inverse kinematics method",
+];
+
+// The exercises the chapter leaves open, answered by this project (not the book's code).
+export const BEYOND = "Beyond the chapter";
+
+const ballGameParams = (throwSpeed) => [
+  segLengthParam(60),
+  { name: "grav", label: "grav", default: 0.5, min: 0.05, max: 2, step: 0.05 },
+  { name: "throwSpeed", label: "throwSpeed", default: throwSpeed, min: 1, max: 20, step: 0.5 },
 ];
 
 export const EXAMPLES = [
@@ -99,6 +109,41 @@ export const EXAMPLES = [
     description: "The same triangle with B and C subtracted instead of added, so the elbow bends the opposite way.",
     kind: "cosines", params: [segLengthParam(60)],
   },
+  {
+    name: "bend_either_way", className: "BendEitherWay", part: BEYOND,
+    section: "Bending either way", figure: null, beyond: true,
+    description: "ch14_09's arm with the conditional the chapter asks for: it keeps its bend while the elbow stays up, and flips when only the other bend keeps it up.",
+    explanation: [
+      "The chapter: \"If you want it to bend either way, you'll need to figure out some kind of conditional logic.\" Here is one rule: the elbow stays up, like an arm standing on a table.",
+      "The arm keeps the bend it has (bend = 1 is ch14_09's, -1 the other listing's) as long as that bend keeps the elbow level with the base or above it. When the bend it has would drop the elbow below the base and the other bend would keep it up, it bends the other way: move the pointer round the base above it and watch the elbow flip sides as the pointer passes over the top. With the pointer well below the base both bends drop the elbow, and the arm keeps the one it has.",
+    ],
+    kind: "cosines", params: [segLengthParam(60)],
+  },
+  {
+    name: "basketball", className: "Basketball", part: BEYOND,
+    section: "Basketball", figure: null, beyond: true,
+    description: "ch14_08's arm catches the ball, carries it up and throws it at a hoop, with the release velocity whose arc under grav passes through the hoop.",
+    explanation: [
+      "The chapter: \"You might want to have it catch the ball and throw it towards a target. A game of basketball maybe?\"",
+      "The arm reaches for the ball as in ch14_08. When its tip touches a ball that has been in the air for more than catchDelay (10) frames, it holds it on the tip and carries it to its lift point. From there it throws: the flight takes |dx| / throwSpeed frames, and moveBall adds grav before it moves the ball, so throwAt() solves x + n·vx = hoopX and y + n·vy + grav·n(n+1)/2 = hoopY for vx and vy. A ball that misses falls and bounces until the arm catches it again.",
+    ],
+    kind: "reach", target: "ball",
+    params: [
+      ...ballGameParams(7),
+      { name: "hoopX", label: "hoopX", default: 450, min: 300, max: 520, step: 5 },
+      { name: "hoopY", label: "hoopY", default: 150, min: 60, max: 300, step: 5 },
+    ],
+  },
+  {
+    name: "two_arms_play_catch", className: "TwoArmsPlayCatch", part: BEYOND,
+    section: "Two arms play catch", figure: null, beyond: true,
+    description: "Two arms from two bases: the one on whose side the ball is reaches for it, catches it and throws it to the other, which catches it, and so on.",
+    explanation: [
+      "The chapter: \"Or have two arms play catch?\"",
+      "Arm 0 is seg0 on seg1, arm 1 is seg2 on seg3. The arm on whose side of the middle the ball is reaches for it; the other waits with its tip at its ready point. The catcher carries the ball to its lift point and throws it at the other arm's ready point with Basketball's throwAt(), so the arc passes right where the other tip waits; that arm reaches for the ball once it crosses the middle, and catches it.",
+    ],
+    kind: "two-arms", target: "ball", params: ballGameParams(5),
+  },
 ];
 
 // Suggested side-by-side pairs for the comparison view.
@@ -107,6 +152,7 @@ export const COMPARISONS = [
   { a: "ch14_09", b: "law_of_cosines_bend_other", why: "the two ways the elbow can bend" },
   { a: "drag_two_segments_inline", b: "ch14_03", why: "copy-and-paste code against the drag function: same motion" },
   { a: "ch14_06", b: "ch14_07", why: "the first two-segment reach against the refactored one" },
+  { a: "ch14_09", b: "bend_either_way", why: "one bend always, against the bend chosen by a rule" },
 ];
 
 // The segment length the overlays use when the reader has not changed it.

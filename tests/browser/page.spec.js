@@ -31,6 +31,13 @@ const BOOK = [
   ["law_of_cosines_bend_other", "LawOfCosinesBendOther", null],
 ];
 
+// Beyond the chapter: this project's answers to the exercises the chapter leaves open.
+const EXERCISES = [
+  ["bend_either_way", "BendEitherWay"],
+  ["basketball", "Basketball"],
+  ["two_arms_play_catch", "TwoArmsPlayCatch"],
+];
+
 // The pages are laid out for a desktop window: the movie and the code side by side.
 test.use({ viewport: { width: 1280, height: 900 } });
 
@@ -168,7 +175,7 @@ test("tx, ty climb the chain as the chapter computes them", () => {
 test("the index lists every example in the book's order, with its figure, and links to it", async ({ page }) => {
   const problems = watchProblems(page);
   await page.goto("/web/index.html");
-  const rows = page.locator("table.catalogue tr[data-example]");
+  const rows = page.locator("#catalogue table.catalogue tr[data-example]");
   await expect(rows).toHaveCount(BOOK.length);
   expect(await rows.evaluateAll((nodes) => nodes.map((node) => node.dataset.example))).toEqual(BOOK.map(([name]) => name));
   for (const [index, [, className, figure]] of BOOK.entries()) {
@@ -184,9 +191,28 @@ test("the index lists every example in the book's order, with its figure, and li
   expect(problems).toEqual([]);
 });
 
+test("the index's Beyond the chapter section lists the exercises, saying they are not the book's code", async ({ page }) => {
+  const problems = watchProblems(page);
+  await page.goto("/web/index.html");
+  const section = page.locator("#beyond");
+  await expect(section.locator("h2")).toHaveText("Beyond the chapter");
+  await expect(section).toContainText("this project's answers, not the book's code");
+  const rows = section.locator("tr[data-example]");
+  expect(await rows.evaluateAll((nodes) => nodes.map((node) => node.dataset.example))).toEqual(EXERCISES.map(([name]) => name));
+  for (const [index, [, className]] of EXERCISES.entries()) {
+    await expect(rows.nth(index)).toContainText(`${className}.as`);
+    await expect(rows.nth(index).locator(".num")).toHaveText(String(BOOK.length + index + 1));
+  }
+  await rows.nth(1).locator("a").first().click();
+  await expect(page).toHaveURL(/example\.html\?name=basketball$/);
+  await expect(page.locator(".meta")).toContainText("this project's answer, not the book's code");
+  await expect(page.locator(".explanation").first()).toContainText("basketball");
+  expect(problems).toEqual([]);
+});
+
 // ---------- every example ----------
 
-for (const [name, className] of BOOK) {
+for (const [name, className] of [...BOOK, ...EXERCISES]) {
   test(`${name}: the movie plays beside its highlighted source with the book's lines marked`, async ({ page }) => {
     const problems = watchProblems(page);
     await openExample(page, name);
@@ -209,6 +235,11 @@ for (const [name, className] of BOOK) {
     ]);
     expect(colours[0]).not.toBe(colours[1]);
     await expect(source.locator(".line-book")).toHaveCount(bookLineCount(className));
+    if (EXERCISES.some(([exercise]) => exercise === name)) {
+      // No line of an exercise is marked as the book's; what it carries over is marked as such.
+      expect(bookLineCount(className)).toBe(0);
+      expect(await source.locator(".line-from").count()).toBeGreaterThan(10);
+    }
     expect(problems).toEqual([]);
   });
 }

@@ -16,6 +16,9 @@ const SHOT_FRAMES = 36;
 // ch14_08's arm kicks the ball at random once it hits it: its picture is
 // taken before the model's first possible hit.
 const BALL_SHOT_FRAMES = 10;
+// The exercises' ball games have no randomness: their pictures show the ball
+// in flight from the arm that threw it (basketball: toward the hoop).
+const GAME_SHOT_FRAMES = { basketball: 60, two_arms_play_catch: 60 };
 
 // From the upper right down to a point left of and below the stage centre,
 // then still; the end is within the two-segment arms' reach (about 92 px from
@@ -33,7 +36,7 @@ test.describe("screenshots", () => {
       const errors = collectConsoleErrors(page);
       let state = await openMovie(page, `/swf/${name}.swf`);
       const isBall = EXAMPLES[name].kind === "ball";
-      for (const point of shotPath(isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES)) {
+      for (const point of shotPath(GAME_SHOT_FRAMES[name] ?? (isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES))) {
         await moveMouseOnStage(page, point.x, point.y);
         const hit = isBall && step(name, state, null, { kick: (vx) => vx }).events.hit;
         test.skip(hit, "the arm reached the ball before the picture's frame: the picture would depend on Math.random");

@@ -31,8 +31,11 @@ function renderHeader(example) {
     el("h1", {}, exampleTitle(example)),
     el("p", { class: "meta" },
       el("span", { class: "tag", text: example.name }), " ",
-      el("span", { text: `${example.part} · ${example.figure ? figureLabel(example) : "no figure in the book"}` })),
+      el("span", { text: example.beyond
+        ? `${example.part} · this project's answer, not the book's code`
+        : `${example.part} · ${example.figure ? figureLabel(example) : "no figure in the book"}` })),
     el("p", { class: "description", text: example.description }),
+    ...(example.explanation ?? []).map((text) => el("p", { class: "explanation", text })),
   );
 }
 
@@ -46,7 +49,7 @@ function renderOverlayToggles(container, example, view) {
     view.overlay.setLayer(name, box.checked);
     box.addEventListener("change", () => view.overlay.setLayer(name, box.checked));
     return el("label", { class: available ? "" : "unavailable",
-      title: available ? "" : "a dragged chain has no fixed base and no tx, ty" },
+      title: available ? "" : example.kind === "drag" ? "a dragged chain has no fixed base and no tx, ty" : "not drawn for this movie" },
     box, el("span", { class: "dot", style: `background:${color}` }), label);
   });
   container.replaceChildren(el("span", { class: "group-label", text: "Overlays" }), ...boxes);

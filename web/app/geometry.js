@@ -47,12 +47,17 @@ export function reachCircle(segments, length) {
   return { x: base.x, y: base.y, r: segments.length * length };
 }
 
+// Two arms of two segments each, arm k being seg(2k) on its base seg(2k+1).
+function twoArms(segments) {
+  return [segments.slice(0, 2), segments.slice(2, 4)].filter((arm) => arm.length === 2);
+}
+
 // Everything the overlay layer needs for one frame, by example kind.
 export function overlayModel(kind, probe, length, targetSource = "mouse") {
   const segments = probe.segments ?? [];
   const mouse = { x: probe.mouseX, y: probe.mouseY };
   const target = targetSource === "ball" && probe.ball ? { x: probe.ball.x, y: probe.ball.y } : mouse;
-  const model = { joints: joints(segments, length), bones: [], targets: [], circle: null, side: null };
+  const model = { joints: joints(segments, length), bones: [], targets: [], circle: null, circles: [], side: null };
   model.bones = segments.map((segment) => ({ from: segment, to: segmentEnd(segment, length) }));
   if (kind === "rotate") {
     model.targets = reachTargets(segments.slice(0, 1), target, length);
@@ -64,11 +69,18 @@ export function overlayModel(kind, probe, length, targetSource = "mouse") {
     model.targets = [cosinesTarget(segments[1], target, length)];
     model.side = { from: segments[1], to: model.targets[0].point };
     model.circle = reachCircle(segments.slice(0, 2), length);
+  } else if (kind === "two-arms") {
+    const arms = twoArms(segments);
+    const armJoints = arms.map((arm) => joints(arm, length));
+    model.joints = armJoints.flat();
+    model.tips = armJoints.map((points) => points[0]);
+    model.circles = arms.map((arm) => reachCircle(arm, length));
   }
   return model;
 }
 
-// Which overlays mean something for an example kind (dragged chains have no fixed base or tx, ty).
+// Which overlays mean something for an example kind (dragged chains have no fixed base or tx, ty;
+// the two arms show their joints and reach circles).
 export function overlaysFor(kind) {
-  return { joints: true, targets: kind !== "drag", circle: kind !== "drag" };
+  return { joints: true, targets: kind !== "drag" && kind !== "two-arms", circle: kind !== "drag" };
 }

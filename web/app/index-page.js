@@ -1,6 +1,6 @@
 // The index: all examples in the book's order, grouped by the chapter's parts.
 
-import { COMPARISONS, EXAMPLES, PARTS, compareUrl, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
+import { BEYOND, COMPARISONS, EXAMPLES, PARTS, compareUrl, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
 import { el } from "./dom.js";
 
 function exampleRow(example, number) {
@@ -12,16 +12,26 @@ function exampleRow(example, number) {
     el("td", { text: example.description }));
 }
 
-function renderCatalogue(container) {
-  let number = 0;
-  const groups = PARTS.map((part) => {
+function catalogueTable(parts, first = 1) {
+  let number = first - 1;
+  const groups = parts.map((part) => {
     const rows = EXAMPLES.filter((example) => example.part === part).map((example) => exampleRow(example, ++number));
     return [el("tr", { class: "part" }, el("th", { colspan: 4, scope: "colgroup", text: part })), ...rows];
   });
-  container.replaceChildren(el("table", { class: "catalogue" },
+  return el("table", { class: "catalogue" },
     el("thead", {}, el("tr", {},
       el("th", { text: "#" }), el("th", { text: "Section" }), el("th", { text: "Figure" }), el("th", { text: "What it shows" }))),
-    el("tbody", {}, groups)));
+    el("tbody", {}, groups));
+}
+
+function renderCatalogue(container) {
+  container.replaceChildren(catalogueTable(PARTS));
+}
+
+// The exercises come after the book's examples, numbered on from them.
+function renderBeyond(container) {
+  const bookCount = EXAMPLES.filter((example) => !example.beyond).length;
+  container.replaceChildren(catalogueTable([BEYOND], bookCount + 1));
 }
 
 function renderComparisons(list) {
@@ -31,4 +41,5 @@ function renderComparisons(list) {
 }
 
 renderCatalogue(document.getElementById("catalogue"));
+renderBeyond(document.getElementById("beyond-catalogue"));
 renderComparisons(document.getElementById("comparisons"));

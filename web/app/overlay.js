@@ -28,7 +28,7 @@ export function createOverlay(canvas, { width, height }) {
     context.clearRect(0, 0, width, height);
     if (!probe) return null;
     const model = overlayModel(kind, probe, length, targetSource);
-    if (layers.circle && model.circle) drawCircle(context, model.circle);
+    if (layers.circle) for (const circle of [model.circle, ...model.circles].filter(Boolean)) drawCircle(context, circle);
     if (layers.targets && model.side) drawSide(context, model.side);
     if (layers.targets) drawTargets(context, model.targets);
     if (layers.joints) drawJoints(context, model);
@@ -85,10 +85,12 @@ function drawJoints(context, model) {
     context.lineTo(bone.to.x, bone.to.y);
     context.stroke();
   }
-  model.joints.forEach((joint, index) => {
-    context.fillStyle = index === 0 ? STYLE.tip : STYLE.joint;
+  const tips = model.tips ?? model.joints.slice(0, 1);
+  model.joints.forEach((joint) => {
+    const tip = tips.includes(joint);
+    context.fillStyle = tip ? STYLE.tip : STYLE.joint;
     context.beginPath();
-    context.arc(joint.x, joint.y, index === 0 ? 3.5 : 4, 0, 2 * Math.PI);
+    context.arc(joint.x, joint.y, tip ? 3.5 : 4, 0, 2 * Math.PI);
     context.fill();
   });
   context.restore();
