@@ -13,7 +13,7 @@
 // per axis; the ball's centre on the stage, and a flying ball within the walls
 // (its radius from each); the arm still playing: the longest run of frames
 // without a hit (ch14_08), a catch and a basket (basketball), a pass
-// (two_arms_play_catch) must stay under DROUGHT_LIMIT. In Ruffle every frame
+// (two_arms_play_catch) must stay within DROUGHT_LIMIT. In Ruffle every frame
 // is also held against the model stepped from the previous frame (as the
 // browser tests do), and the exercises' own invariants (tests/browser/exercises.js).
 import { parseArgs } from "node:util";
@@ -29,11 +29,15 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const MOVIES = ["ch14_08", "basketball", "two_arms_play_catch"];
 const STAGE = { width: 550, height: 400 };
 const BALL_RADIUS = 20;
-// The stated limit: no movie goes longer than this without its event. The
-// longest seen in a full run is printed beside it (see README.md).
-const DROUGHT_LIMIT = 3000;
+// The stated limits: how many frames a movie may go without its event. ch14_08's
+// kicks are random, and a ball that comes to rest where the arm just misses it
+// can roll a long while before a bounce brings it back (4021 frames, the
+// longest in a million model frames); the exercises catch and throw on a
+// rhythm of a few dozen frames. The longest seen is printed (see README.md).
+const DROUGHT_LIMIT = { hit: 10000, catch: 1000, basket: 1000, pass: 1000 };
 const BATCH = 500;
 const PROGRESS_EVERY = 10000;
+const LOAD_ATTEMPTS = 4;
 const PLAYER = { width: 55, height: 40 };
 
 const { values: args } = parseArgs({
@@ -137,12 +141,12 @@ class Droughts {
     return this;
   }
   summary() {
-    return this.kinds.map((k) => `${this.count[k]} ${k}${k.endsWith("s") ? "es" : "s"}`).join(", ") +
+    return this.kinds.map((k) => `${this.count[k]} ${k}${/(s|ch)$/.test(k) ? "es" : "s"}`).join(", ") +
       `; longest drought ${this.kinds.map((k) => `${this.longest[k]} frames without a ${k}`).join(", ")}`;
   }
   problems() {
-    return this.kinds.filter((k) => this.longest[k] > DROUGHT_LIMIT)
-      .map((k) => `${this.longest[k]} frames without a ${k} (the limit is ${DROUGHT_LIMIT})`);
+    return this.kinds.filter((k) => this.longest[k] > DROUGHT_LIMIT[k])
+      .map((k) => `${this.longest[k]} frames without a ${k} (the limit is ${DROUGHT_LIMIT[k]})`);
   }
 }
 
@@ -199,9 +203,15 @@ async function soakRuffle(browser, baseUrl, name) {
   page.on("pageerror", (e) => errors.push(e.message));
   // A small player: the movie runs the same (its Stage is 550 x 400 whatever the
   // player's size, and these movies ignore the mouse), and Ruffle draws less.
-  await page.goto(`${baseUrl}web/test-harness.html?swf=${encodeURIComponent(`/swf/${name}.swf`)}&w=${PLAYER.width}&h=${PLAYER.height}`);
-  const ready = await page.evaluate(() => window.harness.ready);
-  if (!ready.ok) throw new Error(ready.error);
+  // On a busy machine Ruffle may miss the player's start-up time limit: try again.
+  for (let attempt = 1; ; attempt++) {
+    await page.goto(`${baseUrl}web/test-harness.html?swf=${encodeURIComponent(`/swf/${name}.swf`)}&w=${PLAYER.width}&h=${PLAYER.height}`);
+    const ready = await page.evaluate(() => window.harness.ready);
+    if (ready.ok) break;
+    if (attempt === LOAD_ATTEMPTS) throw new Error(`${name}: ${ready.error} (${LOAD_ATTEMPTS} attempts)`);
+    console.log(`ruffle ${name}: ${ready.error}; trying again`);
+  }
+  errors.length = 0;
   let previous = await page.evaluate(() => window.harness.movie.readProbe());
   const params = EXAMPLES[name].params;
   const check = frameChecks(name);

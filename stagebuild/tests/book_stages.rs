@@ -1,5 +1,6 @@
 //! Every stage file in fla_equivalents/ builds, and each holds what the
-//! book's chapter says its .fla holds.
+//! book's chapter says its .fla holds (the three exercises beyond the
+//! chapter: what their classes need).
 
 use std::path::PathBuf;
 
@@ -25,6 +26,19 @@ const ARM_AND_BALL: Expected = &[
     ("seg0", 335, 300, 50, 1),
     ("seg1", 275, 300, 50, 2),
     ("ball", 60, 60, 100, 3),
+];
+// Beyond the chapter: the exercises' arms stand low on the left (and right).
+const ARM_LEFT_AND_BALL: Expected = &[
+    ("seg0", 190, 300, 50, 1),
+    ("seg1", 130, 300, 50, 2),
+    ("ball", 60, 60, 100, 3),
+];
+const TWO_ARMS_AND_BALL: Expected = &[
+    ("seg0", 190, 300, 50, 1),
+    ("seg1", 130, 300, 50, 2),
+    ("seg2", 480, 300, 50, 3),
+    ("seg3", 420, 300, 50, 4),
+    ("ball", 60, 60, 100, 5),
 ];
 
 const MOVIES: &[(&str, &str, Expected)] = &[
@@ -52,6 +66,13 @@ const MOVIES: &[(&str, &str, Expected)] = &[
         "LawOfCosinesBendOther",
         TWO_REACHING,
     ),
+    ("bend_either_way", "BendEitherWay", TWO_REACHING),
+    ("basketball", "Basketball", ARM_LEFT_AND_BALL),
+    (
+        "two_arms_play_catch",
+        "TwoArmsPlayCatch",
+        TWO_ARMS_AND_BALL,
+    ),
 ];
 
 fn stage_file(name: &str) -> (String, String) {
@@ -69,7 +90,7 @@ fn stage_file(name: &str) -> (String, String) {
 }
 
 #[test]
-fn there_is_a_stage_file_for_each_of_the_12_movies_and_no_other() {
+fn there_is_a_stage_file_for_each_of_the_15_movies_and_no_other() {
     let folder: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "fla_equivalents"]
         .iter()
         .collect();

@@ -5,6 +5,7 @@ import test from "node:test";
 import assert from "node:assert/strict";
 import {
   EXAMPLES,
+  EXERCISES,
   checkKick,
   cosinesGeometry,
   mousePixel,
@@ -12,6 +13,7 @@ import {
   step,
   storeRotation,
   storeTwips,
+  throwVelocity,
 } from "./ik-model.js";
 
 const close = (actual, expected, tolerance, what) =>
@@ -185,7 +187,9 @@ test("law of cosines with the mouse on the base keeps the arm (NaN is not stored
 });
 
 test("every example has a model, a class name and a segment count", () => {
-  assert.equal(Object.keys(EXAMPLES).length, 12);
+  // The chapter's twelve and the three exercises beyond it.
+  assert.equal(Object.keys(EXAMPLES).length, 15);
+  assert.deepEqual(Object.keys(EXERCISES), ["bend_either_way", "basketball", "two_arms_play_catch"]);
   for (const [name, example] of Object.entries(EXAMPLES)) {
     assert.match(example.className, /^[A-Z]\w+$/, name);
     assert.ok(example.params.segments >= 1, name);
@@ -198,4 +202,96 @@ test("twipCandidates: two neighbouring twips only right at a boundary", async ()
   assert.deepEqual(twipCandidates(0.35 * 3), [1, 1.05]);
   assert.deepEqual(twipCandidates(-0.35 * 3), [-1.05, -1]);
   assert.deepEqual(twipCandidates(1.05 + 1e-6), [1.05]);
+});
+
+// ---- beyond the chapter ----
+
+test("bend_either_way keeps the elbow up: flips to the other bend on the right, back on the left, keeps it below", () => {
+  const base = seg(275, 200);
+  const at = (state, mouse) => step("bend_either_way", state, mouse);
+  // The mouse right of the base: ch14_09's bend (1) would drop the elbow, so it flips to -1.
+  const right = at({ segments: [seg(335, 200), base], ball: null }, { x: 355, y: 200 });
+  assert.equal(right.memory.bend, -1);
+  assert.equal(right.events.flipped, true);
+  assert.ok(right.segments[0].y < 200, `elbow ${right.segments[0].y} above the base`);
+  // Still right, a little higher: the bend it has keeps the elbow up, it keeps it.
+  const higher = at(right, { x: 350, y: 180 });
+  assert.equal(higher.memory.bend, -1);
+  assert.equal(higher.events.flipped, false);
+  // Left of the base: -1 would drop the elbow there, 1 keeps it up.
+  const left = at(higher, { x: 195, y: 200 });
+  assert.equal(left.memory.bend, 1);
+  assert.ok(left.segments[0].y < 200);
+  // Below the base both bends drop the elbow: the arm keeps its bend.
+  const below = at(left, { x: 275, y: 280 });
+  assert.equal(below.memory.bend, 1);
+  assert.equal(below.events.flipped, false);
+  assert.ok(below.segments[0].y > 200);
+  // The tip is on the mouse each time, as in ch14_09.
+  for (const [state, mouse] of [[right, { x: 355, y: 200 }], [left, { x: 195, y: 200 }], [below, { x: 275, y: 280 }]]) {
+    assert.ok(cosinesGeometry(state, mouse, 60).tipError < 0.1);
+  }
+});
+
+test("throwVelocity: moveBall's frames (vy += grav, then move) land on the target after |dx| / throwSpeed frames", () => {
+  const p = { throwSpeed: 7, grav: 0.5 };
+  const from = { x: 170, y: 220 };
+  const { vx, vy } = throwVelocity(from, 450, 150, p);
+  let x = from.x;
+  let y = from.y;
+  let speed = vy;
+  for (let frame = 0; frame < 40; frame++) {
+    speed += p.grav;
+    x += vx;
+    y += speed;
+  }
+  close(x, 450, 1e-9, "x after 40 frames");
+  close(y, 150, 1e-9, "y after 40 frames");
+  assert.equal(vx, 7);
+});
+
+function run(name, frames, start) {
+  let state = start;
+  const seen = [];
+  for (let frame = 1; frame <= frames; frame++) {
+    state = step(name, state, null);
+    seen.push({ frame, state });
+  }
+  return seen;
+}
+
+test("basketball: catches the falling ball, carries it, throws it with the arc through the hoop, scores", () => {
+  const start = { segments: [seg(190, 300), seg(130, 300)], ball: { x: 60, y: 60, vx: 5, vy: 0 } };
+  const frames = run("basketball", 200, start);
+  const caught = frames.find((f) => f.state.events.caught);
+  const thrown = frames.find((f) => f.state.events.thrown);
+  const basket = frames.find((f) => f.state.events.basket);
+  assert.ok(caught && thrown && basket && caught.frame < thrown.frame && thrown.frame < basket.frame,
+    `catch ${caught?.frame}, throw ${thrown?.frame}, basket ${basket?.frame}`);
+  // While held, the ball is on the tip and at rest.
+  const held = frames.filter((f) => f.frame >= caught.frame && f.frame < thrown.frame);
+  for (const { state } of held) {
+    const s0 = state.segments[0];
+    const tip = { x: s0.x + Math.cos((s0.rotation * Math.PI) / 180) * 60, y: s0.y + Math.sin((s0.rotation * Math.PI) / 180) * 60 };
+    assert.ok(Math.hypot(tip.x - state.ball.x, tip.y - state.ball.y) < 0.1);
+    assert.equal(state.ball.vx, 0);
+  }
+  const release = thrown.state.events.thrown;
+  assert.deepEqual({ vx: thrown.state.ball.vx, vy: thrown.state.ball.vy },
+    throwVelocity(release.from, 450, 150, EXERCISES.basketball.params));
+  assert.equal(basket.state.memory.score, 1);
+});
+
+test("two_arms_play_catch: the arms pass the ball to each other, each catch by the arm it was thrown to", () => {
+  const start = {
+    segments: [seg(190, 300), seg(130, 300), seg(480, 300), seg(420, 300)],
+    ball: { x: 60, y: 60, vx: 5, vy: 0 },
+  };
+  const frames = run("two_arms_play_catch", 400, start);
+  const catches = frames.filter((f) => f.state.events.caught >= 0).map((f) => f.state.events.caught);
+  assert.ok(catches.length >= 6, `${catches.length} catches`);
+  catches.forEach((arm, i) => assert.equal(arm, i % 2, `catch ${i + 1} by arm ${arm}`));
+  assert.equal(frames.at(-1).state.memory.passes, catches.length - 1);
+  // The right arm's base never moves.
+  for (const { state } of frames) assert.deepEqual([state.segments[3].x, state.segments[3].y], [420, 300]);
 });

@@ -245,6 +245,22 @@ fn every_book_class_types_and_every_identifier_is_bound() {
     }
 }
 
+// Beyond the chapter: this project's answers to the chapter's exercises, written
+// so that the real MTASC takes them too (no var declared twice in a function, no
+// loop variable used after its loop): they type without a single warning.
+const EXERCISES: [&str; 3] = ["BendEitherWay", "Basketball", "TwoArmsPlayCatch"];
+
+#[test]
+fn the_exercise_classes_type_without_a_leniency_warning() {
+    for name in EXERCISES {
+        let r = run_book(name);
+        let typed = r.ok();
+        assert_eq!(typed.program.main_class, Some(tp(name)), "{name}");
+        assert_eq!(r.class(name).superclass, Some(tp("MovieClip")), "{name}");
+        assert_eq!(r.warnings(), Vec::<String>::new(), "{name}");
+    }
+}
+
 #[test]
 fn book_bindings_of_ch14_07() {
     let r = run_book("Ch14_07");
