@@ -231,14 +231,19 @@ function moveBall(ball, motion, p) {
   }
 }
 
-// checkHit() from ch14_08, except that the random kick comes from kick().
-function checkHit(seg0, ball, motion, p, kick) {
+// How far seg0's free end (tx, ty in checkHit) is from the ball.
+function tipDistance(seg0, ball, segLength) {
   const angle = (seg0._rotation * Math.PI) / 180;
-  const tx = seg0._x + Math.cos(angle) * p.segLength;
-  const ty = seg0._y + Math.sin(angle) * p.segLength;
+  const tx = seg0._x + Math.cos(angle) * segLength;
+  const ty = seg0._y + Math.sin(angle) * segLength;
   const dx = tx - ball._x;
   const dy = ty - ball._y;
-  const dist = Math.sqrt(dx * dx + dy * dy);
+  return Math.sqrt(dx * dx + dy * dy);
+}
+
+// checkHit() from ch14_08, except that the random kick comes from kick().
+function checkHit(seg0, ball, motion, p, kick) {
+  const dist = tipDistance(seg0, ball, p.segLength);
   if (dist < p.ballWidth / 2) {
     const vxBeforeKick = motion.vx;
     const vyBeforeKick = motion.vy;
@@ -249,8 +254,10 @@ function checkHit(seg0, ball, motion, p, kick) {
   return { hit: false, dist };
 }
 
-// Law of cosines (ch14_09); sign +1 bends as in the book, -1 the other way.
-function lawOfCosines(seg0, seg1, mouse, segLength, sign) {
+// Law of cosines (ch14_09). bendFor(D, B) says which way the elbow bends:
+// +1 as in the book, -1 the other way (B and C subtracted: D + B * -1 is
+// exactly D - B in doubles, so one formula serves both listings).
+function lawOfCosines(seg0, seg1, mouse, segLength, bendFor) {
   const dx = mouse.x - seg1._x;
   const dy = mouse.y - seg1._y;
   const dist = Math.sqrt(dx * dx + dy * dy);
@@ -260,11 +267,11 @@ function lawOfCosines(seg0, seg1, mouse, segLength, sign) {
   const B = Math.acos((b * b - a * a - c * c) / (-2 * a * c));
   const C = Math.acos((c * c - a * a - b * b) / (-2 * a * b));
   const D = Math.atan2(dy, dx);
-  const E = sign > 0 ? D + B + Math.PI + C : D - B + Math.PI - C;
-  const upper = sign > 0 ? D + B : D - B;
-  seg1._rotation = (upper * 180) / Math.PI;
-  seg0._x = seg1._x + Math.cos(upper) * segLength;
-  seg0._y = seg1._y + Math.sin(upper) * segLength;
+  const bend = bendFor(D, B);
+  const E = D + B * bend + Math.PI + C * bend;
+  seg1._rotation = ((D + B * bend) * 180) / Math.PI;
+  seg0._x = seg1._x + Math.cos(D + B * bend) * segLength;
+  seg0._y = seg1._y + Math.sin(D + B * bend) * segLength;
   seg0._rotation = (E * 180) / Math.PI;
 }
 
@@ -327,7 +334,7 @@ function cosinesExample(className, bend) {
     bend,
     params: { segLength: 60, segments: 2 },
     step: (state, mouse, options) =>
-      moveSegments(state, options, (clips, p) => lawOfCosines(clips[0], clips[1], mouse, p.segLength, bend)),
+      moveSegments(state, options, (clips, p) => lawOfCosines(clips[0], clips[1], mouse, p.segLength, () => bend)),
   };
 }
 
@@ -398,25 +405,14 @@ export function elbowDrops(upperAngle) {
   return Math.sin(upperAngle) > 0;
 }
 
-function lawOfCosinesEitherWay(seg0, seg1, mouse, segLength, memory) {
-  const dx = mouse.x - seg1._x;
-  const dy = mouse.y - seg1._y;
-  const dist = Math.sqrt(dx * dx + dy * dy);
-  const a = segLength;
-  const b = segLength;
-  const c = Math.min(dist, a + b);
-  const B = Math.acos((b * b - a * a - c * c) / (-2 * a * c));
-  const C = Math.acos((c * c - a * a - b * b) / (-2 * a * b));
-  const D = Math.atan2(dy, dx);
-  const flipped = elbowDrops(D + B * memory.bend) && !elbowDrops(D - B * memory.bend);
-  if (flipped) memory.bend = -memory.bend;
-  const bend = memory.bend;
-  const E = D + B * bend + Math.PI + C * bend;
-  seg1._rotation = ((D + B * bend) * 180) / Math.PI;
-  seg0._x = seg1._x + Math.cos(D + B * bend) * segLength;
-  seg0._y = seg1._y + Math.sin(D + B * bend) * segLength;
-  seg0._rotation = (E * 180) / Math.PI;
-  return { flipped, bend };
+// The rule as bendFor for lawOfCosines; memory.bend is the bend the arm has.
+function keepElbowUp(memory, events) {
+  return (D, B) => {
+    events.flipped = elbowDrops(D + B * memory.bend) && !elbowDrops(D - B * memory.bend);
+    if (events.flipped) memory.bend = -memory.bend;
+    events.bend = memory.bend;
+    return memory.bend;
+  };
 }
 
 // The ball games share these rules (params as in the movies):
@@ -467,12 +463,9 @@ export function throwVelocity(from, x, y, p) {
   return { vx: dx / time, vy: dy / time - (p.grav * (time + 1)) / 2 };
 }
 
+// checkHit's test, with the catch delay.
 function tipCatches(seg0, ball, airTime, p) {
-  const tip = tipOf(seg0, p.segLength);
-  const dx = tip.x - ball._x;
-  const dy = tip.y - ball._y;
-  const dist = Math.sqrt(dx * dx + dy * dy);
-  return dist < p.ballWidth / 2 && airTime > p.catchDelay;
+  return tipDistance(seg0, ball, p.segLength) < p.ballWidth / 2 && airTime > p.catchDelay;
 }
 
 function ballClip(state, options) {
@@ -612,10 +605,9 @@ export const EXERCISES = {
     params: { segLength: 60, segments: 2 },
     step(state, mouse, options) {
       const memory = { ...(state.memory ?? { bend: 1 }) };
-      let events;
-      const next = moveSegments(state, options, (clips, p) => {
-        events = lawOfCosinesEitherWay(clips[0], clips[1], mouse, p.segLength, memory);
-      });
+      const events = { flipped: false, bend: memory.bend };
+      const next = moveSegments(state, options, (clips, p) =>
+        lawOfCosines(clips[0], clips[1], mouse, p.segLength, keepElbowUp(memory, events)));
       return { ...next, memory, events };
     },
   },
