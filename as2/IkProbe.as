@@ -72,7 +72,10 @@ class IkProbe
             {name: "vx", kind: "number", min: -30, max: 30},
             {name: "vy", kind: "number", min: -30, max: 30},
             {name: "grav", kind: "number", min: -2, max: 2},
-            {name: "bounce", kind: "number", min: -1.5, max: 0}
+            {name: "bounce", kind: "number", min: -1.5, max: 0},
+            {name: "throwSpeed", kind: "number", min: 1, max: 20},
+            {name: "hoopX", kind: "number", min: 300, max: 530},
+            {name: "hoopY", kind: "number", min: 60, max: 300}
         ];
     }
 

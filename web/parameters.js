@@ -16,12 +16,17 @@ export const PARAMETERS = [
     defaults: {
       ch14_02: 120, drag_two_segments_inline: 60, ch14_03: 60, ch14_04: 60, ch14_05: 24, ch14_06: 60,
       reach_with_reach_function: 60, ch14_07: 60, ch14_08: 60, ch14_09: 60, law_of_cosines_bend_other: 60,
+      bend_either_way: 60, basketball: 60, two_arms_play_catch: 60,
     },
   },
   { name: "vx", kind: "number", min: -30, max: 30, step: 0.5, defaults: { ch14_08: 5 } },
   { name: "vy", kind: "number", min: -30, max: 30, step: 0.5, defaults: { ch14_08: 0 } },
-  { name: "grav", kind: "number", min: -2, max: 2, step: 0.05, defaults: { ch14_08: 0.5 } },
+  { name: "grav", kind: "number", min: -2, max: 2, step: 0.05, defaults: { ch14_08: 0.5, basketball: 0.5, two_arms_play_catch: 0.5 } },
   { name: "bounce", kind: "number", min: -1.5, max: 0, step: 0.05, defaults: { ch14_08: -0.9 } },
+  // Beyond the chapter: the ball games' throws (px a frame across) and the hoop.
+  { name: "throwSpeed", kind: "number", min: 1, max: 20, step: 0.5, defaults: { basketball: 7, two_arms_play_catch: 5 } },
+  { name: "hoopX", kind: "number", min: 300, max: 530, step: 5, defaults: { basketball: 450 } },
+  { name: "hoopY", kind: "number", min: 60, max: 300, step: 5, defaults: { basketball: 150 } },
 ];
 
 // The parameters of one example, in the table's order, each with that example's default.

@@ -117,11 +117,12 @@ export async function shownLines(page) {
       scroller.scrollTop = top;
       await frame();
       for (const line of view.contentDOM.querySelectorAll(".cm-line")) {
-        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, line.classList.contains("line-book"));
+        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, line.classList);
       }
       if (top >= scroller.scrollHeight) break;
     }
     const numbers = [...seen.keys()].sort((a, b) => a - b);
-    return { numbers, book: [...seen.values()].filter(Boolean).length };
+    const count = (name) => [...seen.values()].filter((classes) => classes.contains(name)).length;
+    return { numbers, book: count("line-book"), from: count("line-from") };
   });
 }
