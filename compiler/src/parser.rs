@@ -17,18 +17,27 @@ use crate::lexer::{self, Keyword, Lexer, Token, TokenKind};
 /// Parses a whole file: its imports and its class or interface, then MTASC's check of
 /// the statements (`Invalid Expression`).
 pub fn parse_module(file: FileId, text: &str) -> Result<Module, Diagnostic> {
+    parse_module_warning(file, text).0
+}
+
+/// [`parse_module`] with the parser's warnings (`unsupported #include`), which MTASC
+/// prints as it meets them, so also when an error follows.
+pub fn parse_module_warning(file: FileId, text: &str) -> (Result<Module, Diagnostic>, Vec<Diagnostic>) {
     // Recursive descent needs stack in proportion to nesting.
     crate::stack::deep(move || {
         let mut parser = Parser::new(file, text);
         let parsed = parser.module();
+        let warnings = match &parsed {
+            Ok(module) => module.warnings.clone(),
+            Err(_) => std::mem::take(&mut parser.warnings),
+        };
         // The parser cannot get past a token the lexer refused, so once the lexer has
         // refused one, that is the file's first error, whatever the parser made of it.
         if let Some(error) = parser.lex_error.take() {
-            return Err(error);
+            return (Err(error), warnings);
         }
-        let module = parsed?;
-        check_module(&module)?;
-        Ok(module)
+        let checked = parsed.and_then(|module| check_module(&module).map(|()| module));
+        (checked, warnings)
     })
 }
 

@@ -129,7 +129,7 @@ fn is_mtasc_line(line: &str) -> bool {
         return true;
     }
     let Some((head, range)) = place.rsplit_once(": ") else { return false };
-    let Some((_, line_no)) = head.strip_suffix(':').and_then(|h| h.rsplit_once(':')) else { return false };
+    let Some((_, line_no)) = head.rsplit_once(':') else { return false };
     let numbers = |s: &str| s.split('-').all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
     line_no.bytes().all(|b| b.is_ascii_digit())
         && [("character ", false), ("characters ", true), ("lines ", true)]
@@ -157,6 +157,18 @@ fn temp_dir(tag: &str) -> PathBuf {
     let _ = fs::remove_dir_all(&dir);
     fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+#[test]
+fn the_format_check_knows_mtascs_lines() {
+    assert!(is_mtasc_line("/a/Main.as:131: characters 4-11 : parse error Unexpected finally"));
+    assert!(is_mtasc_line("Main.as:3: character 0 : syntax error Invalid character '@'"));
+    assert!(is_mtasc_line("Main.as:3: lines 3-9 : type error Cannot implements a class"));
+    assert!(is_mtasc_line("(unknown) : parse error Invalid Expression"));
+    assert!(!is_mtasc_line("Main.as:3: characters 4 : parse error x"));
+    assert!(!is_mtasc_line("Main.as: characters 4-5 : parse error x"));
+    assert!(!is_mtasc_line("thread 'main' panicked at src/parser.rs:10:5"));
+    assert!(!is_mtasc_line("Main.as:3: characters 4-5 : error x"));
 }
 
 #[test]

@@ -45,8 +45,9 @@ impl<'a> Typer<'a> {
     fn load_file(&mut self, requested: &TypePath, from_argv: bool) -> R<Option<ClassId>> {
         let Some((shown, text)) = self.cp.find(requested) else { return Ok(None) };
         let file = self.sources.add(SourceFile::new(shown, text));
-        let module = parser::parse_module(file, &self.sources.get(file).text)?;
-        self.warnings.extend(module.warnings.iter().cloned());
+        let (parsed, warnings) = parser::parse_module_warning(file, &self.sources.get(file).text);
+        self.warnings.extend(warnings);
+        let module = parsed?;
         let declared = module.class.path.clone();
         if declared != *requested && !from_argv {
             if declared.dotted().eq_ignore_ascii_case(&requested.dotted()) {
