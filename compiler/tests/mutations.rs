@@ -5,6 +5,8 @@
 //! (its lexer runs only as far as its parser has read; an expression statement must do
 //! something), the exact line is asserted.
 
+mod common;
+use common::Rng;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
@@ -12,20 +14,6 @@ use std::time::{Duration, Instant};
 
 use as2c::options::Options;
 
-/// A small deterministic generator (xorshift), so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
 
 /// What people type by mistake: a stray or missing bracket, quote, operator or word.
 const FRAGMENTS: &[&str] = &[
@@ -76,22 +64,7 @@ fn programs() -> Vec<Program> {
 }
 
 fn mutate(rng: &mut Rng, text: &str) -> String {
-    let mut chars: Vec<char> = text.chars().collect();
-    for _ in 0..1 + rng.below(3) {
-        let at = rng.below(chars.len() + 1);
-        match rng.below(3) {
-            0 if at < chars.len() => {
-                chars.remove(at);
-            }
-            _ => {
-                let fragment = FRAGMENTS[rng.below(FRAGMENTS.len())];
-                for (i, c) in fragment.chars().enumerate() {
-                    chars.insert(at + i, c);
-                }
-            }
-        }
-    }
-    chars.into_iter().collect()
+    common::mutate(rng, text, FRAGMENTS, 3)
 }
 
 /// The outcome of one compile: `None` for a SWF written, else the error's first line.

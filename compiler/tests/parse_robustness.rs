@@ -1,6 +1,8 @@
 //! The parser on large and on broken input: fast on big files, and never anything but
 //! a tree or a diagnostic on any prefix or mutation of a valid file.
 
+mod common;
+use common::Rng;
 use std::time::Instant;
 
 use as2c::ast::{Member, Module};
@@ -101,20 +103,6 @@ fn every_prefix_gives_a_tree_or_a_diagnostic() {
     assert_eq!(parsed_ok, after_close);
 }
 
-/// A small deterministic generator (xorshift), so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
 
 const FRAGMENTS: &[&str] = &[
     "(", ")", "{", "}", "[", "]", ";", ",", ".", ":", "?", "=", "+", "-", "++", ">>>=", "!", "~", "'", "\"",
@@ -123,22 +111,7 @@ const FRAGMENTS: &[&str] = &[
 ];
 
 fn mutate(rng: &mut Rng, text: &str) -> String {
-    let mut chars: Vec<char> = text.chars().collect();
-    for _ in 0..1 + rng.below(4) {
-        let at = rng.below(chars.len() + 1);
-        match rng.below(3) {
-            0 if at < chars.len() => {
-                chars.remove(at);
-            }
-            _ => {
-                let fragment = FRAGMENTS[rng.below(FRAGMENTS.len())];
-                for (i, c) in fragment.chars().enumerate() {
-                    chars.insert(at + i, c);
-                }
-            }
-        }
-    }
-    chars.into_iter().collect()
+    common::mutate(rng, text, FRAGMENTS, 4)
 }
 
 #[test]
