@@ -5,6 +5,8 @@
 //! (its lexer runs only as far as its parser has read; an expression statement must do
 //! something), the exact line is asserted.
 
+mod common;
+use common::Rng;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
@@ -12,20 +14,6 @@ use std::time::{Duration, Instant};
 
 use as2c::options::Options;
 
-/// A small deterministic generator (xorshift), so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
 
 /// What people type by mistake: a stray or missing bracket, quote, operator or word.
 const FRAGMENTS: &[&str] = &[
@@ -76,22 +64,7 @@ fn programs() -> Vec<Program> {
 }
 
 fn mutate(rng: &mut Rng, text: &str) -> String {
-    let mut chars: Vec<char> = text.chars().collect();
-    for _ in 0..1 + rng.below(3) {
-        let at = rng.below(chars.len() + 1);
-        match rng.below(3) {
-            0 if at < chars.len() => {
-                chars.remove(at);
-            }
-            _ => {
-                let fragment = FRAGMENTS[rng.below(FRAGMENTS.len())];
-                for (i, c) in fragment.chars().enumerate() {
-                    chars.insert(at + i, c);
-                }
-            }
-        }
-    }
-    chars.into_iter().collect()
+    common::mutate(rng, text, FRAGMENTS, 3)
 }
 
 /// The outcome of one compile: `None` for a SWF written, else the error's first line.
@@ -129,7 +102,7 @@ fn is_mtasc_line(line: &str) -> bool {
         return true;
     }
     let Some((head, range)) = place.rsplit_once(": ") else { return false };
-    let Some((_, line_no)) = head.strip_suffix(':').and_then(|h| h.rsplit_once(':')) else { return false };
+    let Some((_, line_no)) = head.rsplit_once(':') else { return false };
     let numbers = |s: &str| s.split('-').all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
     line_no.bytes().all(|b| b.is_ascii_digit())
         && [("character ", false), ("characters ", true), ("lines ", true)]
@@ -157,6 +130,18 @@ fn temp_dir(tag: &str) -> PathBuf {
     let _ = fs::remove_dir_all(&dir);
     fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+#[test]
+fn the_format_check_knows_mtascs_lines() {
+    assert!(is_mtasc_line("/a/Main.as:131: characters 4-11 : parse error Unexpected finally"));
+    assert!(is_mtasc_line("Main.as:3: character 0 : syntax error Invalid character '@'"));
+    assert!(is_mtasc_line("Main.as:3: lines 3-9 : type error Cannot implements a class"));
+    assert!(is_mtasc_line("(unknown) : parse error Invalid Expression"));
+    assert!(!is_mtasc_line("Main.as:3: characters 4 : parse error x"));
+    assert!(!is_mtasc_line("Main.as: characters 4-5 : parse error x"));
+    assert!(!is_mtasc_line("thread 'main' panicked at src/parser.rs:10:5"));
+    assert!(!is_mtasc_line("Main.as:3: characters 4-5 : error x"));
 }
 
 #[test]
