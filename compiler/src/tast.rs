@@ -6,6 +6,7 @@
 //! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
 
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 
 use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
 use crate::error::{Diagnostic, FileId};
