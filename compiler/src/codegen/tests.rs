@@ -342,7 +342,7 @@ fn excluded_and_intrinsic_classes_generate_nothing() {
     let mut opts = options();
     opts.excluded = Excludes::of(["x.*", "Skip"]);
     let mut intrinsic = class(Build::default(), "Native", None, vec![]);
-    intrinsic.module.class.is_intrinsic = true;
+    std::sync::Arc::make_mut(&mut intrinsic.module).class.is_intrinsic = true;
     let generated = compile(
         vec![class(Build::default(), "x.y.A", None, vec![]), class(Build::default(), "Skip", None, vec![]), intrinsic, class(Build::default(), "Kept", None, vec![])],
         &opts,
