@@ -164,7 +164,7 @@ fn initialisation_order<'p>(classes: &[&'p TypedClass]) -> Vec<&'p TypedClass> {
 /// string): so the first such string of the first class generated is the error.
 fn refuse_bad_escapes(classes: &[&TypedClass]) -> Result<(), Diagnostic> {
     match classes.iter().find_map(|c| c.module.bad_escapes.first()) {
-        Some(&(pos, byte)) => Err(Diagnostic::error(Phase::Syntax, pos, crate::lexer::invalid_character(byte))),
+        Some(&(pos, byte)) => Err(Diagnostic::error(crate::error::Phase::Syntax, pos, crate::lexer::invalid_character(byte))),
         None => Ok(()),
     }
 }
