@@ -824,15 +824,17 @@ fn the_generated_corpus_goes_through_code_generation_one_block_a_class() {
     let dir = TempDir::new("codegen");
     write_corpus(&dir, &classes);
     let cp = ClassPath::new(&[dir.path()], 8);
-    let mut sources = SourceMap::default();
-    let typed = type_program(&cp, &roots(&classes), &opts(), &mut sources).unwrap_or_else(|f| panic!("{}", sources.render(&f.error, PosStyle::Java)));
-    let generated = as2c::codegen::generate(&typed.program, &sources, &codegen_options(1)).unwrap_or_else(|e| panic!("{}", sources.render(&e, PosStyle::Java)));
+    let generated = generate(&cp, &classes, 1);
     assert_eq!(generated.classes.len(), classes.len());
     assert!(generated.main.as_ref().is_some_and(|m| !m.is_empty()), "the -main call is generated");
 }
 
-fn codegen_options(threads: usize) -> as2c::codegen::CodegenOptions {
-    as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), main: true, group: false, excluded: Default::default(), threads }
+/// The corpus typed and generated (with `-main`), on `threads` threads.
+fn generate(cp: &ClassPath, classes: &[GenClass], threads: usize) -> as2c::codegen::Generated {
+    let mut sources = SourceMap::default();
+    let typed = type_program(cp, &roots(classes), &opts(), &mut sources).unwrap_or_else(|f| panic!("{}", sources.render(&f.error, PosStyle::Java)));
+    let cg = as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), main: true, group: false, excluded: Default::default(), threads };
+    as2c::codegen::generate(&typed.program, &sources, &cg).unwrap_or_else(|e| panic!("{}", sources.render(&e, PosStyle::Java)))
 }
 
 #[test]
@@ -842,9 +844,7 @@ fn the_generated_corpus_gives_the_same_bytes_with_one_thread_or_several_twice_in
     write_corpus(&dir, &classes);
     let cp = ClassPath::new(&[dir.path()], 8);
     let swf_with = |threads: usize| {
-        let mut sources = SourceMap::default();
-        let typed = type_program(&cp, &roots(&classes), &opts(), &mut sources).unwrap_or_else(|f| panic!("{}", sources.render(&f.error, PosStyle::Java)));
-        let generated = as2c::codegen::generate(&typed.program, &sources, &codegen_options(threads)).unwrap_or_else(|e| panic!("{}", sources.render(&e, PosStyle::Java)));
+        let generated = generate(&cp, &classes, threads);
         let header = as2c::swfgen::HeaderSpec { width: 100, height: 100, fps: 24.0, background: None };
         let plan = as2c::swfgen::SwfPlan { classes: &generated.classes, main: generated.main.as_deref(), header: Some(&header), input: None, version: Some(8), frame: 1, keep: false };
         as2c::swfgen::build(&plan).unwrap()
