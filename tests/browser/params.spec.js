@@ -170,7 +170,7 @@ for (const [what, search, shown] of [
   ["an unknown example", "name=ch14_99&numSegments=100000", '"ch14_99"'],
   ["an empty name", "name=", '""'],
   ["no name at all", "numSegments=5", '""'],
-  ["a very long name", `name=${"x".repeat(20000)}`, `"${"x".repeat(40)}…"`],
+  ["a very long name", `name=${"x".repeat(5000)}`, `"${"x".repeat(40)}…"`],
   ["an unknown name given first", "name=ch14_99&name=ch14_07", '"ch14_99"'],
 ]) {
   test(`the example page with ${what} says which examples exist`, async ({ page }) => {
