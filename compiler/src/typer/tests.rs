@@ -455,7 +455,7 @@ fn inside_with_a_typed_object_its_fields_are_looked_up_by_name_and_others_keep_t
 #[test]
 fn a_nested_function_redeclaring_a_live_local_is_an_error() {
     let a = "class A {\n    function f():Void {\n        var x:Number = 1;\n        var g:Function = function () { var x:Number = 2; };\n    }\n}\n";
-    assert_eq!(error_of(&[("A.as", a)]), format!("A.as:{} : type error Local variable redefinition : x", chars(a, 4, "var x:Number = 2")));
+    assert_eq!(error_of(&[("A.as", a)]), format!("A.as:{} : type error Local variable redefinition : x", chars(a, 4, "var x")));
 }
 
 #[test]

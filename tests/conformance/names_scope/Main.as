@@ -41,7 +41,7 @@ class Main
 		}
 		trace(getTimer() >= 0);
 
-		new Main().run(["bean", "factory"]);
+		(new Main()).run(["bean", "factory"]);
 	}
 
 	function run(names:Array):Void

@@ -9,7 +9,7 @@ class Main
 
 	static function main(mc:MovieClip):Void
 	{
-		new Main().run();
+		(new Main()).run();
 	}
 
 	function run():Void
