@@ -129,10 +129,13 @@ test("the Flash 8 scoping warning is shown without stopping the movie", async ({
   const lines = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8").split("\n");
   // The book's `for(i = numSegments-1; …)` uses the i of the loop before it.
   const lineNumber = lines.findIndex((line) => /for\s*\(i = numSegments/.test(line)) + 1;
-  const column = lines[lineNumber - 1].indexOf("i = ");
-  await expect(page.getByRole("alert").locator("li.warning")).toHaveText([
-    `Ch14_07.as:${lineNumber}: characters ${column}-${column + 1} : Warning Local variable i used outside of the block declaring it`]);
-  await expect(editorOf(page).locator(".cm-lintRange-warning")).toHaveCount(1);
+  // Every use of that i is warned: the three in the loop's head, the two in its body (two lines on).
+  const uses = [lineNumber, lineNumber + 2].flatMap((number) =>
+    [...lines[number - 1].matchAll(/\bi\b/g)].map((match) => `${number}: characters ${match.index}-${match.index + 1}`));
+  expect(uses).toHaveLength(5);
+  await expect(page.getByRole("alert").locator("li.warning")).toHaveText(uses.map((where) =>
+    `Ch14_07.as:${where} : Warning Local variable i used outside of the block declaring it`));
+  await expect(editorOf(page).locator(".cm-lintRange-warning")).toHaveCount(5);
   await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
 });
 

@@ -270,8 +270,11 @@ test("the book's Ch14_07 compiles to a SWF byte-identical to swf/ch14_07.swf", {
   const swf = Buffer.from(res.json.swf, "base64");
   assert.equal(res.json.size, swf.length);
   assert.ok(swf.equals(readFileSync(join(ROOT, "swf", "ch14_07.swf"))), "the SWF differs from swf/ch14_07.swf");
+  // Every use of the loop's i after its loop (line 28: i = , i>=, i--; line 30: two) is warned.
+  const outside = "Warning Local variable i used outside of the block declaring it";
   assert.deepEqual(res.json.messages,
-    ["Ch14_07.as:28: characters 12-13 : Warning Local variable i used outside of the block declaring it"]);
+    ["28: characters 12-13", "28: characters 30-31", "28: characters 35-36", "30: characters 34-35", "30: characters 52-53"]
+      .map((where) => `Ch14_07.as:${where} : ${outside}`));
   assert.ok(res.json.compileMs > 0);
   assert.deepEqual(leftInTemp(), []);
 });
