@@ -117,12 +117,13 @@ export async function shownLines(page) {
       scroller.scrollTop = top;
       await frame();
       for (const line of view.contentDOM.querySelectorAll(".cm-line")) {
-        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, line.classList);
+        // Read the classes now: CodeMirror reuses line elements as it scrolls.
+        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, [...line.classList]);
       }
       if (top >= scroller.scrollHeight) break;
     }
     const numbers = [...seen.keys()].sort((a, b) => a - b);
-    const count = (name) => [...seen.values()].filter((classes) => classes.contains(name)).length;
+    const count = (name) => [...seen.values()].filter((classes) => classes.includes(name)).length;
     return { numbers, book: count("line-book"), from: count("line-from") };
   });
 }
