@@ -415,7 +415,14 @@ test("the comparison view feeds one pointer to both movies at the same stage coo
   for (const [side, x, y] of [[0, 120, 90], [1, 430, 310], [0, 275, 200]]) {
     await pointAt(page, x, y, side);
     await pause(page);
-    const before = await probe(page, 0);
+    // A frame the clock had already begun may still land just after the pause: wait until it has.
+    let before = await probe(page, 0);
+    await expect.poll(async () => {
+      const settled = before.frame;
+      await page.waitForTimeout(100);
+      before = await probe(page, 0);
+      return before.frame === settled;
+    }).toBe(true);
     await page.locator("#step").click();
     await expect.poll(async () => (await probe(page, 0)).frame).toBe(before.frame + 1);
     const [a, b] = [await probe(page, 0), await probe(page, 1)];
