@@ -16,6 +16,7 @@ import path from "node:path";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const INSIDE = "CH14_INSIDE_ANT_TEST";
+const BOOK = process.env.CH14_BOOK || path.join(ROOT, "..", "shared", "book", "chapter14-inverse-kinematics.txt");
 const onPath = (name) => spawnSync("sh", ["-c", `command -v ${name}`]).status === 0;
 const skip = process.env[INSIDE] ? "this is the clone's own ant test"
   : !onPath("ant") ? "ant is not installed"
@@ -29,7 +30,8 @@ let work;
 let seed;
 
 function run(command, args, { cwd = ROOT, env = {}, path: pathDirs } = {}) {
-  const fullEnv = { ...process.env, ...env, [INSIDE]: "1" };
+  // The clone sits elsewhere, so the chapter's text beside this checkout is named for its tests.
+  const fullEnv = { CH14_BOOK: BOOK, ...process.env, ...env, [INSIDE]: "1" };
   // Set by node --test for its children; the clone's own node --test would then run no files.
   delete fullEnv.NODE_TEST_CONTEXT;
   for (const [name, value] of Object.entries(fullEnv)) if (value === undefined) delete fullEnv[name];
