@@ -113,9 +113,41 @@ const KEYWORDS: &[(&str, Keyword)] = &[
     ("tellTarget", Keyword::TellTarget),
 ];
 
+/// Which entries of a table of spellings start with a given ASCII byte: bit `i` of
+/// `index[b]` is set when entry `i` starts with `b`. The lexer looks at a handful of
+/// candidates instead of the whole table (a table may have at most 64 entries).
+const fn first_byte_index<T>(table: &[(&str, T)]) -> [u64; 128] {
+    assert!(table.len() <= 64);
+    let mut index = [0u64; 128];
+    let mut i = 0;
+    while i < table.len() {
+        let first = table[i].0.as_bytes()[0];
+        assert!(first < 128);
+        index[first as usize] |= 1 << i;
+        i += 1;
+    }
+    index
+}
+
+/// The entries (in table order) whose spelling starts with `first`.
+fn by_first_byte(index: &[u64; 128], first: u8) -> impl Iterator<Item = usize> {
+    let mut candidates = index.get(usize::from(first)).copied().unwrap_or(0);
+    std::iter::from_fn(move || {
+        if candidates == 0 {
+            return None;
+        }
+        let i = candidates.trailing_zeros() as usize;
+        candidates &= candidates - 1;
+        Some(i)
+    })
+}
+
+const KEYWORDS_BY_FIRST_BYTE: [u64; 128] = first_byte_index(KEYWORDS);
+
 impl Keyword {
     pub fn from_word(word: &str) -> Option<Keyword> {
-        KEYWORDS.iter().find(|(w, _)| *w == word).map(|(_, k)| *k)
+        let first = *word.as_bytes().first()?;
+        by_first_byte(&KEYWORDS_BY_FIRST_BYTE, first).map(|i| KEYWORDS[i]).find(|(w, _)| *w == word).map(|(_, k)| k)
     }
 
     pub fn as_str(self) -> &'static str {
@@ -296,6 +328,8 @@ const OPERATORS: &[(&str, TokenKind)] = &[
     ("#", TokenKind::Sharp),
 ];
 
+const OPERATORS_BY_FIRST_BYTE: [u64; 128] = first_byte_index(OPERATORS);
+
 const UTF8_BOM: &[u8] = b"\xEF\xBB\xBF";
 
 fn is_ident_start(b: u8) -> bool {
@@ -371,7 +405,7 @@ impl<'a> Lexer<'a> {
         if b == b'"' || b == b'\'' {
             return self.string(b);
         }
-        for (spelling, kind) in OPERATORS {
+        for (spelling, kind) in by_first_byte(&OPERATORS_BY_FIRST_BYTE, b).map(|i| &OPERATORS[i]) {
             if self.rest().starts_with(spelling.as_bytes()) {
                 self.at += spelling.len();
                 return Ok(self.token(kind.clone(), start));
@@ -690,6 +724,18 @@ mod tests {
     fn tokens_print_like_mtasc() {
         let printed: Vec<String> = kinds("a 1.5 'x\ty' >>>= instanceof ++ ;").iter().map(|k| k.to_string()).collect();
         assert_eq!(printed, vec!["a", "1.5", "\"x\\ty\"", ">>>=", "instanceof", "++", ";", "<end of file>"]);
+    }
+
+    #[test]
+    fn every_spelling_of_the_tables_lexes_to_its_entry() {
+        for (word, keyword) in KEYWORDS {
+            assert_eq!(kinds(word), vec![TokenKind::Keyword(*keyword), TokenKind::Eof], "keyword {word}");
+        }
+        for (spelling, kind) in OPERATORS {
+            assert_eq!(kinds(spelling), vec![kind.clone(), TokenKind::Eof], "operator {spelling}");
+        }
+        // Sharing a first byte (or a prefix) with a keyword does not make a keyword.
+        assert_eq!(kinds("i functions n tellTargets"), vec![ident("i"), ident("functions"), ident("n"), ident("tellTargets"), TokenKind::Eof]);
     }
 
     #[test]

@@ -167,11 +167,11 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
     zlib_compressed(&bytes)
 }
 
-/// zlib's best level with its largest hash memory: on the examples and the real libraries
-/// the output is as small as miniz_oxide's best (within 0.05 %, smaller than MTASC's) in
-/// about half the time (figures: bench/README.md).
+/// zlib's default level with its largest hash memory: on the real libraries the output is
+/// 3-6 % smaller than MTASC's and within 1 % of level 9's, in well under half level 9's
+/// time (figures: README.md, Benchmarks).
 const DEFLATE: zlib_rs::DeflateConfig = zlib_rs::DeflateConfig {
-    level: 9,
+    level: 6,
     method: zlib_rs::Method::Deflated,
     window_bits: 15,
     mem_level: 9,

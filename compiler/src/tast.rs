@@ -5,7 +5,7 @@
 //! resolved, a [`Binding`] keyed by the node's [`NodeId`]. A `Field` node whose whole
 //! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
 
 use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
@@ -59,12 +59,12 @@ pub struct TypedClass {
     /// superclass: MTASC compiles `super.name` on these as calls to `__get__name` and
     /// `__set__name` (its `Class.is_getset`, which looks no further up).
     pub super_accessors: Vec<String>,
-    pub bindings: HashMap<NodeId, Binding>,
+    pub bindings: FxHashMap<NodeId, Binding>,
     /// Class and static references whose first package name is a live local there: MTASC
     /// reaches them through `_global`.
-    pub package_hidden: HashSet<NodeId>,
+    pub package_hidden: FxHashSet<NodeId>,
     /// Types of the expressions the typer typed, where the code generator may care.
-    pub types: HashMap<NodeId, Type>,
+    pub types: FxHashMap<NodeId, Type>,
 }
 
 /// Everything to be compiled, in generation order (a class after its superclass and

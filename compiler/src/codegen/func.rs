@@ -2,7 +2,7 @@
 //! registers and locals, and function set-up. Statements, block exits, places (name
 //! access), expressions and calls are its submodules.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 use std::num::NonZeroU8;
 
 use swf::avm1::types::{Action, FunctionFlags};
@@ -79,7 +79,7 @@ pub enum FunctionKind<'a> {
 pub struct FnGen<'c, 'p> {
     pub ctx: &'c mut BlockCtx<'p>,
     pub asm: Assembler,
-    locals: HashMap<String, Storage>,
+    locals: FxHashMap<String, Storage>,
     this_register: Option<u8>,
     super_register: Option<u8>,
     arguments_register: Option<u8>,
@@ -110,7 +110,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         FnGen {
             ctx,
             asm: Assembler::new(),
-            locals: HashMap::new(),
+            locals: FxHashMap::default(),
             this_register: None,
             super_register: None,
             arguments_register: None,

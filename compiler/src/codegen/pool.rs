@@ -1,6 +1,6 @@
 //! The constant pool of one action block: strings numbered in order of first use.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use swf::avm1::types::{Action, ConstantPool as SwfConstantPool};
 use swf::SwfStr;
@@ -15,7 +15,7 @@ const MAX_POOL_BYTES: usize = 0xFFFF;
 pub struct ConstantPool {
     strings: Vec<String>,
     /// Lookup only; the output order comes from `strings`.
-    index: HashMap<String, u16>,
+    index: FxHashMap<String, u16>,
     bytes: usize,
 }
 

@@ -4,7 +4,9 @@
 //! `this`, `super` or `arguments` (preloaded into registers only then), and its local
 //! function statements (hoisted to the top, as the player's own compiler does).
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
+
+use rustc_hash::FxHashMap;
 
 use crate::ast::{Block, Expr, ExprKind, ForInTarget, ForInit, Function, NodeId, Stmt, StmtKind};
 use crate::tast::Binding;
@@ -31,7 +33,7 @@ impl FunctionFacts<'_> {
     }
 }
 
-pub fn analyze<'a>(function: &'a Function, bindings: &HashMap<NodeId, Binding>) -> FunctionFacts<'a> {
+pub fn analyze<'a>(function: &'a Function, bindings: &FxHashMap<NodeId, Binding>) -> FunctionFacts<'a> {
     let mut walker = Walker { facts: FunctionFacts::default(), bindings, depth: 0 };
     for param in &function.params {
         walker.declare(&param.name);
@@ -43,7 +45,7 @@ pub fn analyze<'a>(function: &'a Function, bindings: &HashMap<NodeId, Binding>) 
 }
 
 /// Facts of code outside any function (a class's variable initialisers).
-pub fn analyze_expr<'a>(expr: &'a Expr, bindings: &HashMap<NodeId, Binding>) -> FunctionFacts<'a> {
+pub fn analyze_expr<'a>(expr: &'a Expr, bindings: &FxHashMap<NodeId, Binding>) -> FunctionFacts<'a> {
     let mut walker = Walker { facts: FunctionFacts::default(), bindings, depth: 0 };
     walker.expr(expr);
     walker.facts
@@ -51,7 +53,7 @@ pub fn analyze_expr<'a>(expr: &'a Expr, bindings: &HashMap<NodeId, Binding>) -> 
 
 struct Walker<'a, 'b> {
     facts: FunctionFacts<'a>,
-    bindings: &'b HashMap<NodeId, Binding>,
+    bindings: &'b FxHashMap<NodeId, Binding>,
     /// How many nested functions deep the walk is (0: the function itself).
     depth: u32,
 }

@@ -2,7 +2,7 @@
 //! decoded back with the `swf` crate, listed, and (for control flow) run on a tiny AVM1
 //! subset interpreter.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use swf::avm1::read::Reader;
 use swf::avm1::types::{Action, Value};
@@ -22,7 +22,7 @@ mod vm;
 #[derive(Default)]
 struct Build {
     next: u32,
-    bindings: HashMap<NodeId, Binding>,
+    bindings: FxHashMap<NodeId, Binding>,
 }
 
 fn p() -> Pos {
@@ -141,7 +141,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
         super_accessors: Vec::new(),
         bindings: b.bindings,
         package_hidden: Default::default(),
-        types: HashMap::new(),
+        types: FxHashMap::default(),
     }
 }
 

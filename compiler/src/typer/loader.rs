@@ -1,7 +1,9 @@
 //! Loading classes: finding and parsing their files, resolving type names, building each
 //! class's fields from its member signatures, and the interface check.
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::BTreeMap;
+
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
 
 use super::types::{ClassId, ClassInfo, Field, ImportPath, ImportWild, Imports, Ty};
@@ -98,9 +100,9 @@ impl<'a> Typer<'a> {
             statics: BTreeMap::new(),
             constructor: None,
             imports,
-            bindings: HashMap::new(),
-            package_hidden: HashSet::new(),
-            types: HashMap::new(),
+            bindings: FxHashMap::default(),
+            package_hidden: FxHashSet::default(),
+            types: FxHashMap::default(),
             module: Arc::new(module),
         };
         let id = self.classes.insert(info);

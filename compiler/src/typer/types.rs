@@ -1,6 +1,8 @@
 //! The typer's own view of types and classes, with MTASC's subtyping rules.
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::BTreeMap;
+
+use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
 
 use crate::ast::{Module, NodeId, TypePath};
@@ -76,16 +78,16 @@ pub struct ClassInfo {
     pub statics: BTreeMap<String, Field>,
     pub constructor: Option<Field>,
     pub imports: Imports,
-    pub bindings: HashMap<NodeId, Binding>,
-    pub package_hidden: HashSet<NodeId>,
-    pub types: HashMap<NodeId, Type>,
+    pub bindings: FxHashMap<NodeId, Binding>,
+    pub package_hidden: FxHashSet<NodeId>,
+    pub types: FxHashMap<NodeId, Type>,
 }
 
 /// The class table and the rules that only need it.
 #[derive(Default)]
 pub struct Classes {
     pub list: Vec<ClassInfo>,
-    by_path: HashMap<TypePath, ClassId>,
+    by_path: FxHashMap<TypePath, ClassId>,
 }
 
 impl Classes {
