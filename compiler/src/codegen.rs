@@ -190,13 +190,12 @@ fn group_block(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptio
     let mut last_class = None;
     for class in classes {
         let mut ctx = BlockCtx { pool, opts, sources, class };
-        let before = asm.byte_len().map_err(|_| ctx.too_large())?;
+        let class_start = asm.mark();
         let mut gen = FnGen::top_level(&mut ctx);
         gen.asm = asm;
         class_code(&mut gen, class, &mut packages_done)?;
         asm = std::mem::take(&mut gen.asm);
-        let after = asm.byte_len().map_err(|_| ctx.too_large())?;
-        if after - before >= CLASS_SIZE_LIMIT {
+        if asm.byte_len_since(class_start).map_err(|_| ctx.too_large())? >= CLASS_SIZE_LIMIT {
             return Err(ctx.too_large());
         }
         pool = ctx.pool;
@@ -215,10 +214,11 @@ fn group_block(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptio
 
 /// The constant pool, then the code, then End.
 fn finish_block(ctx: &BlockCtx, asm: &Assembler) -> Result<Vec<u8>, Diagnostic> {
-    if !ctx.opts.group && asm.byte_len().map_err(|_| ctx.too_large())? >= CLASS_SIZE_LIMIT {
+    let body = asm.finish(true).map_err(|_| ctx.too_large())?;
+    // The body ends with End, which the limit does not count.
+    if !ctx.opts.group && body.len() - 1 >= CLASS_SIZE_LIMIT {
         return Err(ctx.too_large());
     }
-    let body = asm.finish(true).map_err(|_| ctx.too_large())?;
     let mut bytes = ctx.pool.action_bytes();
     bytes.extend_from_slice(&body);
     Ok(bytes)

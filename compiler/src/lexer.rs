@@ -336,8 +336,20 @@ fn is_ident_start(b: u8) -> bool {
     b == b'_' || b == b'$' || b.is_ascii_alphabetic()
 }
 
+/// Bytes that may continue an identifier, as a table: the lexer asks once per byte.
+const IDENT_CHAR: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut b = 0;
+    while b < 256 {
+        let byte = b as u8;
+        table[b] = byte == b'_' || byte == b'$' || byte.is_ascii_alphanumeric();
+        b += 1;
+    }
+    table
+};
+
 fn is_ident_char(b: u8) -> bool {
-    is_ident_start(b) || b.is_ascii_digit()
+    IDENT_CHAR[usize::from(b)]
 }
 
 /// Hands out one token at a time, as the parser asks for them: like MTASC's, it never
@@ -427,25 +439,20 @@ impl<'a> Lexer<'a> {
     }
 
     fn skip_line_comment(&mut self) {
-        while let Some(b) = self.peek_at(0) {
-            if b == b'\n' || b == b'\r' {
-                break;
-            }
-            self.at += 1;
-        }
+        let rest = self.rest();
+        self.at += rest.iter().position(|&b| b == b'\n' || b == b'\r').unwrap_or(rest.len());
     }
 
     fn skip_block_comment(&mut self) -> Result<(), Diagnostic> {
         let start = self.at;
-        self.at += 2;
-        loop {
-            match self.peek_at(0) {
-                None => return Err(self.error(start, "Unclosed comment")),
-                Some(b'*') if self.peek_at(1) == Some(b'/') => {
-                    self.at += 2;
-                    return Ok(());
-                }
-                Some(_) => self.at += 1,
+        match self.text[start + 2..].find("*/") {
+            Some(length) => {
+                self.at = start + 2 + length + 2;
+                Ok(())
+            }
+            None => {
+                self.at = self.bytes.len();
+                Err(self.error(start, "Unclosed comment"))
             }
         }
     }
@@ -502,9 +509,8 @@ impl<'a> Lexer<'a> {
 
     fn word(&mut self) -> Token {
         let start = self.at;
-        while self.peek_at(0).is_some_and(is_ident_char) {
-            self.at += 1;
-        }
+        let rest = self.rest();
+        self.at += rest.iter().position(|&b| !is_ident_char(b)).unwrap_or(rest.len());
         let word = &self.text[start..self.at];
         let kind = match Keyword::from_word(word) {
             Some(k) => TokenKind::Keyword(k),

@@ -149,14 +149,29 @@ impl Assembler {
 
     /// Lays the code out; `end_action` appends the `End` action a tag's action list needs.
     pub fn finish(&self, end_action: bool) -> Result<Vec<u8>, AsmError> {
-        let sizes: Vec<usize> = self.items.iter().map(item_size).collect::<Result<_, _>>()?;
+        // Items without label operands are written once, into `written`; their sizes and the
+        // fixed sizes of the others place every label.
+        let mut written = Vec::new();
+        let mut sizes = Vec::with_capacity(self.items.len());
+        for item in &self.items {
+            sizes.push(match labelled_size(item) {
+                Some(size) => size,
+                None => {
+                    let start = written.len();
+                    write_item(&mut written, item)?;
+                    written.len() - start
+                }
+            });
+        }
         let label_offsets = self.label_offsets(&sizes);
-        let mut out = Vec::new();
+        let mut out = Vec::with_capacity(sizes.iter().sum::<usize>() + 1);
         let mut offset = 0usize;
+        let mut from_written = 0usize;
         for (item, size) in self.items.iter().zip(&sizes) {
             let end_of_item = offset + size;
             let resolve = |label: &Label| label_offsets[label.0 as usize];
             match item {
+                Item::Place(_) => {}
                 Item::Jump(target) => {
                     let delta = jump_delta(end_of_item, resolve(target))?;
                     write_action(&mut out, &Action::Jump(Jump { offset: delta }));
@@ -177,7 +192,10 @@ impl Assembler {
                     let opcode = opcode_of(&Action::Try(Try { try_body: &[], catch_body: None, finally_body: None }));
                     write_action(&mut out, &raw_action(opcode, &data));
                 }
-                other => write_item(&mut out, other)?,
+                _ => {
+                    out.extend_from_slice(&written[from_written..from_written + size]);
+                    from_written += size;
+                }
             }
             offset = end_of_item;
         }
@@ -200,9 +218,14 @@ impl Assembler {
         offsets
     }
 
-    /// Size in bytes the code will take (without the final `End`).
-    pub fn byte_len(&self) -> Result<usize, AsmError> {
-        self.items.iter().map(item_size).sum()
+    /// Where the code ends now, to measure what is added after it with [`Assembler::byte_len_since`].
+    pub fn mark(&self) -> usize {
+        self.items.len()
+    }
+
+    /// Size in bytes of the code added since `mark` (without a final `End`).
+    pub fn byte_len_since(&self, mark: usize) -> Result<usize, AsmError> {
+        self.items[mark..].iter().map(item_size).sum()
     }
 }
 
@@ -238,17 +261,25 @@ fn opcode_of(action: &Action) -> u8 {
     bytes[0]
 }
 
+/// The size of a label or of an item with label operands, fixed whatever the labels' offsets.
+fn labelled_size(item: &Item) -> Option<usize> {
+    match item {
+        Item::Place(_) => Some(0),
+        Item::Jump(_) | Item::If(_) | Item::With { .. } => Some(5),
+        Item::Try { .. } => Some(11),
+        _ => None,
+    }
+}
+
 fn item_size(item: &Item) -> Result<usize, AsmError> {
-    Ok(match item {
-        Item::Place(_) => 0,
-        Item::Jump(_) | Item::If(_) | Item::With { .. } => 5,
-        Item::Try { .. } => 11,
-        other => {
+    match labelled_size(item) {
+        Some(size) => Ok(size),
+        None => {
             let mut bytes = Vec::new();
-            write_item(&mut bytes, other)?;
-            bytes.len()
+            write_item(&mut bytes, item)?;
+            Ok(bytes.len())
         }
-    })
+    }
 }
 
 /// Writes an item that needs no label resolution.
