@@ -537,3 +537,25 @@ fn version_6_compiles_try_as_mtasc_does() {
     assert!(all.contains(&0x8F) && all.contains(&0x2A), "Try and Throw written: {all:?}");
     assert!(!all.contains(&0x8E), "still no DefineFunction2 at SWF 6");
 }
+
+/// A class of `lines` statements `trace(<n>);`, each about 10 bytes of actions.
+fn class_of_traces(lines: usize) -> String {
+    let body: String = (0..lines).map(|n| format!("        trace({});\n", 100_000 + n)).collect();
+    format!("class Big {{\n    static function main(mc:MovieClip):Void {{\n{body}    }}\n}}\n")
+}
+
+#[test]
+fn a_class_of_32k_of_actions_is_refused_like_mtasc() {
+    let dir = TempDir::new("limit");
+    dir.write("Big.as", &class_of_traces(5000));
+    let out = dir.join("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Big.as"]);
+    assert_eq!(run.status.code(), Some(1));
+    assert_eq!(stderr(&run).lines().next(), Some("Class Big excess 32K bytecode limit, please split it"));
+    assert!(!out.exists(), "no output on error");
+
+    dir.write("Big.as", &class_of_traces(2000));
+    let run = as2c(&["-header", "100:100:12", "-main", "-cp", &dir.s(""), "-out", &out.to_string_lossy(), "Big.as"]);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    assert!(out.exists());
+}
