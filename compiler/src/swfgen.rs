@@ -167,11 +167,12 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
     zlib_compressed(&bytes)
 }
 
-/// zlib's default level with its largest hash memory: on the real libraries the output is
-/// 3-6 % smaller than MTASC's and within 1 % of level 9's, in well under half level 9's
-/// time (figures: README.md, Benchmarks).
+/// zlib's best level with its largest hash memory: the output is as small as miniz_oxide's
+/// best (within 0.05 %; on the real libraries 3-7 % smaller than MTASC's) in about half the
+/// time. Level 6 would take a tenth off a large job's time, but makes every SWF up to 2 %
+/// larger, the examples larger than MTASC's (figures: README.md, Benchmarks).
 const DEFLATE: zlib_rs::DeflateConfig = zlib_rs::DeflateConfig {
-    level: 6,
+    level: 9,
     method: zlib_rs::Method::Deflated,
     window_bits: 15,
     mem_level: 9,
