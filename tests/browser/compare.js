@@ -1,8 +1,9 @@
 // Drives one movie along a mouse path and holds every frame against the model.
 //
 // Each frame: move the mouse, step the movie exactly one frame, read the
-// probe, and compare with the model's step from the previous frame as the
-// movie showed it. Starting every frame from the observed state keeps one
+// probe (all of the path in one go inside the page: helpers.js stepAlong),
+// then, here, compare each frame with the model's step from the previous frame
+// as the movie showed it. Starting every frame from the observed state keeps one
 // frame's difference from spreading, so each failure points at the frame
 // whose arithmetic differed.
 //
@@ -19,7 +20,7 @@
 //   ball       x, y, vx, vy exact (no libm between them); checkHit's random
 //              kick: vx changed by [-1, 1), vy by exactly -1.
 import { checkKick, mousePixel, step, storeTwips } from "../model/ik-model.js";
-import { PLAYER_ORIGIN, moveMouseOnStage, stepFrame } from "./helpers.js";
+import { PLAYER_ORIGIN, stepAlong } from "./helpers.js";
 
 export const ROTATION_TOLERANCE = 1e-9;
 
@@ -134,10 +135,10 @@ export class FrameChecker {
 export async function runPath(page, checker, first, path, extraChecks = () => {}) {
   let previous = first;
   let mouse = { x: first.mouseX, y: first.mouseY };
-  for (const point of path) {
-    await moveMouseOnStage(page, point.x, point.y);
+  const frames = await stepAlong(page, first.frame, path);
+  for (const [i, point] of path.entries()) {
     mouse = mousePixel(mouse, point.x, point.y, { origin: PLAYER_ORIGIN });
-    const observed = await stepFrame(page);
+    const observed = frames[i];
     const context = `${point.part}, pointer at ${point.x},${point.y}`;
     checker.checkMouse(observed, mouse, context);
     const expected = checker.checkFrame(previous, observed, mouse, context);

@@ -11,13 +11,13 @@
 //
 // Every case is compiled once, for every version, before the first test plays.
 // Skipped, saying why, when as2c isn't built (the full build builds it first).
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepTime, traces } from "./helpers.js";
+import { expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
 
 const ROOT = fileURLToPath(new URL("../..", import.meta.url));
 const AS2C = as2cPath();
@@ -79,33 +79,48 @@ function compile(name, version, outDir) {
   return { out, status: run.status, stderr: (run.stderr || "") + (run.error ? run.error.message : ""), wrote: fs.existsSync(out) };
 }
 
-// Plays frames until the traces stop coming (or MAX_FRAMES).
-async function collectTraces(page, wanted) {
-  let quiet = 0;
-  let count = 0;
-  for (let frame = 0; frame < MAX_FRAMES && quiet < QUIET_FRAMES; frame++) {
-    await stepTime(page, FRAME_MS + 1e-6);
-    const now = (await traces(page)).length;
-    quiet = now === count && now >= wanted ? quiet + 1 : 0;
-    count = now;
-  }
-  return traces(page);
+// Plays frames until the traces stop coming (or MAX_FRAMES), in the page; the page's event loop
+// runs a task between frames.
+function collectTraces(page, wanted) {
+  return page.evaluate(async ({ wanted, maxFrames, quietFrames, frameMs }) => {
+    const { movie, traces } = window.harness;
+    const nextTask = () => new Promise((resolve) => {
+      const channel = new MessageChannel();
+      channel.port1.onmessage = resolve;
+      channel.port2.postMessage(null);
+    });
+    let quiet = 0;
+    let count = 0;
+    for (let frame = 0; frame < maxFrames && quiet < quietFrames; frame++) {
+      movie.stepTime(frameMs + 1e-6);
+      await nextTask();
+      const now = traces.length;
+      quiet = now === count && now >= wanted ? quiet + 1 : 0;
+      count = now;
+    }
+    return traces.slice();
+  }, { wanted, maxFrames: MAX_FRAMES, quietFrames: QUIET_FRAMES, frameMs: FRAME_MS });
 }
 
-async function playAndCompare(page, name, version, compiled) {
+// Each case is a fresh movie in the worker's one harness page (helpers.js openInHarness).
+async function playAndCompare(harness, name, version, compiled) {
   const where = `tests/conformance/${name}/Main.as at -version ${version}`;
   if (compiled.status !== 0) throw new Error(`as2c failed on ${where}:\n${compiled.stderr}`);
   const body = fs.readFileSync(compiled.out);
   const url = `/conformance/${name}.swf${version}.swf`;
-  await page.route(`**${url}`, (route) =>
+  const pattern = `**${url}`;
+  await harness.page.route(pattern, (route) =>
     route.fulfill({ status: 200, contentType: "application/x-shockwave-flash", body }),
   );
-  const errors = collectConsoleErrors(page);
-  await openMovie(page, url, { probe: false, width: 100, height: 100 });
-  const wanted = expectedLines(name, version);
-  const got = await collectTraces(page, wanted.length);
-  expect(got, `trace output of ${where}`).toEqual(wanted);
-  expectNoConsoleErrors(errors);
+  try {
+    await openInHarness(harness, url, { probe: false, width: 100, height: 100 });
+    const wanted = expectedLines(name, version);
+    const got = await collectTraces(harness.page, wanted.length);
+    expect(got, `trace output of ${where}`).toEqual(wanted);
+    expectNoConsoleErrors(harness.errors);
+  } finally {
+    await harness.page.unroute(pattern);
+  }
 }
 
 function expectRefused(name, version, compiled, file) {
@@ -139,11 +154,11 @@ test.describe("conformance suite in Ruffle", () => {
     for (const name of cases) {
       const refusal = refusalFile(name, version);
       const title = refusal ? `${name} (SWF ${version}, refused)` : `${name} (SWF ${version})`;
-      test(title, async ({ page }) => {
+      test(title, async ({ harness }) => {
         test.skip(!haveCompiler, `${AS2C} is not built (cargo build --release --locked -p as2c)`);
         const result = compiled.get(`${name}@${version}`);
         if (refusal) expectRefused(name, version, result, refusal);
-        else await playAndCompare(page, name, version, result);
+        else await playAndCompare(harness, name, version, result);
       });
     }
   }

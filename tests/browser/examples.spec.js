@@ -1,9 +1,9 @@
 // Every example, every frame, every segment against tests/model/ik-model.js.
 // The SWFs come from SWF_DIR (default swf/), served at /swf/.
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { EXAMPLES, cosinesGeometry } from "../model/ik-model.js";
 import { FrameChecker, runPath } from "./compare.js";
-import { collectConsoleErrors, expectNoConsoleErrors, openMovie } from "./helpers.js";
+import { expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
 import { standardPath, STAGE } from "./paths.js";
 import { exportedNames, swfPath } from "./swf-info.js";
 import { LENGTH_TOLERANCE, trackerFor } from "./exercises.js";
@@ -206,7 +206,7 @@ function pathFor(example, params, first) {
 
 test.describe("every segment, every frame, against the model", () => {
   for (const run of RUNS) {
-    test(runTitle(run), async ({ page }, testInfo) => {
+    test(runTitle(run), async ({ harness }, testInfo) => {
       const example = EXAMPLES[run.name];
       const params = paramsOf(example, run.flashvars);
       // IkProbe attaches missing segments from the library symbol "segment";
@@ -217,8 +217,7 @@ test.describe("every segment, every frame, against the model", () => {
         `${run.name}'s stage exports no "segment" symbol, so IkProbe can't attach segments: ` +
           `fla_equivalents/${run.name}.toml needs linkage = "segment" on its segment symbol`,
       );
-      const errors = collectConsoleErrors(page);
-      const first = await openMovie(page, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
+      const first = await openInHarness(harness, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
 
       expect(first.frame, `${run.name}: the first reading comes before any enterFrame`).toBe(0);
       expectStageAsBuilt(run.name, first);
@@ -233,7 +232,7 @@ test.describe("every segment, every frame, against the model", () => {
       const path = pathFor(example, params, first);
       const tracker = trackerFor(run.name, params);
       tracker?.frame(first, { x: first.mouseX, y: first.mouseY });
-      await runPath(page, checker, first, path, extraChecksFor(example, checker, params, first, tracker));
+      await runPath(harness.page, checker, first, path, extraChecksFor(example, checker, params, first, tracker));
 
       const s = checker.stats;
       const summary =
@@ -263,7 +262,7 @@ test.describe("every segment, every frame, against the model", () => {
         expect(c.passes, `${runTitle(run)}: passes in ${s.frames} frames`).toBeGreaterThanOrEqual(PASSES_AT_LEAST);
         expect(c.drops, `${runTitle(run)}: catches by the arm the ball was not thrown to`).toBe(0);
       }
-      expectNoConsoleErrors(errors);
+      expectNoConsoleErrors(harness.errors);
     });
   }
 });

@@ -1,6 +1,6 @@
 // Shared by the browser specs: open a SWF in web/test-harness.html, step it,
 // move the mouse, and collect console errors (any one fails the test).
-import { expect } from "@playwright/test";
+import { test as base, expect } from "@playwright/test";
 
 // Where the harness puts the player's top-left corner (see test-harness.html).
 export const PLAYER_ORIGIN = { x: 50, y: 50 };
@@ -38,6 +38,55 @@ export async function openMovie(page, swfUrl, options = {}) {
   if (!ready.ok) throw new Error(ready.error);
   if (options.probe === false) return null;
   return readProbe(page);
+}
+
+// One harness page per worker for the tests that need a fresh movie, not a fresh page:
+// harness.open() removes the movie before and starts the next as a fresh page would (the clock
+// back at 0, no traces, a pointer that has not entered yet), and Ruffle starts once per worker
+// instead of once per test. A failed test ends its worker, and the page with it.
+//   test("...", async ({ harness }) => { const first = await openInHarness(harness, url); ... })
+// harness.page is the page; harness.errors its console errors since the last openInHarness.
+export const test = base.extend({
+  harness: [
+    async ({ browser }, use, workerInfo) => {
+      const { baseURL, viewport, deviceScaleFactor } = workerInfo.project.use;
+      const context = await browser.newContext({ baseURL, viewport, deviceScaleFactor });
+      const page = await context.newPage();
+      const errors = collectConsoleErrors(page);
+      await page.goto("/web/test-harness.html");
+      await use({ page, errors });
+      await context.close();
+    },
+    { scope: "worker" },
+  ],
+});
+
+// openMovie for the worker's harness page: the same query, the same answer.
+export async function openInHarness(harness, swfUrl, options = {}) {
+  harness.errors.length = 0;
+  const query = harnessUrl(swfUrl, options).split("?")[1];
+  const ready = await harness.page.evaluate((q) => window.harness.open(q), query);
+  if (!ready.ok) throw new Error(ready.error);
+  if (options.probe === false) return null;
+  return readProbe(harness.page);
+}
+
+// Moves the pointer to each stage point in turn (from the page's script, web/lib/pointer.js) and
+// steps one frame after each, all in the page; returns every frame's snapshot. from: the frame
+// the movie holds now.
+export function stepAlong(page, from, points) {
+  return page.evaluate(({ from, points, origin }) => {
+    const { movie, pointer } = window.harness;
+    const snapshots = [];
+    let frame = from;
+    for (const point of points) {
+      pointer.move(origin.x + point.x, origin.y + point.y);
+      const snapshot = movie.stepFrame(frame);
+      frame = snapshot.frame;
+      snapshots.push(snapshot);
+    }
+    return snapshots;
+  }, { from, points: points.map(({ x, y }) => ({ x, y })), origin: PLAYER_ORIGIN });
 }
 
 export function readProbe(page) {

@@ -22,6 +22,9 @@
 //   clock.now()         the manual time in ms.
 //   clock.frameMs       duration of one movie frame (set by setFrameRate).
 //   clock.setFrameRate(fps)
+//   clock.reset()       (paused, no player left on the page) puts the manual time back to 0
+//                       and forgets the queued callbacks, so the next movie starts as it would
+//                       in a fresh page.
 //   clock.uninstall()   puts the real functions back.
 //
 // The clock starts paused. Installing twice returns the installed clock.
@@ -108,6 +111,11 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     setFrameRate(newFps) {
       if (!(newFps > 0)) throw new Error(`frame rate must be > 0, got ${newFps}`);
       clock.frameMs = 1000 / newFps;
+    },
+    reset() {
+      if (playing) throw new Error("clock.reset needs a paused clock");
+      now = 0;
+      queue = new Map();
     },
     uninstall() {
       clock.pause();

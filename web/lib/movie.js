@@ -19,11 +19,12 @@
 //   movie.readProbe()   snapshot {frame, mouseX, mouseY,
 //                                 segments: [{x, y, rotation}, ...],
 //                                 ball: {x, y, vx, vy} | null}
-//   movie.stepFrame()   (needs installManualClock() before loading) advances the
+//   movie.stepFrame(from)  (needs installManualClock() before loading) advances the
 //                       manual clock until the probe's frame counter has moved by
 //                       exactly one and returns the new snapshot; throws if it
 //                       moved by more, or did not move after a bounded number of
-//                       tries.
+//                       tries. from: the frame the movie holds, when the caller has
+//                       just read it (saves a reading); read from the probe if not.
 //   movie.stepTime(ms)  advances the manual clock without a probe (conformance
 //                       SWFs); returns the number of animation callbacks run.
 //   movie.onTrace(cb)   cb(line) for every trace() of the movie.
@@ -209,9 +210,9 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
     }
   }
 
-  function stepFrame() {
+  function stepFrame(from) {
     const c = requireClock();
-    const before = readProbe().frame;
+    const before = from ?? readProbe().frame;
     c.advance(c.frameMs + STEP_MARGIN_MS);
     for (let nudge = 0; ; nudge++) {
       const snapshot = readProbe();
