@@ -72,9 +72,9 @@ function refusalFile(name, version) {
 }
 
 // Runs as2c once; never throws, so one bad case doesn't stop the others compiling.
-function compile(name, version, outDir) {
+function compile(name, version, outDir, classPath = path.join("tests/conformance", name)) {
   const out = path.join(outDir, `${name}.swf${version}.swf`);
-  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", path.join("tests/conformance", name), "-out", out, "Main.as"];
+  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", classPath, "-out", out, "Main.as"];
   const run = spawnSync(AS2C, args, { cwd: ROOT, encoding: "utf8", timeout: 60_000 });
   return { out, status: run.status, stderr: (run.stderr || "") + (run.error ? run.error.message : ""), wrote: fs.existsSync(out) };
 }
@@ -102,9 +102,9 @@ function collectTraces(page, wanted) {
   }, { wanted, maxFrames: MAX_FRAMES, quietFrames: QUIET_FRAMES, frameMs: FRAME_MS });
 }
 
-// Each case is a fresh movie in the worker's one harness page (helpers.js openInHarness).
-async function playAndCompare(harness, name, version, compiled) {
-  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+// Plays a compiled SWF as a fresh movie in the worker's one harness page (helpers.js
+// openInHarness) and returns its traces once they stop coming.
+async function playCompiled(harness, name, version, compiled, wanted, where) {
   if (compiled.status !== 0) throw new Error(`as2c failed on ${where}:\n${compiled.stderr}`);
   const body = fs.readFileSync(compiled.out);
   const url = `/conformance/${name}.swf${version}.swf`;
@@ -114,13 +114,18 @@ async function playAndCompare(harness, name, version, compiled) {
   );
   try {
     await openInHarness(harness, url, { probe: false, width: 100, height: 100 });
-    const wanted = expectedLines(name, version);
-    const got = await collectTraces(harness.page, wanted.length);
-    expect(got, `trace output of ${where}`).toEqual(wanted);
-    expectNoConsoleErrors(harness.errors);
+    return await collectTraces(harness.page, wanted);
   } finally {
     await harness.page.unroute(pattern);
   }
+}
+
+async function playAndCompare(harness, name, version, compiled) {
+  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+  const wanted = expectedLines(name, version);
+  const got = await playCompiled(harness, name, version, compiled, wanted.length, where);
+  expect(got, `trace output of ${where}`).toEqual(wanted);
+  expectNoConsoleErrors(harness.errors);
 }
 
 function expectRefused(name, version, compiled, file) {
@@ -132,6 +137,32 @@ function expectRefused(name, version, compiled, file) {
 
 const cases = listCases();
 const haveCompiler = fs.existsSync(AS2C);
+
+// The cases share one page per worker, one movie after another: a movie that leaves behind all it
+// can (tests/fixtures/movie-after-movie/leave: a global, a variable on _root, a flushed
+// SharedObject, an interval, Mouse and Key listeners) and one that looks for it (look/) after it.
+test("one page, one movie after another: the next movie sees nothing of the one before", async ({ harness }, testInfo) => {
+  test.skip(!haveCompiler, `${AS2C} is not built (cargo build --release --locked -p as2c)`);
+  const fixtures = "tests/fixtures/movie-after-movie";
+  const outDir = testInfo.outputDir;
+  fs.mkdirSync(outDir, { recursive: true });
+  const compiled = (name) => compile(name, 8, outDir, path.join(fixtures, name));
+  const move = () => harness.page.evaluate(() => [10, 20, 30].forEach((x) => window.harness.pointer.move(50 + x, 50 + x)));
+
+  const left = await playCompiled(harness, "leave", 8, compiled("leave"), 2, `${fixtures}/leave`);
+  await move();
+  const leftAfterMoves = await collectTraces(harness.page, 0);
+  expect(left[0]).toBe("left");
+  expect(left, "the interval ran").toContain("the interval of the movie before");
+  expect(leftAfterMoves, "the mouse listener ran").toContain("the mouse listener of the movie before");
+
+  const looked = await playCompiled(harness, "look", 8, compiled("look"), 4, `${fixtures}/look`);
+  await move();
+  const afterMoves = await collectTraces(harness.page, 4);
+  expect(looked, "what the next movie saw").toEqual(["undefined", "undefined", "undefined", "looked"]);
+  expect(afterMoves, "what the next movie traced while the pointer moved").toEqual(looked);
+  expectNoConsoleErrors(harness.errors);
+});
 
 test.describe("conformance suite in Ruffle", () => {
   let outDir;

@@ -6,7 +6,7 @@
 // segLength 5 to 200, ...) and the book's values, written here, never read from the page's code.
 
 import { test, expect } from "@playwright/test";
-import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepFrame, traces } from "./helpers.js";
+import { collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test as harnessTest, traces } from "./helpers.js";
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
@@ -203,32 +203,33 @@ async function probeTraces(page) {
   return (await traces(page)).filter((line) => line.startsWith("IkProbe:"));
 }
 
-// Opens the movie in the test harness with raw FlashVars and runs its first frame, where
-// IkProbe.watch() reads them.
-async function openAlone(page, name, flashvars) {
+// Opens the movie in the worker's test harness page with raw FlashVars and runs its first frame,
+// where IkProbe.watch() reads them.
+async function openAlone(harness, name, flashvars) {
   const started = Date.now();
-  await openMovie(page, `/swf/${name}.swf`, { flashvars });
-  const reading = await stepFrame(page);
+  await openInHarness(harness, `/swf/${name}.swf`, { flashvars });
+  const reading = await stepFrame(harness.page);
   expect(Date.now() - started, `${name} with ${flashvars} answered`).toBeLessThan(MOVIE_MS);
   return reading;
 }
 
-test("a movie on its own: numSegments=100000 attaches 200 segments (ch14_05) and says so", async ({ page }) => {
-  const errors = collectConsoleErrors(page);
-  const reading = await openAlone(page, "ch14_05", "numSegments=100000");
+harnessTest("a movie on its own: numSegments=100000 attaches 200 segments (ch14_05) and says so", async ({ harness }) => {
+  const { page } = harness;
+  const reading = await openAlone(harness, "ch14_05", "numSegments=100000");
   expect(reading.segments).toHaveLength(200);
   expect(await probeTraces(page)).toEqual(["IkProbe: FlashVar numSegments 100000 is above 200: using 200"]);
-  expectNoConsoleErrors(errors);
+  expectNoConsoleErrors(harness.errors);
 });
 
-test("a movie on its own: the probe attaches up to 200 (ch14_07), rounds a count, bounds a length", async ({ page }) => {
-  let reading = await openAlone(page, "ch14_07", "numSegments=1e9&segLength=-7");
+harnessTest("a movie on its own: the probe attaches up to 200 (ch14_07), rounds a count, bounds a length", async ({ harness }) => {
+  const { page } = harness;
+  let reading = await openAlone(harness, "ch14_07", "numSegments=1e9&segLength=-7");
   expect(reading.segments).toHaveLength(200);
   expect(await probeTraces(page)).toEqual([
     "IkProbe: FlashVar numSegments 1e9 is above 200: using 200",
     "IkProbe: FlashVar segLength -7 is below 5: using 5",
   ]);
-  reading = await openAlone(page, "ch14_07", "numSegments=3.5&segLength=250");
+  reading = await openAlone(harness, "ch14_07", "numSegments=3.5&segLength=250");
   for (let i = 0; i < 3; i++) reading = await stepFrame(page);
   expect(reading.segments).toHaveLength(4);
   expect(Math.abs(distance(reading.segments[0], reading.segments[1]) - 200)).toBeLessThan(0.15);
@@ -238,9 +239,10 @@ test("a movie on its own: the probe attaches up to 200 (ch14_07), rounds a count
   ]);
 });
 
-test("a movie on its own: values that are no finite number are ignored, the book's stand (ch14_08)", async ({ page }) => {
+harnessTest("a movie on its own: values that are no finite number are ignored, the book's stand (ch14_08)", async ({ harness }) => {
+  const { page } = harness;
   const long = "7".repeat(400) + "x";
-  let reading = await openAlone(page, "ch14_08", `vx=abc&grav=1e400&bounce=&numSegments=NaN&segLength=${long}&vy=40`);
+  let reading = await openAlone(harness, "ch14_08", `vx=abc&grav=1e400&bounce=&numSegments=NaN&segLength=${long}&vy=40`);
   expect(await probeTraces(page)).toEqual([
     'IkProbe: FlashVar numSegments "NaN" is not a finite number: ignored',
     `IkProbe: FlashVar segLength "${"7".repeat(40)}..." is not a finite number: ignored`,

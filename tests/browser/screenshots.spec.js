@@ -8,9 +8,9 @@
 // (a 120 x 20 px segment off by a few pixels changes well over 1%).
 //
 // Regenerate after a deliberate change: npx playwright test screenshots --update-snapshots
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { EXAMPLES, step } from "../model/ik-model.js";
-import { collectConsoleErrors, expectNoConsoleErrors, moveMouseOnStage, openMovie, stepFrame } from "./helpers.js";
+import { expectNoConsoleErrors, openInHarness, stepAlong, test } from "./helpers.js";
 
 const SHOT_FRAMES = 36;
 // ch14_08's arm kicks the ball at random once it hits it: its picture is
@@ -32,19 +32,19 @@ function shotPath(frames) {
 
 test.describe("screenshots", () => {
   for (const name of Object.keys(EXAMPLES)) {
-    test(name, async ({ page }) => {
-      const errors = collectConsoleErrors(page);
-      let state = await openMovie(page, `/swf/${name}.swf`);
+    test(name, async ({ harness }) => {
+      const { page } = harness;
+      const first = await openInHarness(harness, `/swf/${name}.swf`);
       const isBall = EXAMPLES[name].kind === "ball";
-      for (const point of shotPath(GAME_SHOT_FRAMES[name] ?? (isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES))) {
-        await moveMouseOnStage(page, point.x, point.y);
+      const frames = await stepAlong(page, first.frame, shotPath(GAME_SHOT_FRAMES[name] ?? (isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES)));
+      // Each frame was stepped from the one before it: a hit there would have kicked at random.
+      for (const state of [first, ...frames.slice(0, -1)]) {
         const hit = isBall && step(name, state, null, { kick: (vx) => vx }).events.hit;
         test.skip(hit, "the arm reached the ball before the picture's frame: the picture would depend on Math.random");
-        state = await stepFrame(page);
       }
-      await page.mouse.move(0, 0); // off the player: no cursor or hover in the picture
+      await page.evaluate(() => window.harness.pointer.move(0, 0)); // off the player: no hover in the picture
       await expect(page.locator("#stage")).toHaveScreenshot(`${name}.png`);
-      expectNoConsoleErrors(errors);
+      expectNoConsoleErrors(harness.errors);
     });
   }
 });
