@@ -39,10 +39,9 @@ test.describe("harness on a hand-made SWF", () => {
   test("stepFrame moves exactly one frame, 100 times, and each frame traces once", async ({ page }) => {
     const first = await openMovie(page, FIXTURE_URL);
     const tracedBefore = (await traces(page)).length;
-    for (let i = 1; i <= 100; i++) {
-      const snapshot = await stepFrame(page);
-      expect(snapshot.frame, `step ${i}`).toBe(first.frame + i);
-    }
+    // The 100 steps run in the page, one after another, each reading the probe before it steps.
+    const frames = await page.evaluate(() => Array.from({ length: 100 }, () => window.harness.movie.stepFrame().frame));
+    for (let i = 1; i <= 100; i++) expect(frames[i - 1], `step ${i}`).toBe(first.frame + i);
     const traced = (await traces(page)).slice(tracedBefore);
     expect(traced).toEqual(Array.from({ length: 100 }, (_, i) => `frame ${first.frame + i + 1}`));
   });
