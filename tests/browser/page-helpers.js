@@ -38,12 +38,6 @@ export async function frameCount(page, selector = "#frame-counter") {
   return Number(match[1]);
 }
 
-// The movie plays on its own: its frame counter moves on by more than three.
-export async function framesAdvance(page) {
-  const first = await frameCount(page);
-  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
-}
-
 export async function pause(page) {
   const toggle = page.locator("#play-pause");
   if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();

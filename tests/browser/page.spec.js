@@ -6,14 +6,13 @@
 // test's own arithmetic on the movie's readings, never from the page's code.
 
 import { test, expect } from "@playwright/test";
-import { mkdirSync, readFileSync } from "node:fs";
+import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { classifyLines } from "../../web/app/book-lines.js";
 import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
-import { EXAMPLES } from "../../web/examples.js";
 import {
-  ROOT, RAD, bookLineCount, distance, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, stageBox, step,
+  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, stageBox, step,
   tipOf, watchProblems,
 } from "./page-helpers.js";
 
@@ -117,10 +116,8 @@ test("the index's Beyond the chapter section lists the exercises, saying they ar
 
 // ---------- every example ----------
 
-// Every example in the catalogue (the index test above holds it to the book's order), the chapter's
-// and any added since; one opening of its page for what the page shows and for Test Movie.
-for (const { name, className } of EXAMPLES) {
-  test(`${name}: the movie plays beside its highlighted source with the book's lines marked; Test Movie compiles its book code`, async ({ page }) => {
+for (const [name, className] of [...BOOK, ...EXERCISES]) {
+  test(`${name}: the movie plays beside its highlighted source with the book's lines marked`, async ({ page }) => {
     const problems = watchProblems(page);
     await openExample(page, name);
     const size = await page.locator(".stage ruffle-player, .stage ruffle-embed, .stage ruffle-object").first().boundingBox();
@@ -141,24 +138,13 @@ for (const { name, className } of EXAMPLES) {
       return [getComputedStyle(keyword).color, getComputedStyle(node).color];
     });
     expect(colours[0]).not.toBe(colours[1]);
-    await expect(editor).toHaveAttribute("contenteditable", "true");
     const lines = await shownLines(page);
-    const file = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8");
-    expect(lines.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
     expect(lines.book).toBe(bookLineCount(className));
     if (EXERCISES.some(([exercise]) => exercise === name)) {
       // No line of an exercise is marked as the book's; what it carries over is marked as such.
       expect(bookLineCount(className)).toBe(0);
       expect(lines.from).toBeGreaterThan(10);
     }
-
-    // The book's code, as it stands in the editor, compiles into a playing movie.
-    await page.getByRole("button", { name: "Test Movie" }).click();
-    await expect(source).toHaveAttribute("data-test-state", "playing", { timeout: 30000 });
-    await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
-    await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
-    await framesAdvance(page);
-    expect((await probe(page)).segments.length).toBeGreaterThan(0);
     expect(problems).toEqual([]);
   });
 }

@@ -10,8 +10,9 @@ import { createServer } from "node:http";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import sirv from "sirv";
+import { EXAMPLES } from "../../web/examples.js";
 import {
-  ROOT, RAD, distance, framesAdvance, openExample, overlayAlphaNear, pause, pointAt, probe, step,
+  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, step,
   watchProblems,
 } from "./page-helpers.js";
 
@@ -39,6 +40,11 @@ async function pressTestMovie(page) {
 // Waits for the Test Movie just pressed to end in the given state of the code panel.
 async function testOutcome(page, state) {
   await expect(page.locator("#source")).toHaveAttribute("data-test-state", state, { timeout: 30000 });
+}
+
+async function framesAdvance(page) {
+  const first = await frameCount(page);
+  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
 }
 
 test("ch14_07 with segLength 100: after Test Movie the probe sees the two segments 100 px apart, frame after frame", async ({ page }) => {
@@ -190,8 +196,25 @@ test("the edit is still there after a reload, marked edited, with its changes ag
   await expect(page.locator("#edited-marker")).toBeHidden();
 });
 
-// Every example's page compiling its book code with Test Movie: page.spec.js, in the test that opens
-// each example's page.
+// Every example in the catalogue, the chapter's and any added since.
+for (const example of EXAMPLES) {
+  test(`${example.name}: the page has the editor and compiles its book code`, async ({ page }) => {
+    const problems = watchProblems(page);
+    await openExample(page, example.name);
+    const file = readFileSync(join(ROOT, "as2", `${example.className}.as`), "utf8");
+    await expect(editorOf(page)).toHaveAttribute("contenteditable", "true");
+    const shown = await shownLines(page);
+    expect(shown.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
+    expect(shown.book).toBe(bookLineCount(example.className));
+    await pressTestMovie(page);
+    await testOutcome(page, "playing");
+    await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
+    await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
+    await framesAdvance(page);
+    expect((await probe(page)).segments.length).toBeGreaterThan(0);
+    expect(problems).toEqual([]);
+  });
+}
 
 test("served by a plain static server, the page plays the committed movie and says Test Movie needs ./ch14 play", async ({ page }) => {
   const serveFiles = sirv(ROOT, { dev: true });
