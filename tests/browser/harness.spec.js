@@ -9,9 +9,11 @@ import {
   moveMouseOnStage,
   openMovie,
   readProbe,
+  stepAlong,
   stepFrame,
   traces,
 } from "./helpers.js";
+import { standardPath } from "./paths.js";
 
 const FIXTURE_URL = "/fixture/probe.swf";
 const fixture = buildFixtureSwf();
@@ -68,6 +70,30 @@ test.describe("harness on a hand-made SWF", () => {
       const snapshot = await stepFrame(page);
       expect([snapshot.mouseX, snapshot.mouseY], `mouse moved to ${to}`).toEqual(seen);
     }
+  });
+
+  // What the frame-by-frame specs rely on (helpers.js stepAlong): the page's own pointer
+  // (web/lib/pointer.js) gives the movie what the real pointer gives, move for move, on and off the
+  // player, and where the browser's 32-bit float decides the pixel (101.4999999 arrives as 101.5).
+  test("the page's pointer gives the movie what the real pointer gives, move for move", async ({ page }) => {
+    const points = [
+      ...standardPath({ x: 275, y: 200 }, 120),
+      { x: 101.4999999, y: 203.4999999 },
+      { x: 101.45, y: 203.45 },
+      { x: -20, y: 100 },
+      { x: 101.4999999, y: 50 },
+    ];
+    await openMovie(page, FIXTURE_URL);
+    const real = [];
+    for (const point of points) {
+      await moveMouseOnStage(page, point.x, point.y);
+      real.push(await stepFrame(page));
+    }
+    expect((await page.evaluate(() => window.harness.open(location.search))).ok).toBe(true);
+    const synthetic = await stepAlong(page, (await readProbe(page)).frame, points);
+    const mouse = (snapshot) => [snapshot.mouseX, snapshot.mouseY];
+    expect(synthetic.map(mouse)).toEqual(real.map(mouse));
+    expect(real.map(mouse)[points.length - 4], "101.4999999, 203.4999999 as a 32-bit float").toEqual([102, 204]);
   });
 
   test("play() runs at the movie's frame rate, pause() stops it", async ({ page }) => {
