@@ -11,13 +11,13 @@
 //
 // Every case is compiled once, for every version, before the first test plays.
 // Skipped, saying why, when as2c isn't built (the full build builds it first).
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { collectConsoleErrors, expectNoConsoleErrors, openMovie, stepTime, traces } from "./helpers.js";
+import { expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
 
 const ROOT = fileURLToPath(new URL("../..", import.meta.url));
 const AS2C = as2cPath();
@@ -72,40 +72,60 @@ function refusalFile(name, version) {
 }
 
 // Runs as2c once; never throws, so one bad case doesn't stop the others compiling.
-function compile(name, version, outDir) {
+function compile(name, version, outDir, classPath = path.join("tests/conformance", name)) {
   const out = path.join(outDir, `${name}.swf${version}.swf`);
-  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", path.join("tests/conformance", name), "-out", out, "Main.as"];
+  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", classPath, "-out", out, "Main.as"];
   const run = spawnSync(AS2C, args, { cwd: ROOT, encoding: "utf8", timeout: 60_000 });
   return { out, status: run.status, stderr: (run.stderr || "") + (run.error ? run.error.message : ""), wrote: fs.existsSync(out) };
 }
 
-// Plays frames until the traces stop coming (or MAX_FRAMES).
-async function collectTraces(page, wanted) {
-  let quiet = 0;
-  let count = 0;
-  for (let frame = 0; frame < MAX_FRAMES && quiet < QUIET_FRAMES; frame++) {
-    await stepTime(page, FRAME_MS + 1e-6);
-    const now = (await traces(page)).length;
-    quiet = now === count && now >= wanted ? quiet + 1 : 0;
-    count = now;
-  }
-  return traces(page);
+// Plays frames until the traces stop coming (or MAX_FRAMES), in the page; the page's event loop
+// runs a task between frames.
+function collectTraces(page, wanted) {
+  return page.evaluate(async ({ wanted, maxFrames, quietFrames, frameMs }) => {
+    const { movie, traces } = window.harness;
+    const nextTask = () => new Promise((resolve) => {
+      const channel = new MessageChannel();
+      channel.port1.onmessage = resolve;
+      channel.port2.postMessage(null);
+    });
+    let quiet = 0;
+    let count = 0;
+    for (let frame = 0; frame < maxFrames && quiet < quietFrames; frame++) {
+      movie.stepTime(frameMs + 1e-6);
+      await nextTask();
+      const now = traces.length;
+      quiet = now === count && now >= wanted ? quiet + 1 : 0;
+      count = now;
+    }
+    return traces.slice();
+  }, { wanted, maxFrames: MAX_FRAMES, quietFrames: QUIET_FRAMES, frameMs: FRAME_MS });
 }
 
-async function playAndCompare(page, name, version, compiled) {
-  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+// Plays a compiled SWF as a fresh movie in the worker's one harness page (helpers.js
+// openInHarness) and returns its traces once they stop coming.
+async function playCompiled(harness, name, version, compiled, wanted, where) {
   if (compiled.status !== 0) throw new Error(`as2c failed on ${where}:\n${compiled.stderr}`);
   const body = fs.readFileSync(compiled.out);
   const url = `/conformance/${name}.swf${version}.swf`;
-  await page.route(`**${url}`, (route) =>
+  const pattern = `**${url}`;
+  await harness.page.route(pattern, (route) =>
     route.fulfill({ status: 200, contentType: "application/x-shockwave-flash", body }),
   );
-  const errors = collectConsoleErrors(page);
-  await openMovie(page, url, { probe: false, width: 100, height: 100 });
+  try {
+    await openInHarness(harness, url, { probe: false, width: 100, height: 100 });
+    return await collectTraces(harness.page, wanted);
+  } finally {
+    await harness.page.unroute(pattern);
+  }
+}
+
+async function playAndCompare(harness, name, version, compiled) {
+  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
   const wanted = expectedLines(name, version);
-  const got = await collectTraces(page, wanted.length);
+  const got = await playCompiled(harness, name, version, compiled, wanted.length, where);
   expect(got, `trace output of ${where}`).toEqual(wanted);
-  expectNoConsoleErrors(errors);
+  expectNoConsoleErrors(harness.errors);
 }
 
 function expectRefused(name, version, compiled, file) {
@@ -117,6 +137,32 @@ function expectRefused(name, version, compiled, file) {
 
 const cases = listCases();
 const haveCompiler = fs.existsSync(AS2C);
+
+// The cases share one page per worker, one movie after another: a movie that leaves behind all it
+// can (tests/fixtures/movie-after-movie/leave: a global, a variable on _root, a flushed
+// SharedObject, an interval, Mouse and Key listeners) and one that looks for it (look/) after it.
+test("one page, one movie after another: the next movie sees nothing of the one before", async ({ harness }, testInfo) => {
+  test.skip(!haveCompiler, `${AS2C} is not built (cargo build --release --locked -p as2c)`);
+  const fixtures = "tests/fixtures/movie-after-movie";
+  const outDir = testInfo.outputDir;
+  fs.mkdirSync(outDir, { recursive: true });
+  const compiled = (name) => compile(name, 8, outDir, path.join(fixtures, name));
+  const move = () => harness.page.evaluate(() => [10, 20, 30].forEach((x) => window.harness.pointer.move(50 + x, 50 + x)));
+
+  const left = await playCompiled(harness, "leave", 8, compiled("leave"), 2, `${fixtures}/leave`);
+  await move();
+  const leftAfterMoves = await collectTraces(harness.page, 0);
+  expect(left[0]).toBe("left");
+  expect(left, "the interval ran").toContain("the interval of the movie before");
+  expect(leftAfterMoves, "the mouse listener ran").toContain("the mouse listener of the movie before");
+
+  const looked = await playCompiled(harness, "look", 8, compiled("look"), 4, `${fixtures}/look`);
+  await move();
+  const afterMoves = await collectTraces(harness.page, 4);
+  expect(looked, "what the next movie saw").toEqual(["undefined", "undefined", "undefined", "looked"]);
+  expect(afterMoves, "what the next movie traced while the pointer moved").toEqual(looked);
+  expectNoConsoleErrors(harness.errors);
+});
 
 test.describe("conformance suite in Ruffle", () => {
   let outDir;
@@ -139,11 +185,11 @@ test.describe("conformance suite in Ruffle", () => {
     for (const name of cases) {
       const refusal = refusalFile(name, version);
       const title = refusal ? `${name} (SWF ${version}, refused)` : `${name} (SWF ${version})`;
-      test(title, async ({ page }) => {
+      test(title, async ({ harness }) => {
         test.skip(!haveCompiler, `${AS2C} is not built (cargo build --release --locked -p as2c)`);
         const result = compiled.get(`${name}@${version}`);
         if (refusal) expectRefused(name, version, result, refusal);
-        else await playAndCompare(page, name, version, result);
+        else await playAndCompare(harness, name, version, result);
       });
     }
   }
