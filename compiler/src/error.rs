@@ -101,9 +101,11 @@ pub struct SourceFile {
 impl SourceFile {
     pub fn new(path: impl Into<String>, text: impl Into<String>) -> SourceFile {
         let text = text.into();
+        // As MTASC's lexer: `\r\n`, `\n` and a lone `\r` (old Mac files) each end a line.
+        let bytes = text.as_bytes();
         let mut line_starts = vec![0];
-        for (i, b) in text.bytes().enumerate() {
-            if b == b'\n' {
+        for (i, &b) in bytes.iter().enumerate() {
+            if b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n')) {
                 line_starts.push(i + 1);
             }
         }
@@ -145,17 +147,16 @@ impl SourceMap {
         let file = self.get(pos.file);
         let (l1, c1) = file.line_col(pos.min as usize);
         let (l2, c2) = file.line_col(pos.max as usize);
-        let head = match style {
-            PosStyle::Java => format!("{}:{}:", file.path, l1),
-            PosStyle::Msvc => format!("{}({}):", file.path, l1),
-        };
-        if l1 != l2 {
-            format!("{head} lines {l1}-{l2}")
-        } else if c1 == c2 {
-            format!("{head} character {c1}")
-        } else {
-            format!("{head} characters {c1}-{c2}")
+        describe_at(&file.path, style, (l1, c1), (l2, c2))
+    }
+
+    /// A position as MTASC prints it for a warning raised while its file is being parsed,
+    /// before the file's line ends are recorded: line 1, offsets from the file's start.
+    fn describe_unlined(&self, pos: Pos, style: PosStyle) -> String {
+        if pos.is_unknown() {
+            return "(unknown)".to_string();
         }
+        describe_at(&self.get(pos.file).path, style, (1, pos.min as usize), (1, pos.max as usize))
     }
 
     /// The whole line MTASC writes to stderr for a diagnostic. Warnings carry no phase
@@ -163,11 +164,28 @@ impl SourceMap {
     /// `Warning : package a/b not found` when there is no position.
     pub fn render(&self, d: &Diagnostic, style: PosStyle) -> String {
         match (d.pos, d.warning) {
+            (Some(p), true) if d.phase == Phase::Parse => format!("{} : Warning {}", self.describe_unlined(p, style), d.message),
             (Some(p), true) => format!("{} : Warning {}", self.describe(p, style), d.message),
             (None, true) => format!("Warning : {}", d.message),
             (Some(p), false) => format!("{} : {}{}", self.describe(p, style), d.phase.word(), d.message),
             (None, false) => format!("{}{}", d.phase.word(), d.message),
         }
+    }
+}
+
+/// `file:3: characters 4-9`, `file:3: character 4`, or `file:3: lines 3-7`, from the
+/// (line, column) of each end.
+fn describe_at(path: &str, style: PosStyle, (l1, c1): (usize, usize), (l2, c2): (usize, usize)) -> String {
+    let head = match style {
+        PosStyle::Java => format!("{path}:{l1}:"),
+        PosStyle::Msvc => format!("{path}({l1}):"),
+    };
+    if l1 != l2 {
+        format!("{head} lines {l1}-{l2}")
+    } else if c1 == c2 {
+        format!("{head} character {c1}")
+    } else {
+        format!("{head} characters {c1}-{c2}")
     }
 }
 
@@ -195,7 +213,21 @@ mod tests {
         assert_eq!(map.render(&d, PosStyle::Java), "A.as:2: characters 8-9 : parse error Unexpected ;");
         let w = Diagnostic::warning(Phase::Type, at(18, 19), "import not used");
         assert_eq!(map.render(&w, PosStyle::Java), "A.as:2: characters 8-9 : Warning import not used");
+        // Raised while parsing: MTASC has no line ends of the file yet.
+        let w = Diagnostic::warning(Phase::Parse, at(18, 19), "unsupported #include");
+        assert_eq!(map.render(&w, PosStyle::Java), "A.as:1: characters 18-19 : Warning unsupported #include");
         let w = Diagnostic { warning: true, ..Diagnostic::plain("package a/b not found") };
         assert_eq!(map.render(&w, PosStyle::Java), "Warning : package a/b not found");
+    }
+
+    #[test]
+    fn a_lone_cr_ends_a_line_as_in_mtasc() {
+        let mut map = SourceMap::default();
+        let id = map.add(SourceFile::new("A.as", "a\rb\r\nc\nd\n\re"));
+        let line_of = |offset: usize| map.describe(Pos::new(id, offset, offset), PosStyle::Java);
+        assert_eq!(line_of(2), "A.as:2: character 0");
+        assert_eq!(line_of(5), "A.as:3: character 0");
+        assert_eq!(line_of(7), "A.as:4: character 0");
+        assert_eq!(line_of(10), "A.as:6: character 0");
     }
 }

@@ -1927,7 +1927,9 @@ class Ch14_07 extends MovieClip
         let m = parse(text);
         assert_eq!(m.class.members.len(), 1);
         let warnings: Vec<String> = m.warnings.iter().map(|w| render_error(text, w)).collect();
-        assert_eq!(warnings, ["A.as:3: characters 0-15 : Warning unsupported #include"]);
+        // MTASC prints it while the file is parsed, before its line ends are known: line 1,
+        // offsets from the file's start (its `Tween.as` warning is `characters 494-515`).
+        assert_eq!(warnings, ["A.as:1: characters 49-64 : Warning unsupported #include"]);
     }
 
     #[test]

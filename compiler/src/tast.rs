@@ -9,7 +9,7 @@ use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
-use crate::error::{Diagnostic, FileId};
+use crate::error::{Diagnostic, FileId, Pos};
 
 /// What a name in an expression refers to.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,8 +28,12 @@ pub enum Binding {
     Static { class: TypePath, name: String },
     /// A class or interface, by its full path: `Math`, `flash.geom.Point`.
     Class(TypePath),
-    /// A top-level function or variable (`trace`, `getTimer`, `_root`, `_global`, ...).
+    /// A top-level function or variable the compiler reaches by its name or compiles to
+    /// its own action (`trace`, `getTimer`, `_root`, `_global`, `arguments`, ...).
     Global(String),
+    /// A public static of `TopLevel`, a property of `_global` (`setInterval`, `newline`,
+    /// `NaN`, ...): compiled as `_global.name`.
+    GlobalProperty(String),
 }
 
 /// The static type the typer gave an expression. `Dynamic` is MTASC's unknown type,
@@ -63,6 +67,10 @@ pub struct TypedClass {
     /// Class and static references whose first package name is a live local there: MTASC
     /// reaches them through `_global`.
     pub package_hidden: HashSet<NodeId>,
+    /// The `var` declarations (by their position) that start a new local of a name whose
+    /// earlier local in the function has ended with its block: MTASC gives each its own
+    /// register, so it starts undefined rather than with the earlier one's value.
+    pub renewed_locals: HashSet<Pos>,
     /// Types of the expressions the typer typed, where the code generator may care.
     pub types: HashMap<NodeId, Type>,
 }

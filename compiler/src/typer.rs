@@ -289,6 +289,7 @@ impl<'a> Typer<'a> {
                 super_accessors,
                 bindings: std::mem::take(&mut c.bindings),
                 package_hidden: std::mem::take(&mut c.package_hidden),
+                renewed_locals: std::mem::take(&mut c.renewed_locals),
                 types: std::mem::take(&mut c.types),
             });
         }

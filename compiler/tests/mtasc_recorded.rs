@@ -22,6 +22,13 @@ const RECORDED: &[(&str, &str, &[&str], &str)] = &[
     ("class_not_found", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar s:Segment = null;\n\t}\n}\n", &[], "./Main.as:3: characters 2-7 : type error class not found : Segment"),
     ("strict_mode", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar a = 1;\n\t}\n}\n", &["-strict"], "./Main.as:3: characters 2-7 : type error Type required in strict mode"),
     ("local_redefinition", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar a:Number = 1;\n\t\tvar a:String = \"x\";\n\t}\n}\n", &[], "./Main.as:4: characters 2-7 : type error Local variable redefinition : a"),
+    ("timeline_function_outside_movieclip", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tgotoAndPlay(2);\n\t}\n}\n", &[], "./Main.as:3: characters 2-13 : type error Unknown variable gotoAndPlay"),
+    ("unload_movie_num_unknown", "class Main {\n\tfunction f():Void {\n\t\tunloadMovieNum(0);\n\t}\n\tstatic function main(mc:MovieClip):Void {\n\t}\n}\n", &[], "./Main.as:3: characters 2-16 : type error Unknown variable unloadMovieNum"),
+    ("lone_cr_ends_a_line", "class Main {\r\tstatic function main(mc:MovieClip):Void {\r\t\tvar a = 1;\r\n\t\tvar s = \"x\ry\";\n\t\t/* c\r\r */ trace(b);\r\t}\r}\r", &[], "./Main.as:8: characters 10-11 : type error Unknown variable b"),
+    ("static_in_function_expression", "class Main {\n\tstatic var hits:Number = 0;\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar g = function() { hits++; };\n\t}\n}\n", &[], "./Main.as:4: characters 23-27 : type error Unknown variable hits"),
+    ("member_in_function_expression", "class Main {\n\tvar n:Number = 0;\n\tfunction f():Void {\n\t\tvar g = function() { n++; };\n\t}\n\tstatic function main(mc:MovieClip):Void {\n\t}\n}\n", &[], "./Main.as:4: characters 23-24 : type error Unknown variable n"),
+    ("object_member_in_function_expression", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar f = function() { return toString(); };\n\t}\n}\n", &[], "./Main.as:3: characters 30-38 : type error Cannot access member variable toString in static function"),
+    ("print_bounding_box", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tprint(mc, \"page\");\n\t}\n}\n", &[], "./Main.as:3: characters 12-18 : type error print parameter should be either bmovie, bframe or bmax"),
 ];
 
 #[test]

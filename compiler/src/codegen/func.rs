@@ -344,6 +344,27 @@ impl<'c, 'p> FnGen<'c, 'p> {
         storage
     }
 
+    /// A `var` without a value that starts a new local of a name whose earlier local has
+    /// ended: as MTASC, a register of its own from here on, so it starts undefined (and, in
+    /// a loop, keeps its own value from one pass to the next). A local kept in a variable
+    /// stays the function's one variable, as MTASC's DefineLocal2 leaves it. At SWF 6,
+    /// where locals are variables, it is reset to undefined where it is declared.
+    pub(super) fn renew_local(&mut self, name: &str) -> R {
+        match self.locals.get(name) {
+            Some(Storage::Register(_)) if self.next_register < MAX_LOCAL_REGISTER => {
+                let r = self.take_register();
+                self.locals.insert(name.to_string(), Storage::Register(r));
+            }
+            Some(Storage::Variable) if self.named_functions() => {
+                self.push_str(name);
+                self.asm.push_one(PushValue::Undefined);
+                self.op(Action::DefineLocal);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
     /// Local function statements are defined before the body runs.
     fn hoisted_functions(&mut self, facts: &FunctionFacts) -> R {
         for function in &facts.function_statements {

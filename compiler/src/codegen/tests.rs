@@ -141,6 +141,7 @@ fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>)
         super_accessors: Vec::new(),
         bindings: b.bindings,
         package_hidden: Default::default(),
+        renewed_locals: Default::default(),
         types: HashMap::new(),
     }
 }

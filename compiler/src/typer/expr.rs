@@ -118,12 +118,12 @@ impl<'a> Typer<'a> {
             self.bind(e.id, Binding::Local(name.to_string()));
             return Ok(t);
         }
-        let current = self.current;
-        if name == self.classes.path(current).name {
-            self.bind(e.id, Binding::Class(self.classes.path(current).clone()));
-            return Ok(Ty::Static(current));
+        let scope_class = self.name_scope_class();
+        if name == self.classes.path(scope_class).name {
+            self.bind(e.id, Binding::Class(self.classes.path(scope_class).clone()));
+            return Ok(Ty::Static(scope_class));
         }
-        if let Some(f) = self.classes.find_field(current, name) {
+        if let Some(f) = self.classes.find_field(scope_class, name) {
             let t = f.ty.clone();
             if self.scope().in_static {
                 return Err(self.error(e.pos, format!("Cannot access member variable {name} in static function")));
@@ -131,14 +131,15 @@ impl<'a> Typer<'a> {
             self.bind(e.id, Binding::Member(name.to_string()));
             return Ok(t);
         }
-        if let Some((owner, f)) = self.classes.find_static(current, name) {
+        if let Some((owner, f)) = self.classes.find_static(scope_class, name) {
             let t = f.ty.clone();
             let class = self.classes.path(owner).clone();
             self.bind(e.id, Binding::Static { class, name: name.to_string() });
             return Ok(t);
         }
-        if let Some(t) = self.toplevel_lookup(name)? {
-            self.bind(e.id, Binding::Global(name.to_string()));
+        if let Some((t, is_private)) = self.toplevel_lookup(name)? {
+            let binding = if is_private { Binding::Global(name.to_string()) } else { Binding::GlobalProperty(name.to_string()) };
+            self.bind(e.id, binding);
             return Ok(t);
         }
         if is_level_name(name) {
@@ -153,6 +154,18 @@ impl<'a> Typer<'a> {
             return Ok(Ty::Package(vec![name.to_string()]));
         }
         self.resolve_package(e)
+    }
+
+    /// The class whose own name, members and statics an unqualified name may mean: the
+    /// current class, or in a function expression `Object` (MTASC types a function
+    /// expression as a static function of `Object`, with the class's imports and private
+    /// access), so the class's own members and statics are not in reach there.
+    fn name_scope_class(&self) -> ClassId {
+        if self.scope().in_lambda {
+            self.known().object
+        } else {
+            self.current
+        }
     }
 
     /// `_root` (a MovieClip) and `_global` are typed before any other lookup.
@@ -170,7 +183,7 @@ impl<'a> Typer<'a> {
             Ty::Class(c) => match self.classes.find_field(c, name).cloned() {
                 None => Ok(None),
                 Some(f) => {
-                    if f.is_private && !self.classes.is_super(c, self.current) {
+                    if f.is_private && !self.classes.is_super(c, self.name_scope_class()) {
                         return Err(self.error(pos, "Cannot access private field"));
                     }
                     Ok(Some(f.ty))
@@ -180,10 +193,11 @@ impl<'a> Typer<'a> {
         }
     }
 
-    /// A static of the std's `TopLevel` class (`trace`, `getTimer`, `setInterval`, ...).
-    fn toplevel_lookup(&mut self, name: &str) -> R<Option<Ty>> {
+    /// A static of the std's `TopLevel` class (`trace`, `getTimer`, `setInterval`, ...):
+    /// its type, and whether it is private (not a property of `_global`).
+    fn toplevel_lookup(&mut self, name: &str) -> R<Option<(Ty, bool)>> {
         let Some(top) = self.std_class("TopLevel")? else { return Ok(None) };
-        Ok(self.classes.find_static(top, name).map(|(_, f)| f.ty.clone()))
+        Ok(self.classes.find_static(top, name).map(|(_, f)| (f.ty.clone(), f.is_private)))
     }
 
     /// A dotted name made only of identifiers that is not a variable: the longest prefix

@@ -100,6 +100,7 @@ impl<'a> Typer<'a> {
             imports,
             bindings: HashMap::new(),
             package_hidden: HashSet::new(),
+            renewed_locals: HashSet::new(),
             types: HashMap::new(),
             module: Arc::new(module),
         };

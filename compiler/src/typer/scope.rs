@@ -68,8 +68,9 @@ impl<'a> Typer<'a> {
         }
     }
 
-    /// A `var` (or parameter, or catch variable) of the innermost function.
-    pub(super) fn define_local(&mut self, name: &str, ty: Ty, pos: Pos) -> R<()> {
+    /// A `var` (or parameter, or catch variable) of the innermost function; whether it
+    /// replaces an ended local of the same name (a new local, not the old one again).
+    pub(super) fn define_local(&mut self, name: &str, ty: Ty, pos: Pos) -> R<bool> {
         let depth = self.scope().depth;
         let message = format!("Local variable redefinition : {name}");
         let (outer, current) = self.scopes.split_at(self.scopes.len() - 1);
@@ -80,12 +81,12 @@ impl<'a> Typer<'a> {
         let fresh = Local { name: name.to_string(), ty, depth, live: true };
         let Some(index) = current[0].locals.iter().position(|l| l.name == name) else {
             self.scope_mut().locals.push(fresh);
-            return Ok(());
+            return Ok(false);
         };
         let old = &self.scope().locals[index];
         if !old.live {
             self.scope_mut().locals[index] = fresh;
-            return Ok(());
+            return Ok(true);
         }
         if types_conflict(&old.ty, &fresh.ty) {
             return Err(self.error(pos, message));
@@ -94,7 +95,7 @@ impl<'a> Typer<'a> {
         if fresh.ty != Ty::Dyn {
             self.scope_mut().locals[index].ty = fresh.ty;
         }
-        Ok(())
+        Ok(false)
     }
 
     /// The type of a live local of this or an enclosing function.

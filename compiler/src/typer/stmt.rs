@@ -185,7 +185,7 @@ impl<'a> Typer<'a> {
                     untyped_seen = c.ty.is_none();
                     let t = self.type_opt(c.ty.as_ref(), c.pos)?;
                     self.begin_block();
-                    let result = self.define_local(&c.name, t, c.pos).and_then(|()| self.type_block(&c.body));
+                    let result = self.define_local(&c.name, t, c.pos).and_then(|_| self.type_block(&c.body));
                     self.end_block();
                     result?;
                 }
@@ -224,7 +224,9 @@ impl<'a> Typer<'a> {
                     t = tv;
                 }
             }
-            self.define_local(&d.name, t, pos)?;
+            if self.define_local(&d.name, t, pos)? {
+                self.classes.get_mut(self.current).renewed_locals.insert(d.pos);
+            }
         }
         Ok(())
     }

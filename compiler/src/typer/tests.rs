@@ -721,15 +721,27 @@ fn statics_globals_and_class_paths_are_bound() {
 }
 
 #[test]
-fn closures_see_enclosing_locals_but_not_members() {
+fn closures_see_enclosing_locals_but_not_members_or_statics() {
     let a = "class A extends MovieClip {\n    function f():Void {\n        var speed:Number = 5;\n        onEnterFrame = function() { this._x += speed; };\n    }\n}\n";
     let r = run(&[("A.as", a)]);
     let c = r.class("A");
     assert_eq!(binding_of(c, "speed"), Binding::Local("speed".to_string()));
     assert_eq!(binding_of(c, "onEnterFrame"), Binding::Member("onEnterFrame".to_string()));
     let bad = "class A extends MovieClip {\n    function f():Void {\n        onEnterFrame = function() { _x += 1; };\n    }\n}\n";
-    let expected = format!("A.as:{} : type error Cannot access member variable _x in static function", chars(bad, 3, "_x"));
+    // MTASC types a function expression as a static function of Object: the class's
+    // members and statics are out of reach, Object's members are "in a static function".
+    let expected = format!("A.as:{} : type error Unknown variable _x", chars(bad, 3, "_x"));
     assert_eq!(error_of(&[("A.as", bad)]), expected);
+    let stat = "class A {\n    static var hits:Number = 0;\n    static function f():Void {\n        var g = function() { hits++; };\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Unknown variable hits", chars(stat, 4, "hits"));
+    assert_eq!(error_of(&[("A.as", stat)]), expected);
+    let object_member = "class A {\n    function f():Void {\n        var g = function() { return toString(); };\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Cannot access member variable toString in static function", chars(object_member, 3, "toString"));
+    assert_eq!(error_of(&[("A.as", object_member)]), expected);
+    // Reached through the class's name, and Object's statics without it, as in MTASC.
+    let qualified = "class A {\n    static var hits:Number = 0;\n    function f():Void {\n        var g = function() { A.hits++; var p = prototype; };\n    }\n}\n";
+    let r = run(&[("A.as", qualified)]);
+    assert_eq!(binding_of(r.class("A"), "prototype"), Binding::Static { class: tp("Object"), name: "prototype".to_string() });
 }
 
 #[test]
@@ -827,3 +839,69 @@ fn untyped_functions_accept_anything_and_return_void_or_any() {
     run(&[("A.as", a)]).ok();
 }
 
+
+// ---- the globals MTASC 1.14 knows ----
+
+/// MTASC 1.14's `std/TopLevel.as`, name by name: (name, public, i.e. a `_global` property).
+const MTASC_TOPLEVEL: &[(&str, bool)] = &[
+    ("_quality", true), ("_focusrect", true), ("_soundbuftime", true), ("newline", true),
+    ("Infinity", true), ("NaN", true), ("escape", true), ("unescape", true), ("parseInt", true),
+    ("parseFloat", true), ("updateAfterEvent", true), ("isNaN", true), ("isFinite", true),
+    ("setInterval", true), ("clearInterval", true), ("setTimeout", true), ("clearTimeout", true),
+    ("MMExecute", true), ("FSCommand2", false), ("getVersion", false), ("trace", false),
+    ("eval", false), ("getURL", false), ("getTimer", false), ("random", false), ("int", false),
+    ("string", false), ("chr", false), ("ord", false), ("delete", false), ("loadMovie", false),
+    ("loadVariables", false), ("typeof", false), ("instanceof", false), ("targetPath", false),
+    ("arguments", false), ("throw", false), ("fscommand", false), ("print", false),
+    ("stopAllSounds", false),
+];
+
+#[test]
+fn toplevel_declares_exactly_the_globals_of_mtasc() {
+    let text = include_str!("../../std/TopLevel.as");
+    let module = crate::parser::parse_module(crate::error::FileId(0), text).expect("TopLevel.as parses");
+    let mut ours: Vec<(String, bool)> = module
+        .class
+        .members
+        .iter()
+        .map(|m| match m {
+            crate::ast::Member::Var(v) => (v.name.clone(), v.is_static, v.visibility),
+            crate::ast::Member::Function(f) => (f.name.clone(), f.is_static, f.visibility),
+        })
+        .inspect(|(name, is_static, _)| assert!(is_static, "{name} is static"))
+        .map(|(name, _, visibility)| (name, visibility != crate::ast::Visibility::Private))
+        .collect();
+    let mut mtasc: Vec<(String, bool)> = MTASC_TOPLEVEL.iter().map(|(n, p)| (n.to_string(), *p)).collect();
+    ours.sort();
+    mtasc.sort();
+    assert_eq!(ours, mtasc);
+}
+
+#[test]
+fn globals_of_mtasc_are_known_and_public_ones_are_global_properties() {
+    let a = "class A {\n    static function f():Void {\n        var s:String = \"a\" + newline + _quality;\n        var b:Boolean = _focusrect;\n        var n:Number = _soundbuftime + setTimeout() + NaN;\n        clearTimeout(n);\n        MMExecute(\"x\");\n        FSCommand2(\"a\", 1);\n        print(_root, \"bmovie\");\n        var t:String = string(3);\n    }\n}\n";
+    let r = run(&[("A.as", a)]);
+    let c = r.class("A");
+    for name in ["newline", "_quality", "_focusrect", "_soundbuftime", "setTimeout", "NaN", "clearTimeout", "MMExecute"] {
+        assert_eq!(binding_of(c, name), Binding::GlobalProperty(name.to_string()), "{name}");
+    }
+    for name in ["FSCommand2", "print", "string", "_root"] {
+        assert_eq!(binding_of(c, name), Binding::Global(name.to_string()), "{name}");
+    }
+}
+
+#[test]
+fn timeline_functions_are_unknown_outside_a_movieclip_as_in_mtasc() {
+    for name in ["gotoAndPlay", "gotoAndStop", "play", "stop", "unloadMovieNum", "loadMovieNum", "startDrag", "stopDrag", "duplicateMovieClip", "removeMovieClip", "nextFrame"] {
+        let a = format!("class A {{\n    function f():Void {{\n        {name}();\n    }}\n}}\n");
+        let expected = format!("A.as:{} : type error Unknown variable {name}", chars(&a, 3, name));
+        assert_eq!(error_of(&[("A.as", &a)]), expected);
+    }
+    let a = "class A {\n    function f():Void {\n        ASSetPropFlags(null, null, 1);\n    }\n}\n";
+    let expected = format!("A.as:{} : type error Unknown class ASSetPropFlags", chars(a, 3, "ASSetPropFlags"));
+    assert_eq!(error_of(&[("A.as", a)]), expected);
+    // In a MovieClip subclass they are the clip's own methods.
+    let clip = "class A extends MovieClip {\n    function f():Void {\n        gotoAndPlay(2);\n        stop();\n    }\n}\n";
+    let r = run(&[("A.as", clip)]);
+    assert_eq!(binding_of(r.class("A"), "stop"), Binding::Member("stop".to_string()));
+}

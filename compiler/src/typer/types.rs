@@ -78,6 +78,8 @@ pub struct ClassInfo {
     pub imports: Imports,
     pub bindings: HashMap<NodeId, Binding>,
     pub package_hidden: HashSet<NodeId>,
+    /// See `TypedClass::renewed_locals`.
+    pub renewed_locals: HashSet<Pos>,
     pub types: HashMap<NodeId, Type>,
 }
 

@@ -42,7 +42,7 @@ class Main
 	function maker():Function
 	{
 		var self:Main = this;
-		return function(k:Number):Number { hits++; return self.v + k; };
+		return function(k:Number):Number { Main.hits++; return self.v + k; };
 	}
 
 	static function main(mc:MovieClip):Void

@@ -35,7 +35,9 @@ class Sub extends Base
 		super.value += 5;
 	}
 
-	// The old value; the getter is read once for it and once for the increment.
+	// As MTASC compiles it: the getter is read once for the old value and once for the
+	// increment, and the value is what the setter returns (read back through this, so
+	// Sub's getter: 110), not the old value.
 	function step():Number
 	{
 		return super.value++;

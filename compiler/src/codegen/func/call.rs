@@ -10,6 +10,9 @@ use crate::error::{Diagnostic, Pos};
 use crate::options::TraceMode;
 use crate::tast::Binding;
 
+/// Flash Lite's FSCommand2 action, which the `swf` crate does not name.
+const FS_COMMAND2: u8 = 0x2D;
+
 impl<'c, 'p> FnGen<'c, 'p> {
     fn push_args(&mut self, args: &[Expr]) -> R {
         for arg in args.iter().rev() {
@@ -242,6 +245,31 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 }
                 self.op(Action::GetUrl2(GetUrl2::for_get_url(SendVarsMethod::None)));
                 false
+            }
+            ("print", 2) => {
+                let target = match &strip_parens(&args[1]).kind {
+                    ExprKind::String(b) if b == "bmovie" => "print:",
+                    ExprKind::String(b) if b == "bframe" => "print:#bframe",
+                    ExprKind::String(b) if b == "bmax" => "print:#bmax",
+                    _ => return Err(self.error(args[1].pos, "print parameter should be either bmovie, bframe or bmax")),
+                };
+                self.push_str(target);
+                self.expr(&args[0], true)?;
+                self.op(Action::GetUrl2(GetUrl2::for_get_url(SendVarsMethod::None)));
+                false
+            }
+            ("FSCommand2", _) => {
+                self.push_args(args)?;
+                self.asm.raw(FS_COMMAND2, Vec::new());
+                if !want {
+                    // As MTASC, which counts the arguments and their count as still on the
+                    // stack: one Pop each, besides the result's.
+                    for _ in 0..args.len() + 1 {
+                        self.op(Action::Pop);
+                    }
+                    return Ok(Some(()));
+                }
+                true
             }
             ("getURL" | "loadMovie" | "loadVariables", _) => {
                 self.get_url(name, args, pos)?;

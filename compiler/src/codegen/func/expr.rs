@@ -118,12 +118,17 @@ impl<'c, 'p> FnGen<'c, 'p> {
         let place = self.target(target)?;
         let (place, temps) = self.settle(place)?;
         let step = if op == UpdateOp::Increment { Action::Increment } else { Action::Decrement };
+        // As MTASC: `super.x++` as a value is what the superclass's setter returns (the
+        // value read back through `this`), the old value left under it, never used.
+        let super_postfix = want && !prefix && matches!(place, Target::SuperAccessor(_));
         if want && !prefix {
             // The old value, converted to a number as ++ does, stays under the update.
             self.get(&place)?;
-            self.op(Action::ToNumber);
+            if !super_postfix {
+                self.op(Action::ToNumber);
+            }
         }
-        self.assign(&place, want && prefix, |g| {
+        self.assign(&place, (want && prefix) || super_postfix, |g| {
             g.get(&place)?;
             g.op(step);
             Ok(())

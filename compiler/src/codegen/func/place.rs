@@ -17,6 +17,8 @@ pub(super) enum Obj<'e> {
     Class(TypePath, bool),
     Register(u8),
     Expr(&'e Expr),
+    /// `_global`, holder of the player's public globals.
+    Global,
 }
 
 #[derive(Clone)]
@@ -101,6 +103,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 Target::Property(Obj::Class(class.clone(), self.package_hidden(e.id)), Key::Name(name.clone()))
             }
             Some(Binding::Class(path)) => class_target(path, self.package_hidden(e.id)),
+            Some(Binding::GlobalProperty(name)) => Target::Property(Obj::Global, Key::Name(name.clone())),
             Some(Binding::Global(_)) if name == "arguments" && self.arguments_register.is_some() => {
                 Target::Register(self.arguments_register.unwrap_or_default())
             }
@@ -116,6 +119,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Obj::Class(path, hidden) => self.push_class(path, *hidden),
             Obj::Register(r) => self.push_temp(*r),
             Obj::Expr(e) => self.expr(e, true)?,
+            Obj::Global => self.get_variable("_global"),
         }
         Ok(())
     }

@@ -4,7 +4,7 @@ use swf::avm1::types::Action;
 
 use super::place::Target;
 use super::{Flow, FlowKind, FnGen, R, SCRATCH};
-use crate::ast::{Block, Catch, Expr, ForInTarget, ForInit, Stmt, StmtKind, SwitchCase, TypePath};
+use crate::ast::{Block, Catch, Expr, ForInTarget, ForInit, Stmt, StmtKind, SwitchCase, TypePath, VarDecl};
 use crate::codegen::asm::{Label, PushValue};
 
 impl<'c, 'p> FnGen<'c, 'p> {
@@ -17,7 +17,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             StmtKind::Empty | StmtKind::Function(_) => Ok(()),
             StmtKind::Var(decls) => {
                 for decl in decls {
-                    self.var_decl(&decl.name, decl.init.as_ref())?;
+                    self.var_decl(decl)?;
                 }
                 Ok(())
             }
@@ -43,7 +43,12 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
     }
 
-    fn var_decl(&mut self, name: &str, init: Option<&Expr>) -> R {
+    fn var_decl(&mut self, decl: &VarDecl) -> R {
+        let (name, init) = (decl.name.as_str(), decl.init.as_ref());
+        // With a value the new local is assigned at once: only without one does it show.
+        if init.is_none() && self.ctx.class.renewed_locals.contains(&decl.pos) {
+            self.renew_local(name)?;
+        }
         let target = self.local_target(name);
         match (init, &target) {
             (Some(init), _) => self.declare_with(&target, name, |g| g.expr(init, true)),
@@ -120,7 +125,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
         match init {
             Some(ForInit::Var(decls)) => {
                 for decl in decls {
-                    self.var_decl(&decl.name, decl.init.as_ref())?;
+                    self.var_decl(decl)?;
                 }
             }
             Some(ForInit::Exprs(exprs)) => exprs.iter().try_for_each(|e| self.expr(e, false))?,

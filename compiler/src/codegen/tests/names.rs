@@ -141,3 +141,53 @@ fn trace_inside_with_on_an_untyped_object_is_a_call_by_name() {
     assert!(withs[0].ends_with(", 61, 23] })"), "a call by name in the untyped with: {}", withs[0]);
     assert!(withs[1].ends_with(", 38] })"), "the Trace action in the typed with: {}", withs[1]);
 }
+
+#[test]
+fn a_var_without_value_after_an_ended_local_of_its_name_is_a_new_local() {
+    // MTASC gives the second `var x` a register of its own: undefined, not 5 (its SWF in
+    // Ruffle traces `undefined`). At SWF 6, where locals are variables, it is reset.
+    // (The test VM prints undefined as SWF 7 does at every version.)
+    let members = r#"static function main(mc:MovieClip):Void {
+            if (true) { var x:Number = 5; }
+            if (true) { var x; trace(x); }
+        }"#;
+    assert_traces(members, &["undefined"]);
+}
+
+#[test]
+fn a_renewed_local_in_a_loop_keeps_its_own_value_from_pass_to_pass() {
+    // MTASC's register for the second `q` starts undefined and is never reset.
+    let members = r#"static function main(mc:MovieClip):Void {
+            if (true) { var q:String = "old"; }
+            var k:Number = 0;
+            while (k < 2) { k++; var q; trace(q); q = "pass " + k; }
+        }"#;
+    assert_eq!(traces(members, 8), ["undefined", "pass 1"]);
+}
+
+#[test]
+fn a_var_without_value_reached_again_keeps_the_last_value() {
+    assert_traces(
+        r#"static function main(mc:MovieClip):Void {
+            for (var i:Number = 0; i < 2; i++) { var y; trace(y + "|"); y = i; }
+        }"#,
+        &["undefined|", "0|"],
+    );
+}
+
+#[test]
+fn public_globals_are_properties_of_global_as_in_mtasc() {
+    // MTASC's typer rewrites a public static of TopLevel to `_global.name`; private ones
+    // (trace, print, FSCommand2, ...) are the player's own actions.
+    let main = "class Main {\n    static function main(mc:MovieClip):Void {\n        clearInterval(7);\n        var s:String = newline;\n        FSCommand2(\"a\", 1);\n        print(mc, \"bframe\");\n    }\n}\n";
+    let generated = compile_sources(&[("Main.as", main)], 8);
+    let lines = super::super_accessors::body_of(&generated, super::super_accessors::block_index(&generated, "Main"), "main");
+    let expected = [
+        "push 7, 1, '_global'", "GetVariable", "push 'clearInterval'", "CallMethod", "Pop",
+        "push '_global'", "GetVariable", "push 'newline'", "GetMember", "store r2", "Pop",
+        // FSCommand2 (0x2D), then one Pop for the result and one per argument and count, as MTASC.
+        "push 1, 'a', 2", "Unknown(Unknown { opcode: 45, data: [] })", "Pop", "Pop", "Pop",
+        "push 'print:#bframe', r1", "GetUrl2(GetUrl2(GetUrlFlags(0x0)))",
+    ];
+    assert_eq!(lines[1..=expected.len()], expected, "{lines:#?}");
+}
