@@ -80,6 +80,20 @@ impl ClassPath {
         self.entries.push(Entry::Files { label: label.to_string(), files: files.into_iter().collect() });
     }
 
+    /// The entries in search order, as `-v` prints them (MTASC's `Classpath :` line):
+    /// directories as prefixes (`""` the current one), the embedded std by its label.
+    pub fn describe(&self) -> String {
+        let names: Vec<&str> = self
+            .entries
+            .iter()
+            .map(|e| match e {
+                Entry::Dir(dir) => dir.as_str(),
+                Entry::Files { label, .. } => label.as_str(),
+            })
+            .collect();
+        names.join(";")
+    }
+
     /// Finds `a/b/C.as` for `a.b.C` in each entry in order: (path to print, text).
     pub fn find(&self, path: &TypePath) -> Option<(String, String)> {
         let relative = relative_file(path);

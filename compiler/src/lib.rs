@@ -24,7 +24,7 @@ pub mod parallel;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use classpath::Excludes;
+use classpath::{ClassPath, Excludes};
 use error::{PosStyle, SourceMap};
 use options::Options;
 use typer::{CommandLine, Failure, Typed, TyperOptions};
@@ -45,11 +45,20 @@ pub struct CompileOutput {
 pub struct CompileError {
     pub warnings: Vec<String>,
     pub message: String,
+    /// `-v` lines printed before the error.
+    pub verbose: Vec<String>,
+}
+
+impl CompileOutput {
+    /// A failure after typing: the warnings and `-v` lines so far, then `message`.
+    fn failed(&self, message: String) -> CompileError {
+        CompileError { warnings: self.warnings.clone(), message, verbose: self.verbose.clone() }
+    }
 }
 
 impl CompileError {
     fn plain(message: impl Into<String>) -> CompileError {
-        CompileError { warnings: Vec::new(), message: message.into() }
+        CompileError { warnings: Vec::new(), message: message.into(), verbose: Vec::new() }
     }
 }
 
@@ -70,21 +79,27 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     let excluded = Excludes::read(&opts.excludes);
     let checked = typecheck(opts, version, &excluded, &mut sources);
     let render = |d: &error::Diagnostic| sources.render(d, style);
+    let mut verbose = Vec::new();
+    if opts.verbose {
+        verbose.push(format!("Classpath : {}", ClassPath::new(&opts.class_paths, version).describe()));
+    }
     let (program, warnings) = match checked {
-        Ok(typed) => (typed.program, typed.warnings.iter().map(render).collect::<Vec<_>>()),
+        Ok(typed) => {
+            verbose.extend(typed.verbose);
+            (typed.program, typed.warnings.iter().map(render).collect::<Vec<_>>())
+        }
         Err(failure) => {
-            return Err(CompileError { warnings: failure.warnings.iter().map(render).collect(), message: render(&failure.error) });
+            verbose.extend(failure.verbose);
+            let warnings = failure.warnings.iter().map(render).collect();
+            return Err(CompileError { warnings, message: render(&failure.error), verbose });
         }
     };
-    let mut output = CompileOutput { warnings, ..CompileOutput::default() };
-    if opts.verbose {
-        output.verbose.push(format!("Classpath : {}", opts.class_paths.join(";")));
-    }
+    let mut output = CompileOutput { warnings, verbose, ..CompileOutput::default() };
 
     if let Some(path) = output_path {
         let codegen_options = codegen::CodegenOptions::from_options(opts, version, excluded);
         let generated = codegen::generate(&program, &sources, &codegen_options)
-            .map_err(|e| CompileError { warnings: output.warnings.clone(), message: render(&e) })?;
+            .map_err(|e| output.failed(render(&e)))?;
         let plan = swfgen::SwfPlan {
             classes: &generated.classes,
             main: generated.main.as_deref(),
@@ -94,11 +109,8 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
             frame: opts.frame,
             keep: opts.keep,
         };
-        let bytes = swfgen::build(&plan).map_err(|e| CompileError { warnings: output.warnings.clone(), message: e.to_string() })?;
-        swfgen::write_atomically(&path, &bytes).map_err(|e| CompileError {
-            warnings: output.warnings.clone(),
-            message: format!("Cannot write {}: {e}", path.display()),
-        })?;
+        let bytes = swfgen::build(&plan).map_err(|e| output.failed(e.to_string()))?;
+        swfgen::write_atomically(&path, &bytes).map_err(|e| output.failed(format!("Cannot write {}: {e}", path.display())))?;
         output.written = Some(path);
     }
     if opts.verbose {
@@ -139,6 +151,7 @@ fn typecheck(opts: &Options, version: u8, excluded: &Excludes, sources: &mut Sou
         wimp: opts.wimp,
         components: opts.mx,
         version,
+        verbose: opts.verbose,
         excluded: excluded.clone(),
     };
     typer::type_command_line(&line, &typer_options, sources)

@@ -56,6 +56,9 @@ fn run(options: &Options) -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(error) => {
+            for line in &error.verbose {
+                println!("{line}");
+            }
             for warning in &error.warnings {
                 eprintln!("{warning}");
             }

@@ -43,6 +43,8 @@ pub struct TyperOptions {
     pub components: bool,
     /// Target SWF version.
     pub version: u8,
+    /// `-v`: record MTASC's verbose lines.
+    pub verbose: bool,
     /// `-exclude`: classes to check but not generate.
     pub excluded: Excludes,
 }
@@ -52,6 +54,8 @@ pub struct TyperOptions {
 pub struct Typed {
     pub program: TypedProgram,
     pub warnings: Vec<Diagnostic>,
+    /// `-v`: MTASC's `Parsed <file>` and `Typing <class>.<method>` lines, in order.
+    pub verbose: Vec<String>,
 }
 
 /// The first error, and the warnings met before it.
@@ -59,6 +63,8 @@ pub struct Typed {
 pub struct Failure {
     pub error: Diagnostic,
     pub warnings: Vec<Diagnostic>,
+    /// `-v` lines printed before the error.
+    pub verbose: Vec<String>,
 }
 
 type R<T> = Result<T, Diagnostic>;
@@ -73,8 +79,8 @@ pub fn type_program(
 ) -> Result<Typed, Failure> {
     let mut typer = Typer::new(cp, opts, sources);
     match typer.run(roots) {
-        Ok(program) => Ok(Typed { program, warnings: typer.warnings }),
-        Err(error) => Err(Failure { error, warnings: typer.warnings }),
+        Ok(program) => Ok(Typed { program, warnings: typer.warnings, verbose: typer.verbose }),
+        Err(error) => Err(Failure { error, warnings: typer.warnings, verbose: typer.verbose }),
     }
 }
 
@@ -106,16 +112,16 @@ pub fn type_command_line(line: &CommandLine, opts: &TyperOptions, sources: &mut 
         warnings.extend(warning);
     }
     if roots.is_empty() {
-        return Ok(Typed { program: TypedProgram::default(), warnings });
+        return Ok(Typed { program: TypedProgram::default(), warnings, verbose: Vec::new() });
     }
     match type_program(&cp, &roots, &opts, sources) {
         Ok(mut typed) => {
             warnings.append(&mut typed.warnings);
-            Ok(Typed { program: typed.program, warnings })
+            Ok(Typed { warnings, ..typed })
         }
         Err(mut failure) => {
             warnings.append(&mut failure.warnings);
-            Err(Failure { error: failure.error, warnings })
+            Err(Failure { warnings, ..failure })
         }
     }
 }
@@ -151,6 +157,8 @@ struct Typer<'a> {
     current: ClassId,
     /// The functions being typed, innermost last.
     scopes: Vec<FnScope>,
+    /// See `Typed::verbose`.
+    verbose: Vec<String>,
 }
 
 impl<'a> Typer<'a> {
@@ -165,6 +173,7 @@ impl<'a> Typer<'a> {
             known: None,
             current: 0,
             scopes: Vec::new(),
+            verbose: Vec::new(),
         }
     }
 
@@ -321,6 +330,13 @@ impl<'a> Typer<'a> {
 
     fn error(&self, pos: Pos, message: impl Into<String>) -> Diagnostic {
         Diagnostic::error(Phase::Type, pos, message)
+    }
+
+    /// A `-v` line, when asked for.
+    fn note_verbose(&mut self, line: impl FnOnce() -> String) {
+        if self.opts.verbose {
+            self.verbose.push(line());
+        }
     }
 
     fn warn(&mut self, pos: Pos, message: impl Into<String>) {

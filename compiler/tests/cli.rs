@@ -420,14 +420,26 @@ fn trace_no_removes_traces_and_a_trace_function_is_called() {
 }
 
 #[test]
-fn verbose_prints_class_path_and_time() {
+fn verbose_prints_class_path_files_methods_and_time_as_mtasc() {
     let dir = TempDir::new("verbose");
     dir.write("Main.as", MAIN);
-    let run = as2c(&["-v", "-header", "100:100:12", "-cp", &dir.s(""), "-out", &dir.s("o.swf"), "Main.as"]);
+    let cp = dir.s("");
+    let run = as2c(&["-v", "-header", "100:100:12", "-version", "8", "-cp", &cp, "-out", &dir.s("o.swf"), "Main.as"]);
     assert!(run.status.success(), "{}", stderr(&run));
     let text = String::from_utf8_lossy(&run.stdout);
-    assert!(text.contains("Classpath : "), "{text}");
-    assert!(text.contains("Time spent : "), "{text}");
+    let lines: Vec<&str> = text.lines().collect();
+    // The search order: the -cp directory, the current one, `/`, the embedded std.
+    assert_eq!(lines[0], format!("Classpath : {cp};;/;std8/;std/"), "{text}");
+    assert!(lines.contains(&format!("Parsed {cp}Main.as").as_str()), "{text}");
+    assert!(lines.contains(&"Parsed std/Object.as"), "{text}");
+    assert!(lines.contains(&"Typing Main.main"), "{text}");
+    assert!(lines.last().unwrap().starts_with("Time spent : "), "{text}");
+    // On an error the lines so far are printed too, as MTASC prints them as it goes.
+    dir.write("Main.as", ILL_TYPED);
+    let run = as2c(&["-v", "-header", "100:100:12", "-cp", &cp, "-out", &dir.s("o.swf"), "Main.as"]);
+    assert_eq!(run.status.code(), Some(1));
+    let text = String::from_utf8_lossy(&run.stdout);
+    assert!(text.starts_with("Classpath : ") && text.contains("Typing Main.main"), "{text}");
 }
 
 #[test]

@@ -48,6 +48,8 @@ impl<'a> Typer<'a> {
         let (parsed, warnings) = parser::parse_module_warning(file, &self.sources.get(file).text);
         self.warnings.extend(warnings);
         let module = parsed?;
+        let parsed_line = format!("Parsed {}", self.sources.get(file).path);
+        self.note_verbose(|| parsed_line);
         let declared = module.class.path.clone();
         if declared != *requested && !from_argv {
             if declared.dotted().eq_ignore_ascii_case(&requested.dotted()) {

@@ -47,6 +47,9 @@ impl<'a> Typer<'a> {
     pub(super) fn type_method(&mut self, class: ClassId, member: usize) -> R<()> {
         let module = self.classes.get(class).module.clone();
         let Member::Function(f) = &module.class.members[member] else { return Ok(()) };
+        if f.func.body.is_some() {
+            self.note_verbose(|| format!("Typing {}.{}", module.class.path.dotted(), f.name));
+        }
         let saved = std::mem::replace(&mut self.current, class);
         let is_constructor = !f.is_static && f.name == module.class.path.name;
         let kind = FunctionKind::Method { is_static: f.is_static, is_constructor };
