@@ -196,16 +196,13 @@ fn entry_lookup(entry: &Entry, relative: &str) -> Option<(String, String)> {
     }
 }
 
-/// Sources are UTF-8; a byte-order mark is dropped, and invalid bytes (old Latin-1
-/// files) are replaced rather than refused.
+/// Sources are UTF-8; invalid bytes (old Latin-1 files) are replaced rather than
+/// refused. A byte-order mark stays: the lexer skips it, and MTASC counts its three
+/// bytes in the positions of the first line.
 fn decode_source(bytes: Vec<u8>) -> String {
-    let text = match String::from_utf8(bytes) {
+    match String::from_utf8(bytes) {
         Ok(s) => s,
         Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
-    };
-    match text.strip_prefix('\u{feff}') {
-        Some(rest) => rest.to_string(),
-        None => text,
     }
 }
 
@@ -330,7 +327,7 @@ mod tests {
         let cp = ClassPath::user_only(std::slice::from_ref(&d));
         let (shown, text) = cp.find(&path(&["pk"], "K")).unwrap();
         assert_eq!(shown, format!("{d}/pk/K.as"));
-        assert_eq!(text, "class pk.K {}");
+        assert_eq!(text, "\u{feff}class pk.K {}");
         let (classes, warning) = cp.package_classes("pk");
         assert_eq!(classes, vec![path(&["pk"], "K"), path(&["pk"], "L")]);
         assert!(warning.is_none());

@@ -29,6 +29,7 @@ const RECORDED: &[(&str, &str, &[&str], &str)] = &[
     ("member_in_function_expression", "class Main {\n\tvar n:Number = 0;\n\tfunction f():Void {\n\t\tvar g = function() { n++; };\n\t}\n\tstatic function main(mc:MovieClip):Void {\n\t}\n}\n", &[], "./Main.as:4: characters 23-24 : type error Unknown variable n"),
     ("object_member_in_function_expression", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tvar f = function() { return toString(); };\n\t}\n}\n", &[], "./Main.as:3: characters 30-38 : type error Cannot access member variable toString in static function"),
     ("print_bounding_box", "class Main {\n\tstatic function main(mc:MovieClip):Void {\n\t\tprint(mc, \"page\");\n\t}\n}\n", &[], "./Main.as:3: characters 12-18 : type error print parameter should be either bmovie, bframe or bmax"),
+    ("byte_order_mark_counts_in_positions", "\u{feff}class Main { static function main(mc:MovieClip):Void { var s:String = 1; } }\n", &[], "./Main.as:1: characters 73-74 : type error Number should be String"),
 ];
 
 #[test]
