@@ -122,11 +122,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
         // value read back through `this`), the old value left under it, never used.
         let super_postfix = want && !prefix && matches!(place, Target::SuperAccessor(_));
         if want && !prefix {
-            // The old value, converted to a number as ++ does, stays under the update.
+            // The old value, as read (MTASC does not convert it: `s++ + 1` on the string
+            // "5" is "51"), stays under the update.
             self.get(&place)?;
-            if !super_postfix {
-                self.op(Action::ToNumber);
-            }
         }
         self.assign(&place, (want && prefix) || super_postfix, |g| {
             g.get(&place)?;

@@ -191,3 +191,16 @@ fn public_globals_are_properties_of_global_as_in_mtasc() {
     ];
     assert_eq!(lines[1..=expected.len()], expected, "{lines:#?}");
 }
+
+#[test]
+fn a_postfix_update_gives_the_old_value_as_read() {
+    // MTASC pushes the old value unconverted, then updates: "5" stays a string.
+    assert_traces(
+        r#"static function main(mc:MovieClip):Void {
+            var s = "5";
+            trace(s++ + 1);
+            trace(s);
+        }"#,
+        &["51", "6"],
+    );
+}
