@@ -292,15 +292,7 @@ mod tests {
     #[test]
     fn later_cp_arguments_are_searched_first_and_semicolons_split() {
         let cp = ClassPath::user_only(&["a;b".to_string(), "c".to_string()]);
-        let dirs: Vec<&str> = cp
-            .entries
-            .iter()
-            .map(|e| match e {
-                Entry::Dir(d) => d.as_str(),
-                Entry::Files { label, .. } => label.as_str(),
-            })
-            .collect();
-        assert_eq!(dirs, vec!["c/", "a/", "b/", "", "/"]);
+        assert_eq!(cp.describe(), "c/;a/;b/;;/");
     }
 
     #[test]
