@@ -80,6 +80,20 @@ impl ClassPath {
         self.entries.push(Entry::Files { label: label.to_string(), files: files.into_iter().collect() });
     }
 
+    /// The entries in search order, as `-v` prints them (MTASC's `Classpath :` line):
+    /// directories as prefixes (`""` the current one), the embedded std by its label.
+    pub fn describe(&self) -> String {
+        let names: Vec<&str> = self
+            .entries
+            .iter()
+            .map(|e| match e {
+                Entry::Dir(dir) => dir.as_str(),
+                Entry::Files { label, .. } => label.as_str(),
+            })
+            .collect();
+        names.join(";")
+    }
+
     /// Finds `a/b/C.as` for `a.b.C` in each entry in order: (path to print, text).
     pub fn find(&self, path: &TypePath) -> Option<(String, String)> {
         let relative = relative_file(path);
@@ -182,16 +196,13 @@ fn entry_lookup(entry: &Entry, relative: &str) -> Option<(String, String)> {
     }
 }
 
-/// Sources are UTF-8; a byte-order mark is dropped, and invalid bytes (old Latin-1
-/// files) are replaced rather than refused.
+/// Sources are UTF-8; invalid bytes (old Latin-1 files) are replaced rather than
+/// refused. A byte-order mark stays: the lexer skips it, and MTASC counts its three
+/// bytes in the positions of the first line.
 fn decode_source(bytes: Vec<u8>) -> String {
-    let text = match String::from_utf8(bytes) {
+    match String::from_utf8(bytes) {
         Ok(s) => s,
         Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
-    };
-    match text.strip_prefix('\u{feff}') {
-        Some(rest) => rest.to_string(),
-        None => text,
     }
 }
 
@@ -281,15 +292,7 @@ mod tests {
     #[test]
     fn later_cp_arguments_are_searched_first_and_semicolons_split() {
         let cp = ClassPath::user_only(&["a;b".to_string(), "c".to_string()]);
-        let dirs: Vec<&str> = cp
-            .entries
-            .iter()
-            .map(|e| match e {
-                Entry::Dir(d) => d.as_str(),
-                Entry::Files { label, .. } => label.as_str(),
-            })
-            .collect();
-        assert_eq!(dirs, vec!["c/", "a/", "b/", "", "/"]);
+        assert_eq!(cp.describe(), "c/;a/;b/;;/");
     }
 
     #[test]
@@ -316,7 +319,7 @@ mod tests {
         let cp = ClassPath::user_only(std::slice::from_ref(&d));
         let (shown, text) = cp.find(&path(&["pk"], "K")).unwrap();
         assert_eq!(shown, format!("{d}/pk/K.as"));
-        assert_eq!(text, "class pk.K {}");
+        assert_eq!(text, "\u{feff}class pk.K {}");
         let (classes, warning) = cp.package_classes("pk");
         assert_eq!(classes, vec![path(&["pk"], "K"), path(&["pk"], "L")]);
         assert!(warning.is_none());

@@ -50,6 +50,8 @@ impl<'a> Typer<'a> {
         let (parsed, warnings) = parser::parse_module_warning(file, &self.sources.get(file).text);
         self.warnings.extend(warnings);
         let module = parsed?;
+        let parsed_line = format!("Parsed {}", self.sources.get(file).path);
+        self.note_verbose(|| parsed_line);
         let declared = module.class.path.clone();
         if declared != *requested && !from_argv {
             if declared.dotted().eq_ignore_ascii_case(&requested.dotted()) {
@@ -102,6 +104,7 @@ impl<'a> Typer<'a> {
             imports,
             bindings: FxHashMap::default(),
             package_hidden: FxHashSet::default(),
+            renewed_locals: FxHashSet::default(),
             types: FxHashMap::default(),
             module: Arc::new(module),
         };

@@ -47,6 +47,9 @@ impl<'a> Typer<'a> {
     pub(super) fn type_method(&mut self, class: ClassId, member: usize) -> R<()> {
         let module = self.classes.get(class).module.clone();
         let Member::Function(f) = &module.class.members[member] else { return Ok(()) };
+        if f.func.body.is_some() {
+            self.note_verbose(|| format!("Typing {}.{}", module.class.path.dotted(), f.name));
+        }
         let saved = std::mem::replace(&mut self.current, class);
         let is_constructor = !f.is_static && f.name == module.class.path.name;
         let kind = FunctionKind::Method { is_static: f.is_static, is_constructor };
@@ -185,7 +188,7 @@ impl<'a> Typer<'a> {
                     untyped_seen = c.ty.is_none();
                     let t = self.type_opt(c.ty.as_ref(), c.pos)?;
                     self.begin_block();
-                    let result = self.define_local(&c.name, t, c.pos).and_then(|()| self.type_block(&c.body));
+                    let result = self.define_local(&c.name, t, c.pos).and_then(|_| self.type_block(&c.body));
                     self.end_block();
                     result?;
                 }
@@ -224,7 +227,9 @@ impl<'a> Typer<'a> {
                     t = tv;
                 }
             }
-            self.define_local(&d.name, t, pos)?;
+            if self.define_local(&d.name, t, pos)? {
+                self.classes.get_mut(self.current).renewed_locals.insert(d.pos);
+            }
         }
         Ok(())
     }

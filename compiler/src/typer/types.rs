@@ -80,6 +80,8 @@ pub struct ClassInfo {
     pub imports: Imports,
     pub bindings: FxHashMap<NodeId, Binding>,
     pub package_hidden: FxHashSet<NodeId>,
+    /// See `TypedClass::renewed_locals`.
+    pub renewed_locals: FxHashSet<Pos>,
     pub types: FxHashMap<NodeId, Type>,
 }
 
