@@ -1,11 +1,12 @@
-//! Where classes come from: the `-cp` directories, then the intrinsic class files
-//! embedded in the compiler (`std8/` for SWF 8 and later, then `std/`).
+//! Where classes come from: the intrinsic class files embedded in the compiler (`std8/`
+//! for SWF 8 and later, then `std/`), then the `-cp` directories.
 //!
 //! MTASC 1.14 builds its class path as: every `-cp` argument (a later `-cp` is searched
 //! before an earlier one; within one argument, `;`-separated entries in order), the
 //! current directory, the root `/` (so that absolute file names work), and its installed
-//! `std8/` and `std/`. MTASC searches its `std` first; here the embedded std comes last,
-//! after the user's directories, so that a project may replace an intrinsic class.
+//! `std8/` and `std/`, and it searches `std8/` and `std/` first of all: a class of the
+//! user's named like an intrinsic one (a `Color.as` of one's own) is never read. The
+//! embedded std comes first here too.
 
 use std::borrow::Cow;
 use std::collections::{BTreeMap, BTreeSet};
@@ -36,8 +37,9 @@ impl ClassPath {
     /// The class path for `-cp` arguments as given on the command line, in order, and
     /// the target SWF version.
     pub fn new(cp_args: &[String], version: u8) -> ClassPath {
-        let mut cp = ClassPath::user_only(cp_args);
+        let mut cp = ClassPath::empty();
         cp.add_embedded_std(version);
+        cp.entries.extend(ClassPath::user_only(cp_args).entries);
         cp
     }
 

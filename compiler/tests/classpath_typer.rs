@@ -94,14 +94,17 @@ fn pack_lists_a_package_of_the_embedded_std8() {
 }
 
 #[test]
-fn user_classes_shadow_the_embedded_std() {
+fn the_embedded_std_is_searched_before_the_users_classes() {
+    // MTASC looks in its std first: a user's Stage.as is never read (MTASC 1.14 prints
+    // this same line for these two files).
     let dir = TempDir::new("cp-shadow");
     dir.write("Stage.as", "intrinsic class Stage {\n    static var depth:Number;\n}\n");
     dir.write("Main.as", "class Main {\n    var d:Number = Stage.depth;\n}\n");
     let cp = ClassPath::new(&[dir.path()], 8);
     let mut sources = SourceMap::default();
-    let typed = type_program(&cp, &[TypePath::simple("Main")], &TyperOptions::default(), &mut sources);
-    assert!(typed.is_ok());
+    let failure = type_program(&cp, &[TypePath::simple("Main")], &TyperOptions::default(), &mut sources).err().expect("Stage.depth is unknown");
+    let line = sources.render(&failure.error, PosStyle::Java);
+    assert!(line.ends_with("Main.as:2: characters 19-30 : type error Stage has no static field depth"), "{line}");
 }
 
 #[test]

@@ -428,8 +428,8 @@ fn verbose_prints_class_path_files_methods_and_time_as_mtasc() {
     assert!(run.status.success(), "{}", stderr(&run));
     let text = String::from_utf8_lossy(&run.stdout);
     let lines: Vec<&str> = text.lines().collect();
-    // The search order: the -cp directory, the current one, `/`, the embedded std.
-    assert_eq!(lines[0], format!("Classpath : {cp};;/;std8/;std/"), "{text}");
+    // The search order, MTASC's: the embedded std, the -cp directory, the current one, `/`.
+    assert_eq!(lines[0], format!("Classpath : std8/;std/;{cp};;/"), "{text}");
     assert!(lines.contains(&format!("Parsed {cp}Main.as").as_str()), "{text}");
     assert!(lines.contains(&"Parsed std/Object.as"), "{text}");
     assert!(lines.contains(&"Typing Main.main"), "{text}");
