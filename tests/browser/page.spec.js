@@ -382,9 +382,9 @@ test("a missing AS2 file is named in the code panel while the movie still plays"
 
 test("a stalled AS2 file ends in a message in the code panel", async ({ page }) => {
   await page.route("**/as2/Ch14_09.as", () => { /* never answered */ });
-  await page.goto("/web/example.html?name=ch14_09");
-  await expect(page.locator("#source .failure")).toContainText("as2/Ch14_09.as", { timeout: 25000 });
-  await expect(page.locator("#source .failure")).toContainText("no answer");
+  await page.goto("/web/example.html?name=ch14_09&timeout=1500");
+  await expect(page.locator("#source .failure")).toContainText("as2/Ch14_09.as", { timeout: 10000 });
+  await expect(page.locator("#source .failure")).toContainText("no answer from the server in 1.5 s");
 });
 
 test("without the highlighter the comparison page shows the code plain, book lines still marked", async ({ page }) => {

@@ -24,14 +24,15 @@ function declaredSegLength(text) {
 const kilobytes = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
 
 // onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart()
-// runs as the reader presses Test Movie (the page clears its Output panel).
-export async function createCodePanel(container, example, { onMovie, onTestStart = () => {} }) {
+// runs as the reader presses Test Movie (the page clears its Output panel); fetchTimeoutMs, when
+// given, is how long the class's source may take to arrive.
+export async function createCodePanel(container, example, { onMovie, onTestStart = () => {}, fetchTimeoutMs }) {
   const url = sourceUrl(example.className);
   const fileName = `${example.className}.as`;
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
   let book;
   try {
-    book = normalize(await fetchSource(url));
+    book = normalize(await fetchSource(url, fetchTimeoutMs));
   } catch (error) {
     showFailure(container, `Could not show ${url.slice(1)}`, error.message);
     return null;

@@ -15,7 +15,8 @@ import { createTransport, pageClock } from "./transport.js";
 
 // The page's own options in its URL, beside name= and the example's parameters.
 const PAGE_KEYS = ["name", "paused", "timeout"];
-// ?timeout=ms: how long a load may take before the page says it failed (the tests shorten it).
+// ?timeout=ms: how long a load (the movie, the class's source) may take before the page says it
+// failed (the tests shorten it).
 const TIMEOUT_OPTION = { name: "timeout", kind: "integer", min: 100, max: 120000, default: DEFAULT_TIMEOUT_MS,
   defaultOf: "the page's" };
 
@@ -73,12 +74,13 @@ function lengthFor(example, values, classLength) {
 }
 
 // The example's parameters and the page's timeout from the URL, with a notice for each value not
-// taken as given.
+// taken as given. sourceTimeoutMs is set only when the URL asks: else the source keeps its own.
 function readUrl(example) {
   const { values, notices } = checkQuery(example.params, location.search, { pageKeys: PAGE_KEYS, owner: example.name });
   const timeoutText = query("timeout");
   const timeout = timeoutText === null ? { value: TIMEOUT_OPTION.default, notice: null } : checkValue(TIMEOUT_OPTION, timeoutText);
-  return { values, timeoutMs: timeout.value, notices: timeout.notice ? [...notices, timeout.notice] : notices };
+  return { values, timeoutMs: timeout.value, sourceTimeoutMs: timeoutText === null ? undefined : timeout.value,
+    notices: timeout.notice ? [...notices, timeout.notice] : notices };
 }
 
 async function main() {
@@ -150,7 +152,8 @@ async function main() {
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
   window.teachAlong = { example, views: [view], transport, output };
-  createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear() })
+  createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear(),
+    fetchTimeoutMs: url.sourceTimeoutMs })
     .then((code) => { window.teachAlong.code = code; });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
 }

@@ -9,8 +9,8 @@ export function sourceUrl(className) {
   return `/as2/${className}.as`;
 }
 
-export async function fetchSource(url) {
-  const response = await fetchWithin(url);
+export async function fetchSource(url, timeoutMs) {
+  const response = await fetchWithin(url, timeoutMs);
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
   return response.text();
 }
