@@ -116,51 +116,66 @@ test("the index's Beyond the chapter section lists the exercises, saying they ar
 
 // ---------- every example ----------
 
+// What an example page shows once loaded, read without touching it: each example's page is opened
+// once and every fact is a step of its own, so a failure names the fact and the example.
+const READ_ONLY_FACTS = {
+  ch14_01: [
+    ["the book's listing is what is marked: the four lines of onEnterFrame are inside the marks", async (page) => {
+      const marked = await page.locator("#source .cm-line.line-book").allTextContents();
+      const text = marked.map((line) => line.trim());
+      for (const line of [
+        "var dx:Number = _xmouse - seg0._x;",
+        "var dy:Number = _ymouse - seg0._y;",
+        "var angle:Number = Math.atan2(dy, dx);",
+        "seg0._rotation = angle * 180 / Math.PI;",
+      ]) expect(text, "a line of the book's listing marked").toContain(line);
+      expect(text, "main() is not the book's").not.toContain("static function main(mc:MovieClip):Void");
+    }],
+  ],
+  ch14_05: [
+    ["the book's numSegments: 50 segments attached", async (page) => {
+      expect((await probe(page)).segments).toHaveLength(50);
+    }],
+  ],
+};
+
 for (const [name, className] of [...BOOK, ...EXERCISES]) {
   test(`${name}: the movie plays beside its highlighted source with the book's lines marked`, async ({ page }) => {
     const problems = watchProblems(page);
     await openExample(page, name);
-    const size = await page.locator(".stage ruffle-player, .stage ruffle-embed, .stage ruffle-object").first().boundingBox();
-    expect([Math.round(size.width), Math.round(size.height)]).toEqual([550, 400]);
-
-    const first = await frameCount(page);
-    await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 5);
-    const reading = await probe(page);
-    expect(reading.segments.length).toBeGreaterThan(0);
-    await expect(page.locator("table.segments tbody tr")).toHaveCount(reading.segments.length);
-
-    // The class is in the editor, coloured: keywords are not in the plain text colour.
-    const source = page.locator("#source");
-    const editor = source.getByLabel("ActionScript source");
-    await expect(editor.locator(".cm-line").first()).toBeVisible();
-    const colours = await editor.evaluate((node) => {
-      const keyword = [...node.querySelectorAll(".cm-line span")].find((span) => span.textContent === "function");
-      return [getComputedStyle(keyword).color, getComputedStyle(node).color];
+    await test.step("the player is 550 × 400", async () => {
+      const size = await page.locator(".stage ruffle-player, .stage ruffle-embed, .stage ruffle-object").first().boundingBox();
+      expect([Math.round(size.width), Math.round(size.height)]).toEqual([550, 400]);
     });
-    expect(colours[0]).not.toBe(colours[1]);
-    const lines = await shownLines(page);
-    expect(lines.book).toBe(bookLineCount(className));
-    if (EXERCISES.some(([exercise]) => exercise === name)) {
-      // No line of an exercise is marked as the book's; what it carries over is marked as such.
-      expect(bookLineCount(className)).toBe(0);
-      expect(lines.from).toBeGreaterThan(10);
-    }
+    await test.step("the movie plays, and the table has a row per segment", async () => {
+      const first = await frameCount(page);
+      await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 5);
+      const reading = await probe(page);
+      expect(reading.segments.length).toBeGreaterThan(0);
+      await expect(page.locator("table.segments tbody tr")).toHaveCount(reading.segments.length);
+    });
+    await test.step("the class is in the editor, coloured: keywords are not in the plain text colour", async () => {
+      const editor = page.locator("#source").getByLabel("ActionScript source");
+      await expect(editor.locator(".cm-line").first()).toBeVisible();
+      const colours = await editor.evaluate((node) => {
+        const keyword = [...node.querySelectorAll(".cm-line span")].find((span) => span.textContent === "function");
+        return [getComputedStyle(keyword).color, getComputedStyle(node).color];
+      });
+      expect(colours[0]).not.toBe(colours[1]);
+    });
+    await test.step("the book's lines are marked", async () => {
+      const lines = await shownLines(page);
+      expect(lines.book).toBe(bookLineCount(className));
+      if (EXERCISES.some(([exercise]) => exercise === name)) {
+        // No line of an exercise is marked as the book's; what it carries over is marked as such.
+        expect(bookLineCount(className)).toBe(0);
+        expect(lines.from).toBeGreaterThan(10);
+      }
+    });
+    for (const [fact, check] of READ_ONLY_FACTS[name] ?? []) await test.step(fact, () => check(page));
     expect(problems).toEqual([]);
   });
 }
-
-test("the book's listing is what is marked: ch14_01's four lines of onEnterFrame are inside the marks", async ({ page }) => {
-  await openExample(page, "ch14_01");
-  const marked = await page.locator("#source .cm-line.line-book").allTextContents();
-  const text = marked.map((line) => line.trim());
-  for (const line of [
-    "var dx:Number = _xmouse - seg0._x;",
-    "var dy:Number = _ymouse - seg0._y;",
-    "var angle:Number = Math.atan2(dy, dx);",
-    "seg0._rotation = angle * 180 / Math.PI;",
-  ]) expect(text).toContain(line);
-  expect(text).not.toContain("static function main(mc:MovieClip):Void");
-});
 
 // ---------- transport ----------
 
@@ -314,9 +329,8 @@ test("numSegments reaches ch14_07 through FlashVars: the arm gets that many segm
   await expect(page.locator("table.segments tbody tr")).toHaveCount(4);
 });
 
-test("ch14_05 attaches as many segments as numSegments asks, 50 by the book", async ({ page }) => {
-  await openExample(page, "ch14_05");
-  expect((await probe(page)).segments).toHaveLength(50);
+// The book's 50 is read in ch14_05's own test above.
+test("ch14_05 attaches as many segments as numSegments asks", async ({ page }) => {
   await openExample(page, "ch14_05", "&numSegments=12");
   await expect(page.locator("#param-numSegments")).toHaveValue("12");
   expect((await probe(page)).segments).toHaveLength(12);
