@@ -332,7 +332,7 @@ const OPERATORS_BY_FIRST_BYTE: [u64; 128] = first_byte_index(OPERATORS);
 
 const UTF8_BOM: &[u8] = b"\xEF\xBB\xBF";
 
-fn is_ident_start(b: u8) -> bool {
+const fn is_ident_start(b: u8) -> bool {
     b == b'_' || b == b'$' || b.is_ascii_alphabetic()
 }
 
@@ -342,7 +342,7 @@ const IDENT_CHAR: [bool; 256] = {
     let mut b = 0;
     while b < 256 {
         let byte = b as u8;
-        table[b] = byte == b'_' || byte == b'$' || byte.is_ascii_alphanumeric();
+        table[b] = is_ident_start(byte) || byte.is_ascii_digit();
         b += 1;
     }
     table

@@ -152,17 +152,7 @@ impl Assembler {
         // Items without label operands are written once, into `written`; their sizes and the
         // fixed sizes of the others place every label.
         let mut written = Vec::new();
-        let mut sizes = Vec::with_capacity(self.items.len());
-        for item in &self.items {
-            sizes.push(match labelled_size(item) {
-                Some(size) => size,
-                None => {
-                    let start = written.len();
-                    write_item(&mut written, item)?;
-                    written.len() - start
-                }
-            });
-        }
+        let sizes: Vec<usize> = self.items.iter().map(|item| write_unlabelled(&mut written, item)).collect::<Result<_, _>>()?;
         let label_offsets = self.label_offsets(&sizes);
         let mut out = Vec::with_capacity(sizes.iter().sum::<usize>() + 1);
         let mut offset = 0usize;
@@ -272,12 +262,17 @@ fn labelled_size(item: &Item) -> Option<usize> {
 }
 
 fn item_size(item: &Item) -> Result<usize, AsmError> {
+    write_unlabelled(&mut Vec::new(), item)
+}
+
+/// Appends an item without label operands to `out`; either way, the item's size.
+fn write_unlabelled(out: &mut Vec<u8>, item: &Item) -> Result<usize, AsmError> {
     match labelled_size(item) {
         Some(size) => Ok(size),
         None => {
-            let mut bytes = Vec::new();
-            write_item(&mut bytes, item)?;
-            Ok(bytes.len())
+            let start = out.len();
+            write_item(out, item)?;
+            Ok(out.len() - start)
         }
     }
 }
