@@ -33,7 +33,9 @@
 //     4xx/5xx {ok: false, error: "what is wrong"}   (504: the compiler ran too long and was killed;
 //                                                   503: two compiles running and the queue full)
 //
-// Files are served uncached (sirv dev mode) because SWFs are rebuilt while a page is open; ".wasm"
+// The project's own files are served uncached (sirv dev mode) because SWFs are rebuilt while a page
+// is open. The npm packages change only with npm ci: they carry an ETag and are revalidated on every
+// load (no-cache), so a browser keeps Ruffle's 14 MB wasm and asks only whether it changed. ".wasm"
 // gets application/wasm so Ruffle can stream-compile it.
 
 import http from "node:http";
@@ -188,6 +190,7 @@ function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, wa
 
 function makeHandler({ root, swfDir, port, compile }) {
   const serveRoot = sirv(root, { dev: true, etag: false, dotfiles: false });
+  const servePackages = sirv(root, { dev: true, etag: true, dotfiles: false });
   const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false, dotfiles: false }) : null;
   const testMovie = createTestMovie({ root, ...compile });
   const notFound = (res, pathname) => answer(res, 404, `Not found: ${pathname}`);
@@ -233,7 +236,8 @@ function makeHandler({ root, swfDir, port, compile }) {
       serveSwf(req, res, () => notFound(res, pathname));
       return;
     }
-    serveRoot(req, res, () => notFound(res, pathname));
+    const serve = pathname.startsWith("/node_modules/") ? servePackages : serveRoot;
+    serve(req, res, () => notFound(res, pathname));
   };
 }
 

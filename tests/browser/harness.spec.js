@@ -1,7 +1,7 @@
 // Tests of the harness itself (web/lib/clock.js, web/lib/movie.js,
 // web/test-harness.html) on a hand-assembled SWF (tests/fixtures/fixture-swf.js),
 // so they don't depend on the project's compiler.
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { buildFixtureSwf } from "../fixtures/fixture-swf.js";
 import {
   collectConsoleErrors,
@@ -11,6 +11,7 @@ import {
   readProbe,
   stepAlong,
   stepFrame,
+  test,
   traces,
 } from "./helpers.js";
 import { standardPath } from "./paths.js";
@@ -119,4 +120,33 @@ test("a missing SWF fails with a message naming the file", async ({ page }) => {
   expect(ready.ok).toBe(false);
   expect(ready.error).toContain("/swf/no_such_movie.swf");
   expect(ready.error).toContain("404");
+});
+
+// Pages of one worker share a browser profile (helpers.js): what one test's page stores must not
+// reach the next test's page. Serial: the second test runs after the first, in the same worker.
+test.describe.serial("a test's page starts without what the test before stored", () => {
+  test("a page stores a cookie, localStorage, IndexedDB and Cache Storage", async ({ page }) => {
+    await page.goto("/web/index.html");
+    const stored = await page.evaluate(async () => {
+      document.cookie = "left=behind; max-age=3600";
+      localStorage.setItem("left", "behind");
+      await new Promise((resolve, reject) => {
+        const open = indexedDB.open("left-behind", 1);
+        open.onupgradeneeded = () => open.result.createObjectStore("things");
+        open.onsuccess = () => { open.result.close(); resolve(); };
+        open.onerror = () => reject(open.error);
+      });
+      await (await caches.open("left-behind")).put("/left", new Response("behind"));
+      return { cookie: document.cookie, local: localStorage.length, databases: (await indexedDB.databases()).length,
+        caches: (await caches.keys()).length };
+    });
+    expect(stored).toEqual({ cookie: "left=behind", local: 1, databases: 1, caches: 1 });
+  });
+
+  test("the next test's page finds none of it", async ({ page }) => {
+    await page.goto("/web/index.html");
+    const found = await page.evaluate(async () => ({ cookie: document.cookie, local: localStorage.length,
+      databases: (await indexedDB.databases()).map((database) => database.name), caches: await caches.keys() }));
+    expect(found).toEqual({ cookie: "", local: 0, databases: [], caches: [] });
+  });
 });

@@ -1,6 +1,9 @@
 // Shared by the browser specs: open a SWF in web/test-harness.html, step it,
 // move the mouse, and collect console errors (any one fails the test).
 import { test as base, expect } from "@playwright/test";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 
 // Where the harness puts the player's top-left corner (see test-harness.html).
 export const PLAYER_ORIGIN = { x: 50, y: 50 };
@@ -40,26 +43,67 @@ export async function openMovie(page, swfUrl, options = {}) {
   return readProbe(page);
 }
 
+// Every page of a worker opens in one Chromium profile kept on disk for the worker's life (the
+// `profile` fixture), not in a fresh in-memory context per test: the browser's disk cache then keeps
+// Ruffle's 14 MB wasm between pages and only revalidates it (a fresh context's memory cache takes
+// no entry that large), which makes a page load about a third cheaper. What a page could leave for
+// the next test is removed when its test ends: cookies, permissions, and the storage of every
+// origin it visited (localStorage, IndexedDB, Cache Storage, service workers); harness.spec.js
+// checks that none of it reaches the next test.
+//   test("...", async ({ page }) => ...)      a fresh page, the project's viewport or test.use's
+//
 // One harness page per worker for the tests that need a fresh movie, not a fresh page:
 // harness.open() removes the movie before and starts the next as a fresh page would (the clock
 // back at 0, no traces, a pointer that has not entered yet), and Ruffle starts once per worker
 // instead of once per test. A failed test ends its worker, and the page with it.
 //   test("...", async ({ harness }) => { const first = await openInHarness(harness, url); ... })
 // harness.page is the page; harness.errors its console errors since the last openInHarness.
+const SITE_DATA = "cookies,local_storage,indexeddb,cache_storage,service_workers,file_systems,websql,shared_storage,storage_buckets";
+
 export const test = base.extend({
+  profile: [
+    async ({ playwright, browserName }, use, workerInfo) => {
+      const { baseURL, viewport, deviceScaleFactor, launchOptions } = workerInfo.project.use;
+      const directory = mkdtempSync(join(tmpdir(), "ch14-profile-"));
+      const context = await playwright[browserName].launchPersistentContext(directory,
+        { ...launchOptions, baseURL, viewport, deviceScaleFactor });
+      await use(context);
+      await context.close();
+      rmSync(directory, { recursive: true, force: true });
+    },
+    { scope: "worker" },
+  ],
+  page: async ({ profile, viewport }, use) => {
+    const page = await profile.newPage();
+    if (viewport) await page.setViewportSize(viewport);
+    const origins = new Set();
+    page.on("framenavigated", (frame) => {
+      const { origin } = new URL(frame.url());
+      if (origin.startsWith("http")) origins.add(origin);
+    });
+    await use(page);
+    await forgetSiteData(profile, page, origins);
+    await page.close();
+  },
   harness: [
-    async ({ browser }, use, workerInfo) => {
-      const { baseURL, viewport, deviceScaleFactor } = workerInfo.project.use;
-      const context = await browser.newContext({ baseURL, viewport, deviceScaleFactor });
-      const page = await context.newPage();
+    async ({ profile }, use) => {
+      const page = await profile.newPage();
       const errors = collectConsoleErrors(page);
       await page.goto("/web/test-harness.html");
       await use({ page, errors });
-      await context.close();
+      await page.close();
     },
     { scope: "worker" },
   ],
 });
+
+async function forgetSiteData(profile, page, origins) {
+  const session = await profile.newCDPSession(page);
+  for (const origin of origins) await session.send("Storage.clearDataForOrigin", { origin, storageTypes: SITE_DATA });
+  await session.detach();
+  await profile.clearCookies();
+  await profile.clearPermissions();
+}
 
 // openMovie for the worker's harness page: the same query, the same answer.
 export async function openInHarness(harness, swfUrl, options = {}) {

@@ -6,6 +6,9 @@ import { readFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
+// The pages' tests run in the worker's profile, as the movies' do (helpers.js).
+export { test } from "./helpers.js";
+
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 
 // Console errors, uncaught exceptions and any request that leaves the local server.
@@ -105,17 +108,35 @@ export function bookLineCount(className) {
 
 // The editor draws only the lines near its viewport, so this scrolls it from top to bottom and
 // collects every line drawn: its number (by CodeMirror's own map from the DOM to the text) and
-// whether it carries the book's mark.
+// whether it carries the book's mark. After each scroll it waits until every line the scroller
+// shows is drawn (CodeMirror draws them on its next measure, later on a busy machine).
 export async function shownLines(page) {
   await page.waitForFunction(() => window.teachAlong?.code?.editor);
   return page.evaluate(async () => {
     const view = window.teachAlong.code.editor.view;
     const scroller = view.scrollDOM;
     const seen = new Map();
-    const frame = () => new Promise((resolve) => setTimeout(resolve, 30));
+    const drawnNumbers = () => [...view.contentDOM.querySelectorAll(".cm-line")].map((line) => view.state.doc.lineAt(view.posAtDOM(line)).number);
+    // The lines the scroller shows now, by CodeMirror's height map (which needs no drawing).
+    const shownRange = () => {
+      const offset = view.documentTop - scroller.getBoundingClientRect().top + scroller.scrollTop;
+      const top = Math.max(0, scroller.scrollTop - offset);
+      const bottom = Math.min(view.contentHeight - 1, top + scroller.clientHeight);
+      const lineAt = (height) => view.state.doc.lineAt(view.lineBlockAtHeight(height).from).number;
+      return [lineAt(top), lineAt(Math.max(top, bottom))];
+    };
+    const allDrawn = () => {
+      const [first, last] = shownRange();
+      const drawn = new Set(drawnNumbers());
+      for (let number = first; number <= last; number++) if (!drawn.has(number)) return false;
+      return true;
+    };
     for (let top = 0; ; top += scroller.clientHeight / 2) {
       scroller.scrollTop = top;
-      await frame();
+      for (const started = Date.now(); !allDrawn(); ) {
+        if (Date.now() - started > 5000) throw new Error(`lines ${shownRange().join("-")} not drawn within 5 s of scrolling to ${top}`);
+        await new Promise((resolve) => setTimeout(resolve, 10));
+      }
       for (const line of view.contentDOM.querySelectorAll(".cm-line")) {
         // Read the classes now: CodeMirror reuses line elements as it scrolls.
         seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, [...line.classList]);

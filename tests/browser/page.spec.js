@@ -5,15 +5,15 @@
 // Expected values come from the book (order, figures, segLength, numSegments, grav) and from the
 // test's own arithmetic on the movie's readings, never from the page's code.
 
-import { test, expect } from "@playwright/test";
-import { mkdirSync } from "node:fs";
+import { expect } from "@playwright/test";
+import { mkdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { classifyLines } from "../../web/app/book-lines.js";
 import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 import {
   ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, stageBox, step,
-  tipOf, watchProblems,
+  test, tipOf, watchProblems,
 } from "./page-helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
@@ -131,6 +131,21 @@ const READ_ONLY_FACTS = {
       ]) expect(text, "a line of the book's listing marked").toContain(line);
       expect(text, "main() is not the book's").not.toContain("static function main(mc:MovieClip):Void");
     }],
+    ["while the frames advance with the pointer away, the live table is not rewritten (its values stay)", async (page) => {
+      const counted = await page.evaluate(async () => {
+        const table = document.querySelector("table.segments");
+        let mutations = 0;
+        const observer = new MutationObserver((records) => { mutations += records.length; });
+        observer.observe(table, { subtree: true, childList: true, characterData: true });
+        const frame = () => Number(/\d+/.exec(document.querySelector("#frame-counter").textContent)[0]);
+        const first = frame();
+        while (frame() < first + 12) await new Promise((resolve) => setTimeout(resolve, 20));
+        observer.disconnect();
+        return { mutations, frames: frame() - first };
+      });
+      expect(counted.frames).toBeGreaterThanOrEqual(12);
+      expect(counted.mutations, `DOM mutations of the table over ${counted.frames} frames`).toBe(0);
+    }],
   ],
   ch14_05: [
     ["the book's numSegments: 50 segments attached", async (page) => {
@@ -140,7 +155,7 @@ const READ_ONLY_FACTS = {
 };
 
 for (const [name, className] of [...BOOK, ...EXERCISES]) {
-  test(`${name}: the movie plays beside its highlighted source with the book's lines marked`, async ({ page }) => {
+  test(`${name}: the movie plays beside its source, the book's lines marked, and Test Movie compiles it`, async ({ page }) => {
     const problems = watchProblems(page);
     await openExample(page, name);
     await test.step("the player is 550 × 400", async () => {
@@ -163,8 +178,11 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
       });
       expect(colours[0]).not.toBe(colours[1]);
     });
-    await test.step("the book's lines are marked", async () => {
+    await test.step("every line of the class is in the editor, numbered, editable, the book's lines marked", async () => {
+      await expect(page.getByLabel("ActionScript source")).toHaveAttribute("contenteditable", "true");
       const lines = await shownLines(page);
+      const file = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8");
+      expect(lines.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
       expect(lines.book).toBe(bookLineCount(className));
       if (EXERCISES.some(([exercise]) => exercise === name)) {
         // No line of an exercise is marked as the book's; what it carries over is marked as such.
@@ -173,6 +191,16 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
       }
     });
     for (const [fact, check] of READ_ONLY_FACTS[name] ?? []) await test.step(fact, () => check(page));
+    // Last, as it replaces the movie: the book's code as it stands compiles and plays.
+    await test.step("Test Movie compiles the book's code, and the tested movie plays", async () => {
+      await page.getByRole("button", { name: "Test Movie" }).click();
+      await expect(page.locator("#source")).toHaveAttribute("data-test-state", "playing", { timeout: 30000 });
+      await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
+      await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
+      const first = await frameCount(page);
+      await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
+      expect((await probe(page)).segments.length).toBeGreaterThan(0);
+    });
     expect(problems).toEqual([]);
   });
 }

@@ -5,8 +5,8 @@
 // Expected numbers and words come from the bounds as the issue states them (numSegments 1 to 200,
 // segLength 5 to 200, ...) and the book's values, written here, never read from the page's code.
 
-import { test, expect } from "@playwright/test";
-import { collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test as harnessTest, traces } from "./helpers.js";
+import { expect } from "@playwright/test";
+import { collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test, traces } from "./helpers.js";
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
@@ -213,7 +213,7 @@ async function openAlone(harness, name, flashvars) {
   return reading;
 }
 
-harnessTest("a movie on its own: numSegments=100000 attaches 200 segments (ch14_05) and says so", async ({ harness }) => {
+test("a movie on its own: numSegments=100000 attaches 200 segments (ch14_05) and says so", async ({ harness }) => {
   const { page } = harness;
   const reading = await openAlone(harness, "ch14_05", "numSegments=100000");
   expect(reading.segments).toHaveLength(200);
@@ -221,7 +221,7 @@ harnessTest("a movie on its own: numSegments=100000 attaches 200 segments (ch14_
   expectNoConsoleErrors(harness.errors);
 });
 
-harnessTest("a movie on its own: the probe attaches up to 200 (ch14_07), rounds a count, bounds a length", async ({ harness }) => {
+test("a movie on its own: the probe attaches up to 200 (ch14_07), rounds a count, bounds a length", async ({ harness }) => {
   const { page } = harness;
   let reading = await openAlone(harness, "ch14_07", "numSegments=1e9&segLength=-7");
   expect(reading.segments).toHaveLength(200);
@@ -239,7 +239,7 @@ harnessTest("a movie on its own: the probe attaches up to 200 (ch14_07), rounds 
   ]);
 });
 
-harnessTest("a movie on its own: values that are no finite number are ignored, the book's stand (ch14_08)", async ({ harness }) => {
+test("a movie on its own: values that are no finite number are ignored, the book's stand (ch14_08)", async ({ harness }) => {
   const { page } = harness;
   const long = "7".repeat(400) + "x";
   let reading = await openAlone(harness, "ch14_08", `vx=abc&grav=1e400&bounce=&numSegments=NaN&segLength=${long}&vy=40`);

@@ -5,7 +5,7 @@
 // The editor is driven as a reader drives it: clicking into a line and typing. Expected values come
 // from the book's files and from the test's own arithmetic, never from the page's code.
 
-import { test, expect } from "@playwright/test";
+import { expect } from "@playwright/test";
 import { createServer } from "node:http";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
@@ -13,7 +13,7 @@ import sirv from "sirv";
 import { EXAMPLES } from "../../web/examples.js";
 import {
   ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, step,
-  watchProblems,
+  test, watchProblems,
 } from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
@@ -196,25 +196,8 @@ test("the edit is still there after a reload, marked edited, with its changes ag
   await expect(page.locator("#edited-marker")).toBeHidden();
 });
 
-// Every example in the catalogue, the chapter's and any added since.
-for (const example of EXAMPLES) {
-  test(`${example.name}: the page has the editor and compiles its book code`, async ({ page }) => {
-    const problems = watchProblems(page);
-    await openExample(page, example.name);
-    const file = readFileSync(join(ROOT, "as2", `${example.className}.as`), "utf8");
-    await expect(editorOf(page)).toHaveAttribute("contenteditable", "true");
-    const shown = await shownLines(page);
-    expect(shown.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
-    expect(shown.book).toBe(bookLineCount(example.className));
-    await pressTestMovie(page);
-    await testOutcome(page, "playing");
-    await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
-    await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
-    await framesAdvance(page);
-    expect((await probe(page)).segments.length).toBeGreaterThan(0);
-    expect(problems).toEqual([]);
-  });
-}
+// That every example's book code compiles and plays through Test Movie is the last step of its page
+// test in page.spec.js, on the page that test has opened.
 
 test("served by a plain static server, the page plays the committed movie and says Test Movie needs ./ch14 play", async ({ page }) => {
   const serveFiles = sirv(ROOT, { dev: true });

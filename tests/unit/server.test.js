@@ -166,6 +166,25 @@ test("the pages' files are served; dotfiles, the server's own code and the rest 
   }
 });
 
+test("the npm packages are revalidated by ETag (304 when unchanged); the project's own files are never cached", async () => {
+  const server = await serve();
+  const packaged = "/node_modules/@ruffle-rs/ruffle/ruffle.js";
+  const first = await request(server, { path: packaged });
+  assert.equal(first.status, 200);
+  assert.equal(first.headers["cache-control"], "no-cache", `${packaged}: Cache-Control`);
+  assert.match(first.headers.etag ?? "", /^W\/"\d+-\d+"$/, `${packaged}: ETag`);
+  const again = await request(server, { path: packaged, headers: { "If-None-Match": first.headers.etag } });
+  assert.equal(again.status, 304, `${packaged} with its own ETag: expected 304, got ${again.status}`);
+  assert.equal(again.text, "");
+  const stale = await request(server, { path: packaged, headers: { "If-None-Match": 'W/"1-1"' } });
+  assert.equal(stale.status, 200, `${packaged} with another ETag: expected 200, got ${stale.status}`);
+  for (const path of ["/swf/ch14_07.swf", "/web/example.html", "/as2/Ch14_07.as"]) {
+    const res = await request(server, { path });
+    assert.equal(res.headers["cache-control"], "no-store", `${path}: Cache-Control`);
+    assert.equal(res.headers.etag, undefined, `${path}: ETag`);
+  }
+});
+
 test("only GET and HEAD are served (405 otherwise)", async () => {
   const server = await serve();
   const head = await request(server, { method: "HEAD", path: "/swf/ch14_07.swf" });

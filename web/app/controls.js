@@ -1,6 +1,6 @@
 // Transport controls: play/pause, step one frame, restart, and the frame counter.
 
-import { el } from "./dom.js";
+import { el, setText } from "./dom.js";
 
 export function createControls(container, { onToggle, onStep, onRestart }) {
   const toggle = el("button", { type: "button", id: "play-pause", onclick: () => onToggle() });
@@ -24,7 +24,7 @@ export function createControls(container, { onToggle, onStep, onRestart }) {
   }
 
   function setFrame(text) {
-    counter.textContent = text;
+    setText(counter, text);
   }
 
   function setEnabled(enabled) {

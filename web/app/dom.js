@@ -16,6 +16,12 @@ export function el(tag, attributes = {}, ...children) {
   return node;
 }
 
+// Writes a node's text only when it changes: a write, even of the same text, makes the browser lay
+// the page out again, and the live readouts are written many times a second.
+export function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
 export function query(name, search = location.search) {
   return new URLSearchParams(search).get(name);
 }

@@ -7,6 +7,14 @@ import { createOverlay } from "./overlay.js";
 import { createSegmentTable } from "./segment-table.js";
 import { movieLabel, openMovie, readProbeSafely, swfUrl } from "./stage.js";
 
+function sameReading(a, b) {
+  if (!a || !b || a.frame !== b.frame || a.mouseX !== b.mouseX || a.mouseY !== b.mouseY) return false;
+  if (a.segments.length !== b.segments.length || Boolean(a.ball) !== Boolean(b.ball)) return false;
+  const same = (p, q, keys) => keys.every((key) => Object.is(p[key], q[key]));
+  return a.segments.every((segment, i) => same(segment, b.segments[i], ["x", "y", "rotation"]))
+    && (!a.ball || same(a.ball, b.ball, ["x", "y", "vx", "vy"]));
+}
+
 export function createMovieView(example, { tableContainer = null, capturePointer = false, segLength: length = 60 } = {}) {
   const host = el("div", { class: "player-host" });
   const canvas = el("canvas", { class: "overlay", "aria-hidden": "true" });
@@ -70,6 +78,8 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     if (!movie) return null;
     const reading = await readProbeSafely(movie);
     if (!reading) return probe;
+    // The page reads faster than the movie's frame rate; an unchanged reading redraws nothing.
+    if (sameReading(reading, probe)) return probe;
     probe = reading;
     overlay.draw(example.kind, probe, segLength, example.target);
     table?.update(probe);

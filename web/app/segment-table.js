@@ -1,6 +1,6 @@
 // The live table of every segment's _x, _y, _rotation as the running movie reports them.
 
-import { el } from "./dom.js";
+import { el, setText } from "./dom.js";
 
 export function formatNumber(value, digits) {
   return typeof value === "number" && Number.isFinite(value) ? value.toFixed(digits) : String(value);
@@ -32,13 +32,13 @@ export function createSegmentTable(container) {
     ensureRows(segments.length);
     segments.forEach((segment, index) => {
       const cells = rows[index].children;
-      cells[1].textContent = formatNumber(segment.x, 2);
-      cells[2].textContent = formatNumber(segment.y, 2);
-      cells[3].textContent = formatNumber(segment.rotation, 3);
+      setText(cells[1], formatNumber(segment.x, 2));
+      setText(cells[2], formatNumber(segment.y, 2));
+      setText(cells[3], formatNumber(segment.rotation, 3));
     });
-    ball.textContent = probe?.ball
+    setText(ball, probe?.ball
       ? `ball: _x ${formatNumber(probe.ball.x, 2)}, _y ${formatNumber(probe.ball.y, 2)}, vx ${formatNumber(probe.ball.vx, 3)}, vy ${formatNumber(probe.ball.vy, 3)}`
-      : "";
+      : "");
   }
 
   return { update };
