@@ -213,18 +213,21 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
   function stepFrame(from) {
     const c = requireClock();
     const before = from ?? readProbe().frame;
-    c.advance(c.frameMs + STEP_MARGIN_MS);
+    const started = c.now();
+    let callbacks = c.advance(c.frameMs + STEP_MARGIN_MS);
     for (let nudge = 0; ; nudge++) {
       const snapshot = readProbe();
       const moved = snapshot.frame - before;
       if (moved === 1) return snapshot;
       if (moved > 1 || moved < 0) {
-        throw new Error(`${url}: frame counter moved from ${before} to ${snapshot.frame} in one step`);
+        // What the step gave the player, for whoever has to find out why.
+        throw new Error(`${url}: frame counter moved from ${before} to ${snapshot.frame} in one step ` +
+          `(${(c.now() - started).toFixed(3)} ms given in ${nudge + 1} advances, ${callbacks} animation callbacks run)`);
       }
       if (nudge === STEP_NUDGES) {
         throw new Error(`${url}: frame counter stuck at ${before} after ${STEP_NUDGES} nudges`);
       }
-      c.advance(c.frameMs / 8);
+      callbacks += c.advance(c.frameMs / 8);
     }
   }
 
