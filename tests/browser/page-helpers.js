@@ -41,6 +41,24 @@ export async function frameCount(page, selector = "#frame-counter") {
   return Number(match[1]);
 }
 
+// The editor, by its accessible name.
+export const editorOf = (page) => page.getByLabel("ActionScript source");
+
+export async function pressTestMovie(page) {
+  await page.getByRole("button", { name: "Test Movie" }).click();
+}
+
+// Waits for the Test Movie just pressed to end in the given state of the code panel.
+export async function testOutcome(page, state) {
+  await expect(page.locator("#source")).toHaveAttribute("data-test-state", state, { timeout: 30000 });
+}
+
+// The movie is playing: the frame counter moves on by more than three frames within 5 s.
+export async function framesAdvance(page) {
+  const first = await frameCount(page);
+  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
+}
+
 export async function pause(page) {
   const toggle = page.locator("#play-pause");
   if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();
@@ -116,7 +134,8 @@ export async function shownLines(page) {
     const view = window.teachAlong.code.editor.view;
     const scroller = view.scrollDOM;
     const seen = new Map();
-    const drawnNumbers = () => [...view.contentDOM.querySelectorAll(".cm-line")].map((line) => view.state.doc.lineAt(view.posAtDOM(line)).number);
+    const lineNumber = (line) => view.state.doc.lineAt(view.posAtDOM(line)).number;
+    const drawnNumbers = () => [...view.contentDOM.querySelectorAll(".cm-line")].map(lineNumber);
     // The lines the scroller shows now, by CodeMirror's height map (which needs no drawing).
     const shownRange = () => {
       const offset = view.documentTop - scroller.getBoundingClientRect().top + scroller.scrollTop;
@@ -139,7 +158,7 @@ export async function shownLines(page) {
       }
       for (const line of view.contentDOM.querySelectorAll(".cm-line")) {
         // Read the classes now: CodeMirror reuses line elements as it scrolls.
-        seen.set(view.state.doc.lineAt(view.posAtDOM(line)).number, [...line.classList]);
+        seen.set(lineNumber(line), [...line.classList]);
       }
       if (top >= scroller.scrollHeight) break;
     }

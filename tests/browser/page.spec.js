@@ -12,8 +12,8 @@ import { classifyLines } from "../../web/app/book-lines.js";
 import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 import {
-  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, stageBox, step,
-  test, tipOf, watchProblems,
+  ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
+  pressTestMovie, probe, shownLines, stageBox, step, test, testOutcome, tipOf, watchProblems,
 } from "./page-helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
@@ -179,7 +179,7 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
       expect(colours[0]).not.toBe(colours[1]);
     });
     await test.step("every line of the class is in the editor, numbered, editable, the book's lines marked", async () => {
-      await expect(page.getByLabel("ActionScript source")).toHaveAttribute("contenteditable", "true");
+      await expect(editorOf(page)).toHaveAttribute("contenteditable", "true");
       const lines = await shownLines(page);
       const file = readFileSync(join(ROOT, "as2", `${className}.as`), "utf8");
       expect(lines.numbers).toEqual(file.split("\n").map((_, index) => index + 1));
@@ -193,12 +193,11 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
     for (const [fact, check] of READ_ONLY_FACTS[name] ?? []) await test.step(fact, () => check(page));
     // Last, as it replaces the movie: the book's code as it stands compiles and plays.
     await test.step("Test Movie compiles the book's code, and the tested movie plays", async () => {
-      await page.getByRole("button", { name: "Test Movie" }).click();
-      await expect(page.locator("#source")).toHaveAttribute("data-test-state", "playing", { timeout: 30000 });
+      await pressTestMovie(page);
+      await testOutcome(page, "playing");
       await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
       await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
-      const first = await frameCount(page);
-      await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
+      await framesAdvance(page);
       expect((await probe(page)).segments.length).toBeGreaterThan(0);
     });
     expect(problems).toEqual([]);

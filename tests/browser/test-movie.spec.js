@@ -12,16 +12,14 @@ import { join } from "node:path";
 import sirv from "sirv";
 import { EXAMPLES } from "../../web/examples.js";
 import {
-  ROOT, RAD, bookLineCount, distance, frameCount, openExample, overlayAlphaNear, pause, pointAt, probe, shownLines, step,
-  test, watchProblems,
+  ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
+  pressTestMovie, probe, shownLines, step, test, testOutcome, watchProblems,
 } from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
 
-const SOURCE = "ActionScript source";
 const BOOK_SEG_LENGTH = "var segLength:Number = 60;";
 
-const editorOf = (page) => page.getByLabel(SOURCE);
 const editorLine = (page, text) => editorOf(page).locator(".cm-line", { hasText: text });
 
 // Puts the cursor at the end of the editor line holding `text` and types there (Backspace first, `erase` times).
@@ -31,20 +29,6 @@ async function typeAtEndOf(page, text, typed, { erase = 0 } = {}) {
   await page.keyboard.press("End");
   for (let i = 0; i < erase; i++) await page.keyboard.press("Backspace");
   await page.keyboard.type(typed);
-}
-
-async function pressTestMovie(page) {
-  await page.getByRole("button", { name: "Test Movie" }).click();
-}
-
-// Waits for the Test Movie just pressed to end in the given state of the code panel.
-async function testOutcome(page, state) {
-  await expect(page.locator("#source")).toHaveAttribute("data-test-state", state, { timeout: 30000 });
-}
-
-async function framesAdvance(page) {
-  const first = await frameCount(page);
-  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
 }
 
 test("ch14_07 with segLength 100: after Test Movie the probe sees the two segments 100 px apart, frame after frame", async ({ page }) => {
