@@ -43,10 +43,16 @@
  *      [8+3n]      vy          the timeline's vy (0 without a ball)
  *
  *    The page's reader is parseProbe() in web/lib/movie.js.
+ *
+ * 5. Registers "ikProbeFrame", which returns the frame count alone. Each value
+ *    handed over costs the player a few microseconds, so a page that looks
+ *    more often than the movie plays asks this first and takes a snapshot
+ *    only when a frame has passed.
  */
 class IkProbe
 {
     static var CALLBACK_NAME:String = "ikProbe";
+    static var FRAME_CALLBACK_NAME:String = "ikProbeFrame";
     static var CLOCK_DEPTH:Number = 1048000;
 
     static var timeline:MovieClip;
@@ -59,6 +65,7 @@ class IkProbe
         attachMissingSegments(mc);
         startFrameCounter(mc);
         flash.external.ExternalInterface.addCallback(CALLBACK_NAME, null, IkProbe.snapshot);
+        flash.external.ExternalInterface.addCallback(FRAME_CALLBACK_NAME, null, IkProbe.frameNumber);
     }
 
     // The book's variables a FlashVar may set, with the kinds and bounds of the
@@ -185,6 +192,11 @@ class IkProbe
         {
             IkProbe.frame++;
         };
+    }
+
+    static function frameNumber():Number
+    {
+        return IkProbe.frame;
     }
 
     static function snapshot():Array

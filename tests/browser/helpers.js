@@ -5,6 +5,15 @@ import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 
+// Playwright's own waits look less and less often, once every 500 ms after the first second, and
+// while a test waits its page plays a movie, about a core's worth of work. The suite's waits for a
+// page look every 20 ms: waitInPage from the page itself, expect.poll(..., PROMPT) from here.
+// Each is followed by the assertion that says what was expected and what was seen.
+export const PROMPT = { intervals: [20] };
+export async function waitInPage(page, predicate, arg, timeout = 30000) {
+  await page.waitForFunction(predicate, arg, { polling: 20, timeout }).catch(() => {});
+}
+
 // Where the harness puts the player's top-left corner (see test-harness.html).
 export const PLAYER_ORIGIN = { x: 50, y: 50 };
 

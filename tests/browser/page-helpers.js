@@ -8,6 +8,7 @@ import { fileURLToPath } from "node:url";
 
 // The pages' tests run in the worker's profile, as the movies' do (helpers.js).
 export { test } from "./helpers.js";
+import { PROMPT, waitInPage } from "./helpers.js";
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 
@@ -30,8 +31,14 @@ export function watchProblems(page, { allowFailedLoads = false } = {}) {
 
 export async function openExample(page, name, search = "") {
   await page.goto(`/web/example.html?name=${name}${search}`);
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
   await expect(page.locator("#frame-counter")).toHaveText(/^frame \d+$/);
+}
+
+// The page's one stage reaches state (data-state: loading, ready, failed).
+export async function stageState(page, state, timeout = 30000) {
+  await waitInPage(page, (wanted) => document.querySelector(".stage")?.dataset.state === wanted, state, timeout);
+  await expect(page.locator(".stage")).toHaveAttribute("data-state", state, { timeout });
 }
 
 export async function frameCount(page, selector = "#frame-counter") {
@@ -50,13 +57,14 @@ export async function pressTestMovie(page) {
 
 // Waits for the Test Movie just pressed to end in the given state of the code panel.
 export async function testOutcome(page, state) {
+  await waitInPage(page, (wanted) => document.querySelector("#source")?.dataset.testState === wanted, state);
   await expect(page.locator("#source")).toHaveAttribute("data-test-state", state, { timeout: 30000 });
 }
 
 // The movie is playing: the frame counter moves on by more than three frames within 5 s.
 export async function framesAdvance(page) {
   const first = await frameCount(page);
-  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 3);
+  await expect.poll(() => frameCount(page), { timeout: 5000, ...PROMPT }).toBeGreaterThan(first + 3);
 }
 
 export async function pause(page) {
@@ -69,7 +77,7 @@ export async function step(page, times = 1) {
   for (let i = 0; i < times; i++) {
     const before = await frameCount(page);
     await page.locator("#step").click();
-    await expect.poll(() => frameCount(page)).toBeGreaterThan(before);
+    await expect.poll(() => frameCount(page), PROMPT).toBeGreaterThan(before);
   }
 }
 

@@ -13,8 +13,9 @@ import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 import {
   ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
-  pressTestMovie, probe, shownLines, stageBox, step, test, testOutcome, tipOf, watchProblems,
+  pressTestMovie, probe, shownLines, stageBox, stageState, step, test, testOutcome, tipOf, watchProblems,
 } from "./page-helpers.js";
+import { PROMPT, waitInPage } from "./helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
 const BOOK = [
@@ -164,7 +165,7 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
     });
     await test.step("the movie plays, and the table has a row per segment", async () => {
       const first = await frameCount(page);
-      await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(first + 5);
+      await expect.poll(() => frameCount(page), { timeout: 5000, ...PROMPT }).toBeGreaterThan(first + 5);
       const reading = await probe(page);
       expect(reading.segments.length).toBeGreaterThan(0);
       await expect(page.locator("table.segments tbody tr")).toHaveCount(reading.segments.length);
@@ -227,12 +228,12 @@ test("pause holds the movie, step advances exactly one frame, play resumes, rest
   expect(await frameCount(page)).toBe(held + 6);
 
   await page.locator("#play-pause").click();
-  await expect.poll(() => frameCount(page), { timeout: 5000 }).toBeGreaterThan(held + 12);
+  await expect.poll(() => frameCount(page), { timeout: 5000, ...PROMPT }).toBeGreaterThan(held + 12);
 
   await page.waitForTimeout(500);
   const beforeRestart = await frameCount(page);
   await page.locator("#restart").click();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
   expect(await frameCount(page)).toBeLessThan(beforeRestart);
   expect(problems).toEqual([]);
 });
@@ -319,7 +320,7 @@ test("a dragged chain offers joints only: no fixed base, no tx, ty", async ({ pa
 async function applyParams(page, values) {
   for (const [name, value] of Object.entries(values)) await page.locator(`#param-${name}`).fill(String(value));
   await page.locator("#apply-params").click();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
 }
 
 test("segLength reaches ch14_07 through FlashVars: position() puts the pivots that far apart", async ({ page }) => {
@@ -335,7 +336,7 @@ test("segLength reaches ch14_07 through FlashVars: position() puts the pivots th
   expect(Math.abs(distance(reading.segments[0], reading.segments[1]) - 40)).toBeLessThan(0.15);
 
   await page.locator("#book-params").click();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
   await expect(page).not.toHaveURL(/segLength=/);
   await pointAt(page, 470, 60);
   await pause(page);
@@ -450,6 +451,7 @@ test("an unknown example name says which names exist", async ({ page }) => {
 test("the comparison view feeds one pointer to both movies at the same stage coordinates", async ({ page }) => {
   const problems = watchProblems(page);
   await page.goto("/web/compare.html?a=ch14_07&b=ch14_09");
+  await waitInPage(page, () => document.querySelectorAll(".stage[data-state=ready]").length === 2);
   await expect(page.locator(".stage[data-state=ready]")).toHaveCount(2, { timeout: 30000 });
   await expect(page.locator("#frame-a")).toHaveText(/frame \d+/);
 
@@ -465,7 +467,7 @@ test("the comparison view feeds one pointer to both movies at the same stage coo
       return before.frame === settled;
     }).toBe(true);
     await page.locator("#step").click();
-    await expect.poll(async () => (await probe(page, 0)).frame).toBe(before.frame + 1);
+    await expect.poll(async () => (await probe(page, 0)).frame, PROMPT).toBe(before.frame + 1);
     const [a, b] = [await probe(page, 0), await probe(page, 1)];
     expect([a.mouseX, a.mouseY]).toEqual([x, y]);
     expect([b.mouseX, b.mouseY]).toEqual([x, y]);

@@ -6,7 +6,10 @@
 // segLength 5 to 200, ...) and the book's values, written here, never read from the page's code.
 
 import { expect } from "@playwright/test";
-import { collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test, traces } from "./helpers.js";
+import {
+  PROMPT, collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test, traces, waitInPage,
+} from "./helpers.js";
+import { stageState } from "./page-helpers.js";
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
@@ -25,7 +28,10 @@ async function openWithin(page, url, answered) {
   expect(await page.evaluate(() => 6 * 7), "the page still runs script").toBe(42);
   const took = Date.now() - started;
   expect(took, `${url} answered after ${took} ms`).toBeLessThan(ANSWER_MS);
-  if (answered !== failure) await expect(readyStage(page)).toBeVisible({ timeout: MOVIE_MS });
+  if (answered !== failure) {
+    await waitInPage(page, () => document.querySelector(".stage[data-state=ready]") !== null, undefined, MOVIE_MS);
+    await expect(readyStage(page)).toBeVisible({ timeout: MOVIE_MS });
+  }
   console.log(`${url.slice(0, 100)}: answered in ${took} ms, movie ${answered === failure ? "not played" : `ready in ${Date.now() - started} ms`}`);
 }
 
@@ -50,7 +56,7 @@ async function stepPage(page, frames) {
   for (let i = 0; i < frames; i++) {
     const before = (await probe(page)).frame;
     await page.locator("#step").click();
-    await expect.poll(async () => (await probe(page)).frame).toBeGreaterThan(before);
+    await expect.poll(async () => (await probe(page)).frame, PROMPT).toBeGreaterThan(before);
   }
   return probe(page);
 }
@@ -160,7 +166,7 @@ test("the form goes through the same bounds: numSegments 100000 typed in gives 2
   await page.locator("#param-numSegments").fill("100000");
   await page.locator("#param-segLength").fill("-1");
   await page.locator("#apply-params").click();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: MOVIE_MS });
+  await stageState(page, "ready", MOVIE_MS);
   expect(await notices(page)).toEqual(["numSegments 100000 is above 200: using 200", "segLength -1 is below 5: using 5"]);
   await expect(page).toHaveURL(/numSegments=200&segLength=5$/);
   expect((await probe(page)).segments).toHaveLength(200);
@@ -189,6 +195,7 @@ test("the side-by-side view with an unknown example, a huge one and a repeated o
   await expect(failure(page)).toContainText(`No example named "${"9".repeat(40)}…" or ""`);
 
   await openWithin(page, "/web/compare.html?a=ch14_06&a=ch14_99&b=ch14_09&numSegments=100000", pageNotices);
+  await waitInPage(page, () => document.querySelectorAll(".stage[data-state=ready]").length === 2, undefined, MOVIE_MS);
   await expect(page.locator(".stage[data-state=ready]")).toHaveCount(2, { timeout: MOVIE_MS });
   expect(await notices(page, "#page-notices")).toEqual([
     'a is given 2 times: using the first, "ch14_06"',

@@ -13,7 +13,7 @@ import sirv from "sirv";
 import { EXAMPLES } from "../../web/examples.js";
 import {
   ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
-  pressTestMovie, probe, shownLines, step, test, testOutcome, watchProblems,
+  pressTestMovie, probe, shownLines, stageState, step, test, testOutcome, watchProblems,
 } from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
@@ -64,7 +64,7 @@ test("ch14_07 with segLength 100: after Test Movie the probe sees the two segmen
   // Parameters still reach the tested movie: numSegments 3 gives three segments, still 100 px apart.
   await page.locator("#param-numSegments").fill("3");
   await page.locator("#apply-params").click();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
   await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
   await pause(page);
   await step(page, 3);
@@ -163,7 +163,7 @@ test("the edit is still there after a reload, marked edited, with its changes ag
   await openExample(page, "ch14_07");
   await typeAtEndOf(page, BOOK_SEG_LENGTH, "100;", { erase: 3 });
   await page.reload();
-  await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+  await stageState(page, "ready");
   await expect(editorLine(page, "var segLength:Number = 100;")).toHaveCount(1);
   await expect(editorLine(page, BOOK_SEG_LENGTH)).toHaveCount(0);
   await expect(page.locator("#edited-marker")).toBeVisible();
@@ -190,7 +190,7 @@ test("served by a plain static server, the page plays the committed movie and sa
   try {
     const problems = watchProblems(page, { allowFailedLoads: true });
     await page.goto(`http://127.0.0.1:${server.address().port}/web/example.html?name=ch14_07`);
-    await expect(page.locator(".stage")).toHaveAttribute("data-state", "ready", { timeout: 30000 });
+    await stageState(page, "ready");
     await framesAdvance(page);
     await expect(page.getByRole("button", { name: "Test Movie" })).toBeDisabled();
     await expect(page.locator("#test-status")).toContainText("./ch14 play");

@@ -7,6 +7,14 @@ import { createOverlay } from "./overlay.js";
 import { createSegmentTable } from "./segment-table.js";
 import { movieLabel, openMovie, readProbeSafely, swfUrl } from "./stage.js";
 
+function frameOf(movie) {
+  try {
+    return movie.readFrame();
+  } catch {
+    return null;
+  }
+}
+
 function sameReading(a, b) {
   if (!a || !b || a.frame !== b.frame || a.mouseX !== b.mouseX || a.mouseY !== b.mouseY) return false;
   if (a.segments.length !== b.segments.length || Boolean(a.ball) !== Boolean(b.ball)) return false;
@@ -73,9 +81,13 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     }
   }
 
-  // Reads the running movie once and redraws everything that depends on it.
-  async function refresh() {
+  // Reads the running movie once and redraws everything that depends on it. whenMoved: only if a
+  // frame has passed since the last reading. A whole reading hands over three numbers a segment,
+  // each costly for the player, and the page looks more often than the movie plays; the frame
+  // counter alone is one number.
+  async function refresh({ whenMoved = false } = {}) {
     if (!movie) return null;
+    if (whenMoved && probe && frameOf(movie) === probe.frame) return probe;
     const reading = await readProbeSafely(movie);
     if (!reading) return probe;
     // The page reads faster than the movie's frame rate; an unchanged reading redraws nothing.

@@ -32,17 +32,29 @@ export function createTransport(views, { onFrame = () => {}, onStepError = (erro
   const manual = pageClock();
   let stepping = false;
 
-  async function refreshAll() {
-    const probes = await Promise.all(views.map((view) => view.refresh()));
+  async function refreshAll(options) {
+    const probes = await Promise.all(views.map((view) => view.refresh(options)));
     onFrame(probes);
     return probes;
   }
 
-  setInterval(() => { if (manual.playing && !stepping) refreshAll(); }, REFRESH_MS);
+  // While playing, the views look for a new frame at the display's pace and read it when there is one.
+  setInterval(() => { if (manual.playing && !stepping) refreshAll({ whenMoved: true }); }, REFRESH_MS);
+
+  // Time the playing clock gave may not have reached the movies yet: a real frame can advance the
+  // clock while a player has no callback queued, and the player then takes that time with its next
+  // one, which would be a step's. Running the callbacks at the paused time, now and after the page's
+  // next task, hands it over (with the frames due in it) before any step.
+  async function stopClock() {
+    manual.pause();
+    manual.advance(0);
+    await nextTask();
+    manual.advance(0);
+  }
 
   function play() { manual.play(); }
   // Pausing reads the movies once more, so what the page shows is the frame the movie holds.
-  async function pause() { manual.pause(); await refreshAll(); }
+  async function pause() { await stopClock(); await refreshAll(); }
   async function toggle() {
     if (manual.playing) await pause(); else play();
     return manual.playing;
@@ -54,7 +66,7 @@ export function createTransport(views, { onFrame = () => {}, onStepError = (erro
     if (stepping) return null;
     stepping = true;
     try {
-      if (manual.playing) manual.pause();
+      if (manual.playing) await stopClock();
       const driver = views.find((view) => view.movie);
       if (driver) await stepOnce(driver.movie);
       return await refreshAll();

@@ -19,6 +19,8 @@
 //   movie.readProbe()   snapshot {frame, mouseX, mouseY,
 //                                 segments: [{x, y, rotation}, ...],
 //                                 ball: {x, y, vx, vy} | null}
+//   movie.readFrame()   the snapshot's frame alone, much cheaper: IkProbe's "ikProbeFrame"
+//                       (a snapshot's frame for a movie built without it)
 //   movie.stepFrame(from)  (needs installManualClock() before loading) advances the
 //                       manual clock until the probe's frame counter has moved by
 //                       exactly one and returns the new snapshot; throws if it
@@ -40,6 +42,7 @@
 
 export const RUFFLE_URL = "/node_modules/@ruffle-rs/ruffle/ruffle.js";
 export const PROBE_CALLBACK = "ikProbe";
+export const FRAME_CALLBACK = "ikProbeFrame";
 
 const LOAD_TIMEOUT_MS = 15000;
 // Ruffle runs a frame once the time it was given adds up to one frame. One
@@ -90,6 +93,23 @@ export function loadRuffleScript(url = RUFFLE_URL) {
     });
   }
   return ruffleScriptLoading;
+}
+
+// Ruffle reads its 14 MB wasm through a stream of its own, to report download progress, whenever
+// the browser has ReadableStreamDefaultController. A response built that way has no entry in the
+// HTTP cache, so the browser cannot keep the compiled code (V8's wasm code cache) and every page
+// compiles Ruffle again. Hidden while Ruffle starts, the fetch response itself reaches
+// WebAssembly.instantiateStreaming, and a page opened after the first starts from compiled code.
+// (Nothing is lost from a local server: the progress bar would show for no visible time.)
+let ruffleStarted = null;
+function startRuffle(load) {
+  if (ruffleStarted) return load();
+  const hidden = Object.getOwnPropertyDescriptor(window, "ReadableStreamDefaultController");
+  if (hidden) delete window.ReadableStreamDefaultController;
+  ruffleStarted = load();
+  const restore = () => { if (hidden) Object.defineProperty(window, "ReadableStreamDefaultController", hidden); };
+  ruffleStarted.then(restore, restore);
+  return ruffleStarted;
 }
 
 function flashvarsToObject(flashvars) {
@@ -171,7 +191,7 @@ export async function loadMovie(container, url, options = {}) {
     timeoutMs,
     `loadMovie: Ruffle did not start ${url} within ${timeoutMs} ms`,
   );
-  await player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer) });
+  await startRuffle(() => player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer) }));
   // Ruffle keeps a trace observer only once load() has resolved.
   if (onTrace) player.ruffle().traceObserver = (line) => onTrace(String(line));
   await metadataArrived;
@@ -191,6 +211,11 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
   function readProbe() {
     if (!hasProbe()) throw new Error(`${url}: the movie has no IkProbe callback "${PROBE_CALLBACK}"`);
     return parseProbe(player[PROBE_CALLBACK]());
+  }
+
+  function readFrame() {
+    if (typeof player[FRAME_CALLBACK] === "function") return player[FRAME_CALLBACK]();
+    return readProbe().frame;
   }
 
   function requireClock() {
@@ -243,5 +268,5 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
     player.remove();
   }
 
-  return { player, url, frameRate, hasProbe, readProbe, waitForProbe, stepFrame, stepTime, onTrace, destroy };
+  return { player, url, frameRate, hasProbe, readProbe, readFrame, waitForProbe, stepFrame, stepTime, onTrace, destroy };
 }
