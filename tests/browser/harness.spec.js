@@ -53,6 +53,8 @@ test.describe("harness on a hand-made SWF", () => {
     const first = await openMovie(page, FIXTURE_URL);
     expect(first.segments).toEqual([]);
     expect(first.ball).toBeNull();
+    // Hidden while Ruffle started (web/lib/movie.js startRuffle), and back once it has.
+    expect(await page.evaluate(() => typeof window.ReadableStreamDefaultController)).toBe("function");
   });
 
   test("_xmouse/_ymouse: whole pixels, ties to even; moves outside the player unseen", async ({ page }) => {

@@ -132,20 +132,27 @@ const READ_ONLY_FACTS = {
       ]) expect(text, "a line of the book's listing marked").toContain(line);
       expect(text, "main() is not the book's").not.toContain("static function main(mc:MovieClip):Void");
     }],
-    ["while the frames advance with the pointer away, the live table is not rewritten (its values stay)", async (page) => {
+    ["while the frames advance with the pointer away, the live table is not rewritten (its values stay), and the page takes a whole reading once a frame", async (page) => {
       const counted = await page.evaluate(async () => {
         const table = document.querySelector("table.segments");
         let mutations = 0;
         const observer = new MutationObserver((records) => { mutations += records.length; });
         observer.observe(table, { subtree: true, childList: true, characterData: true });
+        const { player } = window.teachAlong.views[0].movie;
+        const read = player.ikProbe;
+        let readings = 0;
+        player.ikProbe = (...args) => { readings++; return read.apply(player, args); };
         const frame = () => Number(/\d+/.exec(document.querySelector("#frame-counter").textContent)[0]);
         const first = frame();
         while (frame() < first + 12) await new Promise((resolve) => setTimeout(resolve, 20));
         observer.disconnect();
-        return { mutations, frames: frame() - first };
+        player.ikProbe = read;
+        return { mutations, readings, frames: frame() - first };
       });
       expect(counted.frames).toBeGreaterThanOrEqual(12);
       expect(counted.mutations, `DOM mutations of the table over ${counted.frames} frames`).toBe(0);
+      // At 60 looks a second and 24 frames, reading at every look would take about 2.5 a frame.
+      expect(counted.readings, `whole readings over ${counted.frames} frames`).toBeLessThanOrEqual(counted.frames + 1);
     }],
   ],
   ch14_05: [
