@@ -138,15 +138,17 @@ const READ_ONLY_FACTS = {
         let mutations = 0;
         const observer = new MutationObserver((records) => { mutations += records.length; });
         observer.observe(table, { subtree: true, childList: true, characterData: true });
+        // Ruffle defines the callback read-only (but configurable) on the player element.
         const { player } = window.teachAlong.views[0].movie;
-        const read = player.ikProbe;
+        const callback = Object.getOwnPropertyDescriptor(player, "ikProbe");
         let readings = 0;
-        player.ikProbe = (...args) => { readings++; return read.apply(player, args); };
+        const counting = (...args) => { readings++; return callback.value.apply(player, args); };
+        Object.defineProperty(player, "ikProbe", { ...callback, value: counting });
         const frame = () => Number(/\d+/.exec(document.querySelector("#frame-counter").textContent)[0]);
         const first = frame();
         while (frame() < first + 12) await new Promise((resolve) => setTimeout(resolve, 20));
         observer.disconnect();
-        player.ikProbe = read;
+        Object.defineProperty(player, "ikProbe", callback);
         return { mutations, readings, frames: frame() - first };
       });
       expect(counted.frames).toBeGreaterThanOrEqual(12);
