@@ -7,6 +7,7 @@ import {
   collectConsoleErrors,
   expectNoConsoleErrors,
   moveMouseOnStage,
+  openInHarness,
   openMovie,
   readProbe,
   stepAlong,
@@ -25,22 +26,39 @@ async function serveFixture(page) {
   );
 }
 
-test.describe("harness on a hand-made SWF", () => {
-  let errors;
-  test.beforeEach(async ({ page }) => {
-    errors = collectConsoleErrors(page);
+// The page a fresh test opens: the harness plays the movie its URL names.
+test("harness on a hand-made SWF, opened by its URL: the paused clock runs no frame by itself", async ({ page }) => {
+  const errors = collectConsoleErrors(page);
+  await serveFixture(page);
+  const first = await openMovie(page, FIXTURE_URL);
+  await page.waitForTimeout(300);
+  expect((await readProbe(page)).frame).toBe(first.frame);
+  // Hidden while Ruffle started (web/lib/movie.js startRuffle), and back once it has.
+  expect(await page.evaluate(() => typeof window.ReadableStreamDefaultController)).toBe("function");
+  expectNoConsoleErrors(errors);
+});
+
+// The same movie opened again and again in the worker's one harness page (harness.open), as the
+// frame-by-frame specs open theirs: each open starts as a fresh page would.
+test.describe("harness on a hand-made SWF, opened in the worker's harness page", () => {
+  let page;
+  test.beforeEach(async ({ harness }) => {
+    page = harness.page;
     await serveFixture(page);
   });
-  test.afterEach(() => expectNoConsoleErrors(errors));
+  test.afterEach(async ({ harness }) => {
+    await page.unroute(`**${FIXTURE_URL}`);
+    expectNoConsoleErrors(harness.errors);
+  });
 
-  test("paused clock runs no frame by itself", async ({ page }) => {
-    const first = await openMovie(page, FIXTURE_URL);
+  test("paused clock runs no frame by itself", async ({ harness }) => {
+    const first = await openInHarness(harness, FIXTURE_URL);
     await page.waitForTimeout(300);
     expect((await readProbe(page)).frame).toBe(first.frame);
   });
 
-  test("stepFrame moves exactly one frame, 100 times, and each frame traces once", async ({ page }) => {
-    const first = await openMovie(page, FIXTURE_URL);
+  test("stepFrame moves exactly one frame, 100 times, and each frame traces once", async ({ harness }) => {
+    const first = await openInHarness(harness, FIXTURE_URL);
     const tracedBefore = (await traces(page)).length;
     // The 100 steps run in the page, one after another, each reading the probe before it steps.
     const frames = await page.evaluate(() => Array.from({ length: 100 }, () => window.harness.movie.stepFrame().frame));
@@ -49,16 +67,14 @@ test.describe("harness on a hand-made SWF", () => {
     expect(traced).toEqual(Array.from({ length: 100 }, (_, i) => `frame ${first.frame + i + 1}`));
   });
 
-  test("snapshot shape: no segments, no ball", async ({ page }) => {
-    const first = await openMovie(page, FIXTURE_URL);
+  test("snapshot shape: no segments, no ball", async ({ harness }) => {
+    const first = await openInHarness(harness, FIXTURE_URL);
     expect(first.segments).toEqual([]);
     expect(first.ball).toBeNull();
-    // Hidden while Ruffle started (web/lib/movie.js startRuffle), and back once it has.
-    expect(await page.evaluate(() => typeof window.ReadableStreamDefaultController)).toBe("function");
   });
 
-  test("_xmouse/_ymouse: whole pixels, ties to even; moves outside the player unseen", async ({ page }) => {
-    await openMovie(page, FIXTURE_URL);
+  test("_xmouse/_ymouse: whole pixels, ties to even; moves outside the player unseen", async ({ harness }) => {
+    await openInHarness(harness, FIXTURE_URL);
     const cases = [
       { to: [100, 200], seen: [100, 200] },
       { to: [100.5, 200.5], seen: [100, 200] },
@@ -78,7 +94,7 @@ test.describe("harness on a hand-made SWF", () => {
   // What the frame-by-frame specs rely on (helpers.js stepAlong): the page's own pointer
   // (web/lib/pointer.js) gives the movie what the real pointer gives, move for move, on and off the
   // player, and where the browser's 32-bit float decides the pixel (101.4999999 arrives as 101.5).
-  test("the page's pointer gives the movie what the real pointer gives, move for move", async ({ page }) => {
+  test("the page's pointer gives the movie what the real pointer gives, move for move", async ({ harness }) => {
     const points = [
       ...standardPath({ x: 275, y: 200 }, 120),
       { x: 101.4999999, y: 203.4999999 },
@@ -86,21 +102,21 @@ test.describe("harness on a hand-made SWF", () => {
       { x: -20, y: 100 },
       { x: 101.4999999, y: 50 },
     ];
-    await openMovie(page, FIXTURE_URL);
+    await openInHarness(harness, FIXTURE_URL);
     const real = [];
     for (const point of points) {
       await moveMouseOnStage(page, point.x, point.y);
       real.push(await stepFrame(page));
     }
-    expect((await page.evaluate(() => window.harness.open(location.search))).ok).toBe(true);
-    const synthetic = await stepAlong(page, (await readProbe(page)).frame, points);
+    const again = await openInHarness(harness, FIXTURE_URL);
+    const synthetic = await stepAlong(page, again.frame, points);
     const mouse = (snapshot) => [snapshot.mouseX, snapshot.mouseY];
     expect(synthetic.map(mouse)).toEqual(real.map(mouse));
     expect(real.map(mouse)[points.length - 4], "101.4999999, 203.4999999 as a 32-bit float").toEqual([102, 204]);
   });
 
-  test("play() runs at the movie's frame rate, pause() stops it", async ({ page }) => {
-    const first = await openMovie(page, FIXTURE_URL);
+  test("play() runs at the movie's frame rate, pause() stops it", async ({ harness }) => {
+    const first = await openInHarness(harness, FIXTURE_URL);
     const elapsedFrames = await page.evaluate(async () => {
       const { clock } = window.harness;
       clock.play();
