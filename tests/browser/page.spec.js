@@ -164,6 +164,26 @@ const READ_ONLY_FACTS = {
   ],
 };
 
+// What Test Movie of the book's code shows beside the movie.
+const AFTER_TEST_MOVIE_FACTS = {
+  ch14_07: [
+    ["the Flash 8 scoping warning is shown for every use of the loop's i, and the movie plays", async (page) => {
+      const lines = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8").split("\n");
+      // The book's `for(i = numSegments-1; …)` uses the i of the loop before it.
+      const lineNumber = lines.findIndex((line) => /for\s*\(i = numSegments/.test(line)) + 1;
+      // Every use of that i is warned: the three in the loop's head, the two in its body (two lines on).
+      const uses = [lineNumber, lineNumber + 2].flatMap((number) =>
+        [...lines[number - 1].matchAll(/\bi\b/g)].map((match) => `${number}: characters ${match.index}-${match.index + 1}`));
+      expect(uses).toHaveLength(5);
+      await expect(page.getByRole("alert").locator("li.warning")).toHaveText(uses.map((where) =>
+        `Ch14_07.as:${where} : Warning Local variable i used outside of the block declaring it`));
+      await expect(editorOf(page).locator(".cm-lintRange-warning")).toHaveCount(5);
+      await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
+      await framesAdvance(page);
+    }],
+  ],
+};
+
 for (const [name, className] of [...BOOK, ...EXERCISES]) {
   test(`${name}: the movie plays beside its source, the book's lines marked, and Test Movie compiles it`, async ({ page }) => {
     const problems = watchProblems(page);
@@ -202,14 +222,18 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
     });
     for (const [fact, check] of READ_ONLY_FACTS[name] ?? []) await test.step(fact, () => check(page));
     // Last, as it replaces the movie: the book's code as it stands compiles and plays.
-    await test.step("Test Movie compiles the book's code, and the tested movie plays", async () => {
+    await test.step("Test Movie compiles the book's code into the committed SWF, byte for byte, and it plays", async () => {
+      const answer = page.waitForResponse((response) => response.url().endsWith(`/test-movie/${name}`));
       await pressTestMovie(page);
+      const served = Buffer.from((await (await answer).json()).swf, "base64");
       await testOutcome(page, "playing");
+      expect(served.equals(readFileSync(join(ROOT, "swf", `${name}.swf`))), `Test Movie's SWF is swf/${name}.swf`).toBe(true);
       await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
       await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
       await framesAdvance(page);
       expect((await probe(page)).segments.length).toBeGreaterThan(0);
     });
+    for (const [fact, check] of AFTER_TEST_MOVIE_FACTS[name] ?? []) await test.step(fact, () => check(page));
     expect(problems).toEqual([]);
   });
 }

@@ -106,23 +106,6 @@ test("a broken line: the alert shows MTASC's line for it, the editor marks it, t
   expect(problems).toEqual([]);
 });
 
-test("the Flash 8 scoping warning is shown without stopping the movie", async ({ page }) => {
-  await openExample(page, "ch14_07");
-  await pressTestMovie(page);
-  await testOutcome(page, "playing");
-  const lines = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8").split("\n");
-  // The book's `for(i = numSegments-1; …)` uses the i of the loop before it.
-  const lineNumber = lines.findIndex((line) => /for\s*\(i = numSegments/.test(line)) + 1;
-  // Every use of that i is warned: the three in the loop's head, the two in its body (two lines on).
-  const uses = [lineNumber, lineNumber + 2].flatMap((number) =>
-    [...lines[number - 1].matchAll(/\bi\b/g)].map((match) => `${number}: characters ${match.index}-${match.index + 1}`));
-  expect(uses).toHaveLength(5);
-  await expect(page.getByRole("alert").locator("li.warning")).toHaveText(uses.map((where) =>
-    `Ch14_07.as:${where} : Warning Local variable i used outside of the block declaring it`));
-  await expect(editorOf(page).locator(".cm-lintRange-warning")).toHaveCount(5);
-  await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
-});
-
 test("trace() appears in Output, which each Test Movie clears", async ({ page }) => {
   const problems = watchProblems(page);
   await openExample(page, "ch14_07");
