@@ -117,18 +117,32 @@ test.describe("harness on a hand-made SWF, opened in the worker's harness page",
 
   test("play() runs at the movie's frame rate, pause() stops it", async ({ harness }) => {
     const first = await openInHarness(harness, FIXTURE_URL);
-    const elapsedFrames = await page.evaluate(async () => {
-      const { clock } = window.harness;
+    const { elapsedFrames, seen, seenAfter } = await page.evaluate(async () => {
+      const { clock, movie } = window.harness;
+      // afterEachFrame: once per real animation frame while playing, after the movie's callback ran.
+      const seen = [];
+      const stop = clock.afterEachFrame(() => seen.push(movie.readProbe().frame));
       clock.play();
       await new Promise((resolve) => setTimeout(resolve, 1000));
       clock.pause();
-      return window.harness.movie.readProbe().frame;
+      const elapsedFrames = movie.readProbe().frame;
+      const count = seen.length;
+      clock.advance(clock.frameMs);
+      stop();
+      clock.play();
+      await new Promise((resolve) => setTimeout(resolve, 100));
+      clock.pause();
+      return { elapsedFrames, seen: seen.slice(0, count), seenAfter: seen.length - count };
     });
     // 24 fps for about a second; generous bounds for a loaded machine.
     expect(elapsedFrames - first.frame).toBeGreaterThan(8);
     expect(elapsedFrames - first.frame).toBeLessThan(40);
+    expect(seen.length, "afterEachFrame calls while playing").toBeGreaterThan(8);
+    expect(seen.at(-1), "the last call saw the frame the movie was paused on").toBe(elapsedFrames);
+    expect(seenAfter, "calls when paused, stepped by hand, or after stop()").toBe(0);
+    const held = (await readProbe(page)).frame;
     await page.waitForTimeout(300);
-    expect((await readProbe(page)).frame).toBe(elapsedFrames);
+    expect((await readProbe(page)).frame).toBe(held);
   });
 });
 

@@ -4,8 +4,6 @@
 
 import { installManualClock } from "/web/lib/clock.js";
 
-const REFRESH_MS = 1000 / 60;
-
 let clock = null;
 export function pageClock() {
   clock ??= installManualClock();
@@ -38,8 +36,10 @@ export function createTransport(views, { onFrame = () => {}, onStepError = (erro
     return probes;
   }
 
-  // While playing, the views look for a new frame at the display's pace and read it when there is one.
-  setInterval(() => { if (manual.playing && !stepping) refreshAll({ whenMoved: true }); }, REFRESH_MS);
+  // While playing, the views look for a new frame after each of the display's frames has run the
+  // movies, and read it when there is one: the overlay and the table are drawn in the frame that
+  // shows the movie's picture (one frame of the browser's drawing, not two).
+  manual.afterEachFrame(() => { if (!stepping) refreshAll({ whenMoved: true }); });
 
   // Time the playing clock gave may not have reached the movies yet: a real frame can advance the
   // clock while a player has no callback queued, and the player then takes that time with its next

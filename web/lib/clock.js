@@ -18,6 +18,9 @@
 //                       (at most maxStepMs), so Ruffle plays at the movie's own
 //                       frame rate.
 //   clock.pause()       stops that; from now on only advance() moves time.
+//   clock.afterEachFrame(fn)  while playing, runs fn() after the callbacks of every real
+//                       animation frame, so what a page draws from the movie lands in the frame
+//                       the movie drew; returns a function that stops it.
 //   clock.playing       true while playing.
 //   clock.now()         the manual time in ms.
 //   clock.frameMs       duration of one movie frame (set by setFrameRate).
@@ -45,6 +48,7 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
   let now = 0;
   let nextId = 1;
   let queue = new Map(); // id -> callback, in request order
+  const afterFrame = new Set();
   let playing = false;
   let realFrameId = 0;
   let lastRealTime = 0;
@@ -59,22 +63,22 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     queue.delete(id);
   }
 
+  // Same as the browser: one failing callback doesn't stop the others.
+  function runSafely(callback, ...args) {
+    try {
+      callback(...args);
+    } catch (error) {
+      setTimeout(() => {
+        throw error;
+      });
+    }
+  }
+
   function runQueued() {
     const due = queue;
     queue = new Map();
-    let ran = 0;
-    for (const callback of due.values()) {
-      ran++;
-      try {
-        callback(now);
-      } catch (error) {
-        // Same as the browser: one failing callback doesn't stop the others.
-        setTimeout(() => {
-          throw error;
-        });
-      }
-    }
-    return ran;
+    for (const callback of due.values()) runSafely(callback, now);
+    return due.size;
   }
 
   function advance(ms) {
@@ -88,6 +92,7 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     const elapsed = Math.min(Math.max(realTime - lastRealTime, 0), maxStepMs);
     lastRealTime = realTime;
     advance(elapsed);
+    for (const listener of afterFrame) runSafely(listener);
     realFrameId = realRequestAnimationFrame(onRealFrame);
   }
 
@@ -98,6 +103,10 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     },
     now: () => now,
     advance,
+    afterEachFrame(listener) {
+      afterFrame.add(listener);
+      return () => afterFrame.delete(listener);
+    },
     play() {
       if (playing) return;
       playing = true;
