@@ -41,6 +41,12 @@ export async function stageState(page, state, timeout = 30000) {
   await expect(page.locator(".stage")).toHaveAttribute("data-state", state, { timeout });
 }
 
+// count stages of the page (the side-by-side view has two) reach state ready.
+export async function stagesReady(page, count, timeout = 30000) {
+  await waitInPage(page, (n) => document.querySelectorAll(".stage[data-state=ready]").length === n, count, timeout);
+  await expect(page.locator(".stage[data-state=ready]")).toHaveCount(count, { timeout });
+}
+
 export async function frameCount(page, selector = "#frame-counter") {
   const text = await page.locator(selector).textContent();
   const match = /frame (\d+)/.exec(text);
@@ -53,6 +59,15 @@ export const editorOf = (page) => page.getByLabel("ActionScript source");
 
 export async function pressTestMovie(page) {
   await page.getByRole("button", { name: "Test Movie" }).click();
+}
+
+// Presses Test Movie, waits for it to play, and returns the SWF the server answered with.
+export async function testMovieSwf(page, name) {
+  const answer = page.waitForResponse((response) => response.url().endsWith(`/test-movie/${name}`));
+  await pressTestMovie(page);
+  const served = Buffer.from((await (await answer).json()).swf, "base64");
+  await testOutcome(page, "playing");
+  return served;
 }
 
 // Waits for the Test Movie just pressed to end in the given state of the code panel.

@@ -13,9 +13,9 @@ import { splitHighlightedLines } from "../../web/app/highlight-lines.js";
 import { reachTargets, reachCircle } from "../../web/app/geometry.js";
 import {
   ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
-  pressTestMovie, probe, shownLines, stageBox, stageState, step, test, testOutcome, tipOf, watchProblems,
+  probe, shownLines, stageBox, stageState, stagesReady, step, test, testMovieSwf, tipOf, watchProblems,
 } from "./page-helpers.js";
-import { PROMPT, waitInPage } from "./helpers.js";
+import { PROMPT } from "./helpers.js";
 
 // The chapter's examples in the book's order, with the figure each goes with (null: no figure).
 const BOOK = [
@@ -223,10 +223,7 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
     for (const [fact, check] of READ_ONLY_FACTS[name] ?? []) await test.step(fact, () => check(page));
     // Last, as it replaces the movie: the book's code as it stands compiles and plays.
     await test.step("Test Movie compiles the book's code into the committed SWF, byte for byte, and it plays", async () => {
-      const answer = page.waitForResponse((response) => response.url().endsWith(`/test-movie/${name}`));
-      await pressTestMovie(page);
-      const served = Buffer.from((await (await answer).json()).swf, "base64");
-      await testOutcome(page, "playing");
+      const served = await testMovieSwf(page, name);
       expect(served.equals(readFileSync(join(ROOT, "swf", `${name}.swf`))), `Test Movie's SWF is swf/${name}.swf`).toBe(true);
       await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");
       await expect(page.getByRole("alert").locator("li.error")).toHaveCount(0);
@@ -484,8 +481,7 @@ test("an unknown example name says which names exist", async ({ page }) => {
 test("the comparison view feeds one pointer to both movies at the same stage coordinates", async ({ page }) => {
   const problems = watchProblems(page);
   await page.goto("/web/compare.html?a=ch14_07&b=ch14_09");
-  await waitInPage(page, () => document.querySelectorAll(".stage[data-state=ready]").length === 2);
-  await expect(page.locator(".stage[data-state=ready]")).toHaveCount(2, { timeout: 30000 });
+  await stagesReady(page, 2);
   await expect(page.locator("#frame-a")).toHaveText(/frame \d+/);
 
   for (const [side, x, y] of [[0, 120, 90], [1, 430, 310], [0, 275, 200]]) {

@@ -9,7 +9,7 @@ import { expect } from "@playwright/test";
 import {
   PROMPT, collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test, traces, waitInPage,
 } from "./helpers.js";
-import { stageState } from "./page-helpers.js";
+import { stageState, stagesReady } from "./page-helpers.js";
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
@@ -195,8 +195,7 @@ test("the side-by-side view with an unknown example, a huge one and a repeated o
   await expect(failure(page)).toContainText(`No example named "${"9".repeat(40)}…" or ""`);
 
   await openWithin(page, "/web/compare.html?a=ch14_06&a=ch14_99&b=ch14_09&numSegments=100000", pageNotices);
-  await waitInPage(page, () => document.querySelectorAll(".stage[data-state=ready]").length === 2, undefined, MOVIE_MS);
-  await expect(page.locator(".stage[data-state=ready]")).toHaveCount(2, { timeout: MOVIE_MS });
+  await stagesReady(page, 2, MOVIE_MS);
   expect(await notices(page, "#page-notices")).toEqual([
     'a is given 2 times: using the first, "ch14_06"',
     '"numSegments" is not a parameter of the side-by-side view (it reads a, b): ignored',

@@ -10,10 +10,9 @@ import { createServer } from "node:http";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import sirv from "sirv";
-import { EXAMPLES } from "../../web/examples.js";
 import {
-  ROOT, RAD, bookLineCount, distance, editorOf, frameCount, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
-  pressTestMovie, probe, shownLines, stageState, step, test, testOutcome, watchProblems,
+  ROOT, RAD, distance, editorOf, framesAdvance, openExample, overlayAlphaNear, pause, pointAt,
+  pressTestMovie, probe, stageState, step, test, testMovieSwf, testOutcome, watchProblems,
 } from "./page-helpers.js";
 
 test.use({ viewport: { width: 1280, height: 900 } });
@@ -131,11 +130,7 @@ test("Book's code and Test Movie: the SWF served back is byte-identical to swf/c
   await page.getByRole("button", { name: "Book's code" }).click();
   await expect(page.locator("#edited-marker")).toBeHidden();
   await expect(editorLine(page, BOOK_SEG_LENGTH)).toHaveCount(1);
-  const answer = page.waitForResponse((response) => response.url().endsWith("/test-movie/ch14_07"));
-  await pressTestMovie(page);
-  const body = await (await answer).json();
-  await testOutcome(page, "playing");
-  const served = Buffer.from(body.swf, "base64");
+  const served = await testMovieSwf(page, "ch14_07");
   const committed = readFileSync(join(ROOT, "swf", "ch14_07.swf"));
   expect(served.length).toBe(committed.length);
   expect(served.equals(committed)).toBe(true);

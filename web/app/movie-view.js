@@ -5,15 +5,7 @@ import { el, showFailure } from "./dom.js";
 import { STAGE } from "/web/examples.js";
 import { createOverlay } from "./overlay.js";
 import { createSegmentTable } from "./segment-table.js";
-import { movieLabel, openMovie, readProbeSafely, swfUrl } from "./stage.js";
-
-function frameOf(movie) {
-  try {
-    return movie.readFrame();
-  } catch {
-    return null;
-  }
-}
+import { movieLabel, openMovie, readFrameSafely, readProbeSafely, swfUrl } from "./stage.js";
 
 function sameReading(a, b) {
   if (!a || !b || a.frame !== b.frame || a.mouseX !== b.mouseX || a.mouseY !== b.mouseY) return false;
@@ -87,7 +79,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   // counter alone is one number.
   async function refresh({ whenMoved = false } = {}) {
     if (!movie) return null;
-    if (whenMoved && probe && frameOf(movie) === probe.frame) return probe;
+    if (whenMoved && probe && readFrameSafely(movie) === probe.frame) return probe;
     const reading = await readProbeSafely(movie);
     if (!reading) return probe;
     // The page reads faster than the movie's frame rate; an unchanged reading redraws nothing.

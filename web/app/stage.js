@@ -70,4 +70,13 @@ export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAUL
   return movie;
 }
 
-export { readProbeSafely };
+// The frame alone (movie.readFrame), null when the movie cannot answer.
+function readFrameSafely(movie) {
+  try {
+    return movie.readFrame();
+  } catch {
+    return null;
+  }
+}
+
+export { readFrameSafely, readProbeSafely };
