@@ -67,6 +67,31 @@ test.describe("harness on a hand-made SWF, opened in the worker's harness page",
     expect(traced).toEqual(Array.from({ length: 100 }, (_, i) => `frame ${first.frame + i + 1}`));
   });
 
+  // While playing, the clock hands Ruffle the display's frames. Where they add up to a whole number
+  // of movie frames (a 60 Hz display and 24 fps meet every 166.7 ms), Ruffle's accumulator can sit
+  // a rounding error short of a frame: one whole frame more, in one advance, runs two there.
+  test("stepFrame moves one frame where the time played left the player a rounding error short of one", async ({ harness }) => {
+    const played = {
+      "10 display frames at 60 Hz": Array(10).fill(1000 / 60),
+      "two ticks of 125 ms": [125, 125],
+      "five ticks of 50 ms": Array(5).fill(50),
+    };
+    for (const [how, ticks] of Object.entries(played)) {
+      const moved = {};
+      for (const stepper of ["one advance of a frame and a hair", "stepFrame"]) {
+        await openInHarness(harness, FIXTURE_URL);
+        moved[stepper] = await page.evaluate(({ ticks, whole }) => {
+          const { clock, movie } = window.harness;
+          for (const ms of ticks) clock.advance(ms);
+          const before = movie.readProbe().frame;
+          if (whole) clock.advance(clock.frameMs + 1e-6); else movie.stepFrame(before);
+          return movie.readProbe().frame - before;
+        }, { ticks, whole: stepper !== "stepFrame" });
+      }
+      expect(moved, how).toEqual({ "one advance of a frame and a hair": 2, stepFrame: 1 });
+    }
+  });
+
   test("snapshot shape: no segments, no ball", async ({ harness }) => {
     const first = await openInHarness(harness, FIXTURE_URL);
     expect(first.segments).toEqual([]);

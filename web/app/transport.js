@@ -41,20 +41,9 @@ export function createTransport(views, { onFrame = () => {}, onStepError = (erro
   // shows the movie's picture (one frame of the browser's drawing, not two).
   manual.afterEachFrame(() => { if (!stepping) refreshAll({ whenMoved: true }); });
 
-  // Time the playing clock gave may not have reached the movies yet: a real frame can advance the
-  // clock while a player has no callback queued, and the player then takes that time with its next
-  // one, which would be a step's. Running the callbacks at the paused time, now and after the page's
-  // next task, hands it over (with the frames due in it) before any step.
-  async function stopClock() {
-    manual.pause();
-    manual.advance(0);
-    await nextTask();
-    manual.advance(0);
-  }
-
   function play() { manual.play(); }
   // Pausing reads the movies once more, so what the page shows is the frame the movie holds.
-  async function pause() { await stopClock(); await refreshAll(); }
+  async function pause() { manual.pause(); await refreshAll(); }
   async function toggle() {
     if (manual.playing) await pause(); else play();
     return manual.playing;
@@ -66,7 +55,7 @@ export function createTransport(views, { onFrame = () => {}, onStepError = (erro
     if (stepping) return null;
     stepping = true;
     try {
-      if (manual.playing) await stopClock();
+      if (manual.playing) manual.pause();
       const driver = views.find((view) => view.movie);
       if (driver) await stepOnce(driver.movie);
       return await refreshAll();

@@ -45,10 +45,13 @@ export const PROBE_CALLBACK = "ikProbe";
 export const FRAME_CALLBACK = "ikProbeFrame";
 
 const LOAD_TIMEOUT_MS = 15000;
-// Ruffle runs a frame once the time it was given adds up to one frame. One
-// frame plus a hair makes each step land past the frame boundary despite
-// rounding in Ruffle's accumulator; the hair (1e-6 ms) would need millions of
-// frames to add up to a second frame.
+// Ruffle runs a frame once the time it was given adds up to one frame, and keeps less than a
+// frame after every tick, so an advance shorter than a frame runs at most one frame. A step
+// therefore gives its frame in two halves, not in one advance of a frame: the playing clock can
+// leave the accumulator a rounding error short of a frame (a 60 Hz display meets 24 fps every
+// 166.7 ms), and one whole frame more would then run two. The second half has a hair more
+// (1e-6 ms, which would need millions of frames to add up to a frame) so that the halves land
+// past the frame boundary despite rounding; a movie still short of it gets eighths of a frame.
 const STEP_MARGIN_MS = 1e-6;
 const STEP_NUDGES = 16;
 
@@ -237,23 +240,21 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
 
   function stepFrame(from) {
     const c = requireClock();
-    const before = from ?? readProbe().frame;
+    const before = from ?? readFrame();
     const started = c.now();
-    let callbacks = c.advance(c.frameMs + STEP_MARGIN_MS);
-    for (let nudge = 0; ; nudge++) {
-      const snapshot = readProbe();
-      const moved = snapshot.frame - before;
-      if (moved === 1) return snapshot;
-      if (moved > 1 || moved < 0) {
+    const pieces = [c.frameMs / 2, c.frameMs / 2 + STEP_MARGIN_MS, ...Array(STEP_NUDGES).fill(c.frameMs / 8)];
+    let callbacks = 0;
+    for (const [given, ms] of pieces.entries()) {
+      callbacks += c.advance(ms);
+      const frame = readFrame();
+      if (frame === before + 1) return readProbe();
+      if (frame !== before) {
         // What the step gave the player, for whoever has to find out why.
-        throw new Error(`${url}: frame counter moved from ${before} to ${snapshot.frame} in one step ` +
-          `(${(c.now() - started).toFixed(3)} ms given in ${nudge + 1} advances, ${callbacks} animation callbacks run)`);
+        throw new Error(`${url}: frame counter moved from ${before} to ${frame} in one step ` +
+          `(${(c.now() - started).toFixed(3)} ms given in ${given + 1} advances, ${callbacks} animation callbacks run)`);
       }
-      if (nudge === STEP_NUDGES) {
-        throw new Error(`${url}: frame counter stuck at ${before} after ${STEP_NUDGES} nudges`);
-      }
-      callbacks += c.advance(c.frameMs / 8);
     }
+    throw new Error(`${url}: frame counter stuck at ${before} after ${(c.now() - started).toFixed(3)} ms in ${pieces.length} advances`);
   }
 
   function stepTime(ms) {
