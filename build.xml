@@ -238,11 +238,50 @@
     </sequential>
   </macrodef>
 
+  <!-- A part that runs beside others (see test): its messages go to its own log, shown whole by
+       suite-part-shown once all have ended. -->
+  <property name="test.logs" location="build/test-logs"/>
+  <macrodef name="suite-part-logged">
+    <attribute name="id"/>
+    <attribute name="name"/>
+    <attribute name="executable"/>
+    <attribute name="args"/>
+    <sequential>
+      <property name="part.@{id}" value="@{name}"/>
+      <property name="command.@{id}" value="@{executable} @{args}"/>
+      <exec executable="@{executable}" failonerror="false" resultproperty="rc.@{id}"
+            output="${test.logs}/@{id}.log">
+        <env key="AS2C" file="${as2c}"/>
+        <arg line="@{args}"/>
+      </exec>
+    </sequential>
+  </macrodef>
+  <macrodef name="suite-part-shown">
+    <attribute name="id"/>
+    <sequential>
+      <echo message="${line.separator}${part.@{id}}: ${command.@{id}}"/>
+      <concat><fileset file="${test.logs}/@{id}.log"/></concat>
+      <fail message="${part.@{id}} failed (its messages are above): ${command.@{id}}">
+        <condition><not><equals arg1="${rc.@{id}}" arg2="0"/></not></condition>
+      </fail>
+    </sequential>
+  </macrodef>
+
+  <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep a
+       core busy at most, so they run at once; then the browser suite, which keeps both busy. -->
   <target name="test" depends="check-swf,npm,chromium"
           description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite (WORKERS=1: one browser)">
-    <suite-part name="The chapter's text and the model" executable="node" args="--test tests/unit/ tests/model/"/>
-    <suite-part name="The compiler's and the stage builder's tests" executable="cargo" args="test --release --locked --workspace"/>
-    <suite-part name="The Ant targets' test" executable="node" args="--test tests/ant/"/>
+    <delete dir="${test.logs}"/>
+    <mkdir dir="${test.logs}"/>
+    <echo message="Running side by side: the chapter's text and the model, the compiler's and the stage builder's tests, the Ant targets' test"/>
+    <parallel>
+      <suite-part-logged id="unit" name="The chapter's text and the model" executable="node" args="--test tests/unit/ tests/model/"/>
+      <suite-part-logged id="cargo" name="The compiler's and the stage builder's tests" executable="cargo" args="test --release --locked --workspace"/>
+      <suite-part-logged id="ant" name="The Ant targets' test" executable="node" args="--test tests/ant/"/>
+    </parallel>
+    <suite-part-shown id="unit"/>
+    <suite-part-shown id="cargo"/>
+    <suite-part-shown id="ant"/>
     <suite-part name="The browser suite" executable="npx" args="playwright test"/>
   </target>
 
