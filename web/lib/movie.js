@@ -244,14 +244,14 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
     const started = c.now();
     const pieces = [c.frameMs / 2, c.frameMs / 2 + STEP_MARGIN_MS, ...Array(STEP_NUDGES).fill(c.frameMs / 8)];
     let callbacks = 0;
-    for (const [given, ms] of pieces.entries()) {
+    for (const [index, ms] of pieces.entries()) {
       callbacks += c.advance(ms);
       const frame = readFrame();
       if (frame === before + 1) return readProbe();
       if (frame !== before) {
         // What the step gave the player, for whoever has to find out why.
         throw new Error(`${url}: frame counter moved from ${before} to ${frame} in one step ` +
-          `(${(c.now() - started).toFixed(3)} ms given in ${given + 1} advances, ${callbacks} animation callbacks run)`);
+          `(${(c.now() - started).toFixed(3)} ms given in ${index + 1} advances, ${callbacks} animation callbacks run)`);
       }
     }
     throw new Error(`${url}: frame counter stuck at ${before} after ${(c.now() - started).toFixed(3)} ms in ${pieces.length} advances`);
