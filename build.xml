@@ -239,7 +239,7 @@
   </macrodef>
 
   <!-- A part that runs beside others (see test): its messages go to its own log, shown whole by
-       suite-part-shown once all have ended. -->
+       suite-part-shown once all have ended; suite-part-verdict then ends the build if it failed. -->
   <property name="test.logs" location="build/test-logs"/>
   <macrodef name="suite-part-logged">
     <attribute name="id"/>
@@ -261,14 +261,19 @@
     <sequential>
       <echo message="${line.separator}${part.@{id}}: ${command.@{id}}"/>
       <concat><fileset file="${test.logs}/@{id}.log"/></concat>
+    </sequential>
+  </macrodef>
+  <macrodef name="suite-part-verdict">
+    <attribute name="id"/>
+    <sequential>
       <fail message="${part.@{id}} failed (its messages are above): ${command.@{id}}">
         <condition><not><equals arg1="${rc.@{id}}" arg2="0"/></not></condition>
       </fail>
     </sequential>
   </macrodef>
 
-  <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep a
-       core busy at most, so they run at once; then the browser suite, which keeps both busy. -->
+  <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep
+       about a core busy or less, so they run at once; then the browser suite, which keeps both busy. -->
   <target name="test" depends="check-swf,npm,chromium"
           description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite (WORKERS=1: one browser)">
     <delete dir="${test.logs}"/>
@@ -282,6 +287,9 @@
     <suite-part-shown id="unit"/>
     <suite-part-shown id="cargo"/>
     <suite-part-shown id="ant"/>
+    <suite-part-verdict id="unit"/>
+    <suite-part-verdict id="cargo"/>
+    <suite-part-verdict id="ant"/>
     <suite-part name="The browser suite" executable="npx" args="playwright test"/>
   </target>
 
