@@ -9,7 +9,7 @@ import { expect } from "@playwright/test";
 import {
   PROMPT, collectConsoleErrors, expectNoConsoleErrors, openInHarness, openMovie, stepFrame, test, traces, waitInPage,
 } from "./helpers.js";
-import { stageState, stagesReady } from "./page-helpers.js";
+import { pause, probe, stageState, stagesReady } from "./page-helpers.js";
 
 // The hang these tests guard against took minutes (100000 attached segments) and ended the browser.
 // A page answers at once: its notices (or its failure) are shown before the movie loads, and it runs
@@ -40,19 +40,13 @@ const failure = (page) => page.locator(".failure");
 const paramNotices = (page) => page.locator("#param-notices");
 const pageNotices = (page) => page.locator("#page-notices");
 
-function probe(page, index = 0) {
-  return page.evaluate((i) => window.teachAlong.views[i].refresh(), index);
-}
-
 async function notices(page, id = "#param-notices") {
   return page.locator(`${id} li`).allTextContents();
 }
 
 // Steps the paused page's movie n frames with its Step button.
 async function stepPage(page, frames) {
-  const toggle = page.locator("#play-pause");
-  if ((await toggle.getAttribute("aria-pressed")) === "true") await toggle.click();
-  await expect(toggle).toHaveAttribute("aria-pressed", "false");
+  await pause(page);
   for (let i = 0; i < frames; i++) {
     const before = (await probe(page)).frame;
     await page.locator("#step").click();
