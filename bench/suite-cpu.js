@@ -38,8 +38,9 @@ if (os.platform() !== "linux" || !fs.existsSync("/proc/stat")) usage("it reads /
 // The kind of a process, from its command line.
 function kindOf(commandLine) {
   if (commandLine === "") return "kernel threads";
-  // Chromium starts its helper processes as /proc/self/exe.
-  if (/chrom|^\/proc\/self\/exe/.test(commandLine.split(" ")[0])) {
+  const program = commandLine.split(" ")[0];
+  // Chromium starts its helper processes as /proc/self/exe --type=...
+  if (/chrom/.test(program) || (program === "/proc/self/exe" && /--type=/.test(commandLine))) {
     const type = /--type=([\w-]+)/.exec(commandLine)?.[1] ?? "browser";
     const service = /--utility-sub-type=[\w.]*?(\w+)(?:\s|$)/.exec(commandLine)?.[1];
     return `Chromium ${type}${service ? ` (${service})` : ""}`;
