@@ -179,14 +179,21 @@ test("a missing SWF fails with a message naming the file", async ({ page }) => {
   expect(ready.error).toContain("404");
 });
 
-// Pages of one worker share a browser profile (helpers.js): what one test's page stores must not
-// reach the next test's page. Serial: the second test runs after the first, in the same worker.
-test.describe.serial("a test's page starts without what the test before stored", () => {
-  test("a page stores a cookie, localStorage, IndexedDB and Cache Storage", async ({ page }) => {
+// Pages of one worker share a browser profile and a tab (helpers.js): what one test's page stores,
+// and what the test does to the tab, must not reach the next test's page. Serial: the second test
+// runs after the first, in the same worker.
+const heardByTheFirstTest = [];
+test.describe.serial("a test's page starts without what the test before stored or did", () => {
+  test("the harness page gets the display's animation frames", async ({ harness }) => {
+    expect(await harnessFramesInASecond(harness), "animation frames in 1 s").toBeGreaterThanOrEqual(MIN_FRONT_FRAMES);
+  });
+
+  test("a page stores a cookie, localStorage, sessionStorage, IndexedDB and Cache Storage; the test routes, listens and points", async ({ page }) => {
     await page.goto("/web/index.html");
     const stored = await page.evaluate(async () => {
       document.cookie = "left=behind; max-age=3600";
       localStorage.setItem("left", "behind");
+      sessionStorage.setItem("left", "behind");
       await new Promise((resolve, reject) => {
         const open = indexedDB.open("left-behind", 1);
         open.onupgradeneeded = () => open.result.createObjectStore("things");
@@ -194,16 +201,56 @@ test.describe.serial("a test's page starts without what the test before stored",
         open.onerror = () => reject(open.error);
       });
       await (await caches.open("left-behind")).put("/left", new Response("behind"));
-      return { cookie: document.cookie, local: localStorage.length, databases: (await indexedDB.databases()).length,
-        caches: (await caches.keys()).length };
+      return { cookie: document.cookie, local: localStorage.length, session: sessionStorage.length,
+        databases: (await indexedDB.databases()).length, caches: (await caches.keys()).length };
     });
-    expect(stored).toEqual({ cookie: "left=behind", local: 1, databases: 1, caches: 1 });
+    expect(stored).toEqual({ cookie: "left=behind", local: 1, session: 1, databases: 1, caches: 1 });
+    page.on("console", (message) => heardByTheFirstTest.push(message.text()));
+    await page.route("**/web/index.html", (route) => route.fulfill({ contentType: "text/html", body: "routed" }));
+    await page.goto("/web/index.html");
+    await expect(page.locator("body")).toHaveText("routed");
+    await page.mouse.move(300, 200);
   });
 
   test("the next test's page finds none of it", async ({ page }) => {
     await page.goto("/web/index.html");
-    const found = await page.evaluate(async () => ({ cookie: document.cookie, local: localStorage.length,
-      databases: (await indexedDB.databases()).map((database) => database.name), caches: await caches.keys() }));
-    expect(found).toEqual({ cookie: "", local: 0, databases: [], caches: [] });
+    await expect(page.locator("#catalogue tr[data-example]").first(), "the index itself, not the first test's route").toBeVisible();
+    const found = await page.evaluate(async () => {
+      console.log("heard only by this test");
+      return { cookie: document.cookie, local: localStorage.length, session: sessionStorage.length,
+        databases: (await indexedDB.databases()).map((database) => database.name), caches: await caches.keys(),
+        history: history.length, hovered: document.querySelectorAll(":hover").length };
+    });
+    // A new tab's history holds about:blank and the page; nothing is under a pointer that has not moved.
+    expect(found).toEqual({ cookie: "", local: 0, session: 0, databases: [], caches: [], history: 2, hovered: 0 });
+    expect(heardByTheFirstTest, "console messages heard by the first test's listener").toEqual([]);
+    // The pointer starts from the tab's top-left corner, as in a new tab: a move in two steps to (10, 10) passes (5, 5).
+    await page.evaluate(() => { window.moves = []; addEventListener("mousemove", (event) => window.moves.push([event.clientX, event.clientY])); });
+    await page.mouse.move(10, 10, { steps: 2 });
+    expect(await page.evaluate(() => window.moves)).toEqual([[5, 5], [10, 10]]);
+  });
+
+  // Chromium gives a tab that is not in front an animation frame a second or less, so each test
+  // brings the tab it uses to the front: here the harness, opened before the tests' pages above.
+  test("the harness page, used after a test's page, gets the display's animation frames", async ({ harness }) => {
+    expect(await harnessFramesInASecond(harness), "animation frames in 1 s").toBeGreaterThanOrEqual(MIN_FRONT_FRAMES);
   });
 });
+
+// A third of a 60 Hz display's frames, for a loaded machine; a tab not in front gets 10 or fewer.
+const MIN_FRONT_FRAMES = 20;
+
+// The real animation frames the harness page gets in a second, its clock playing a movie.
+async function harnessFramesInASecond(harness) {
+  await openInHarness(harness, "/swf/ch14_01.swf");
+  return harness.page.evaluate(async () => {
+    const { clock } = window.harness;
+    let count = 0;
+    const stop = clock.afterEachFrame(() => count++);
+    clock.play();
+    await new Promise((resolve) => setTimeout(resolve, 1000));
+    clock.pause();
+    stop();
+    return count;
+  });
+}

@@ -55,11 +55,14 @@ export async function openMovie(page, swfUrl, options = {}) {
 // Every page of a worker opens in one Chromium profile kept on disk for the worker's life (the
 // `profile` fixture), not in a fresh in-memory context per test: the browser's disk cache then keeps
 // Ruffle's 14 MB wasm between pages and only revalidates it (a fresh context's memory cache takes
-// no entry that large), which makes a page load about a third cheaper. What a page could leave for
-// the next test is removed when its test ends: cookies, permissions, and the storage of every
-// origin it visited (localStorage, IndexedDB, Cache Storage, service workers); harness.spec.js
-// checks that none of it reaches the next test.
-//   test("...", async ({ page }) => ...)      a fresh page, the project's viewport or test.use's
+// no entry that large), which makes a page load about a third cheaper. The tests' pages open in one
+// tab of that profile (the `tab` fixture), navigated from test to test as a reader's tab is: a new
+// tab for each test cost a renderer process and Playwright's set-up of a page, about 0.6 s of CPU
+// a load. What a test could leave for the next is removed when it ends: its routes and listeners,
+// its page (the tab goes to about:blank), the tab's history, the pointer, cookies, permissions,
+// and the storage of every origin it visited (localStorage, sessionStorage, IndexedDB, Cache
+// Storage, service workers); harness.spec.js checks that none of it reaches the next test.
+//   test("...", async ({ page }) => ...)      a page as a new tab has it, the project's viewport or test.use's
 //
 // One harness page per worker for the tests that need a fresh movie, not a fresh page:
 // harness.open() removes the movie before and starts the next as a fresh page would (the clock
@@ -82,19 +85,33 @@ export const test = base.extend({
     },
     { scope: "worker" },
   ],
-  page: async ({ profile, viewport }, use) => {
-    const page = await profile.newPage();
+  // The worker's tab for the tests' pages (replaced when a test leaves it in a state it cannot undo).
+  // Each test brings its tab to the front: Chromium gives the other tabs of its window an animation
+  // frame a second or less (measured: 1 to 10 against 60 in front).
+  tab: [
+    async ({ profile }, use) => {
+      const tab = await openTab(profile);
+      await use(tab);
+      await tab.page.close();
+    },
+    { scope: "worker" },
+  ],
+  page: async ({ tab, profile, viewport }, use) => {
+    const { page } = tab;
+    await page.bringToFront();
     if (viewport) await page.setViewportSize(viewport);
+    const listeners = listenersOf(page);
     const origins = new Set();
     page.on("framenavigated", (frame) => {
       const { origin } = new URL(frame.url());
       if (origin.startsWith("http")) origins.add(origin);
     });
     await use(page);
-    await forgetSiteData(profile, page, origins);
-    await page.close();
+    const left = await leaveTab(tab, listeners);
+    await forgetSiteData(profile, tab.session, origins);
+    if (!left) Object.assign(tab, await openTab(profile, page));
   },
-  harness: [
+  harnessTab: [
     async ({ profile }, use) => {
       const page = await profile.newPage();
       const errors = collectConsoleErrors(page);
@@ -104,12 +121,47 @@ export const test = base.extend({
     },
     { scope: "worker" },
   ],
+  harness: async ({ harnessTab }, use) => {
+    await harnessTab.page.bringToFront();
+    await use(harnessTab);
+  },
 });
 
-async function forgetSiteData(profile, page, origins) {
-  const session = await profile.newCDPSession(page);
+async function openTab(profile, replaced) {
+  await replaced?.close();
+  const page = await profile.newPage();
+  return { page, session: await profile.newCDPSession(page) };
+}
+
+// Every listener the page has now, by event.
+function listenersOf(page) {
+  return new Map(page.eventNames().map((event) => [event, new Set(page.listeners(event))]));
+}
+
+// Undoes what a test did to the worker's tab: its routes, its page (the tab goes to about:blank, so
+// nothing of it runs on into the next test), the listeners it added, the tab's history, and the
+// pointer (put at the tab's top-left corner, where no page has a player). False when the tab does
+// not navigate: it is then replaced.
+async function leaveTab({ page, session }, listenersBefore) {
+  await page.unrouteAll({ behavior: "ignoreErrors" });
+  try {
+    await page.goto("about:blank");
+  } catch {
+    return false;
+  }
+  for (const event of page.eventNames()) {
+    const before = listenersBefore.get(event) ?? new Set();
+    for (const listener of page.listeners(event)) if (!before.has(listener)) page.off(event, listener);
+  }
+  await session.send("Page.resetNavigationHistory");
+  await page.mouse.move(0, 0);
+  return true;
+}
+
+// The storage of every origin the test's page visited (local_storage takes the tab's sessionStorage
+// with it), and the profile's cookies and permissions.
+async function forgetSiteData(profile, session, origins) {
   for (const origin of origins) await session.send("Storage.clearDataForOrigin", { origin, storageTypes: SITE_DATA });
-  await session.detach();
   await profile.clearCookies();
   await profile.clearPermissions();
 }
