@@ -178,9 +178,13 @@ export async function openInHarness(harness, swfUrl, options = {}) {
 
 // Moves the pointer to each stage point in turn (from the page's script, web/lib/pointer.js) and
 // steps one frame after each, all in the page; returns every frame's snapshot. from: the frame
-// the movie holds now.
-export function stepAlong(page, from, points) {
-  return page.evaluate(({ from, points, origin }) => {
+// the movie holds now. The snapshots come back as one JSON text: Playwright hands a value over
+// number by number, each checked on its way, which for a path of 720 frames cost more than the
+// stepping (examples.spec.js took 71 s of CPU that way, 53 s this way). JSON has no -0, NaN or
+// Infinity: those travel as {"$number": "-0"} and come back as the numbers they were.
+export async function stepAlong(page, from, points) {
+  const numbers = (key, value) => (value?.$number === undefined ? value : Number(value.$number));
+  return JSON.parse(await page.evaluate(({ from, points, origin }) => {
     const { movie, pointer } = window.harness;
     const snapshots = [];
     let frame = from;
@@ -190,8 +194,10 @@ export function stepAlong(page, from, points) {
       frame = snapshot.frame;
       snapshots.push(snapshot);
     }
-    return snapshots;
-  }, { from, points: points.map(({ x, y }) => ({ x, y })), origin: PLAYER_ORIGIN });
+    const exact = (key, value) => (typeof value === "number" && (!Number.isFinite(value) || Object.is(value, -0))
+      ? { $number: Object.is(value, -0) ? "-0" : String(value) } : value);
+    return JSON.stringify(snapshots, exact);
+  }, { from, points: points.map(({ x, y }) => ({ x, y })), origin: PLAYER_ORIGIN }), numbers);
 }
 
 export function readProbe(page) {
