@@ -237,7 +237,7 @@ for (const [name, className] of [...BOOK, ...EXERCISES]) {
 
 // ---------- transport ----------
 
-test("pause holds the movie, step advances exactly one frame, play resumes, restart starts over", async ({ page }) => {
+test("pause holds the movie, step advances exactly one frame, play resumes, restart starts over; space and → do the same", async ({ page }) => {
   const problems = watchProblems(page);
   await openExample(page, "ch14_07");
   await pointAt(page, 420, 120);
@@ -265,19 +265,14 @@ test("pause holds the movie, step advances exactly one frame, play resumes, rest
   await page.locator("#restart").click();
   await stageState(page, "ready");
   expect(await frameCount(page)).toBeLessThan(beforeRestart);
-  expect(problems).toEqual([]);
-});
 
-test("the keyboard drives the transport: space pauses, → steps one frame", async ({ page }) => {
-  const problems = watchProblems(page);
-  page.on("pageerror", (error) => console.log("PAGEERROR", error.message));
-  await openExample(page, "ch14_03");
+  // The keyboard, once the page (not a control) has the focus: space pauses, → steps one frame.
   await page.locator("h1").click();
   await page.keyboard.press(" ");
   await expect(page.locator("#play-pause")).toHaveAttribute("aria-pressed", "false");
-  const held = await frameCount(page);
+  const paused = await frameCount(page);
   await page.keyboard.press("ArrowRight");
-  await expect(page.locator("#frame-counter")).toHaveText(`frame ${held + 1}`);
+  await expect(page.locator("#frame-counter")).toHaveText(`frame ${paused + 1}`);
   expect(problems).toEqual([]);
 });
 
@@ -353,9 +348,10 @@ async function applyParams(page, values) {
   await stageState(page, "ready");
 }
 
-test("segLength reaches ch14_07 through FlashVars: position() puts the pivots that far apart", async ({ page }) => {
+test("segLength and numSegments reach ch14_07 through FlashVars: pivots that far apart, that many segments", async ({ page }) => {
   const problems = watchProblems(page);
   await openExample(page, "ch14_07");
+  expect((await probe(page)).segments).toHaveLength(2);
   await applyParams(page, { segLength: 40 });
   await expect(page).toHaveURL(/segLength=40/);
   await pointAt(page, 470, 60);
@@ -373,18 +369,14 @@ test("segLength reaches ch14_07 through FlashVars: position() puts the pivots th
   await step(page, 4);
   const book = await probe(page);
   expect(Math.abs(distance(book.segments[0], book.segments[1]) - 60)).toBeLessThan(0.15);
-  expect(problems).toEqual([]);
-});
 
-test("numSegments reaches ch14_07 through FlashVars: the arm gets that many segments", async ({ page }) => {
-  await openExample(page, "ch14_07");
-  expect((await probe(page)).segments).toHaveLength(2);
   await applyParams(page, { numSegments: 4 });
   await expect(page).toHaveURL(/numSegments=4/);
   await pause(page);
   await step(page, 2);
   expect((await probe(page)).segments).toHaveLength(4);
   await expect(page.locator("table.segments tbody tr")).toHaveCount(4);
+  expect(problems).toEqual([]);
 });
 
 // The book's 50 is read in ch14_05's own test above.

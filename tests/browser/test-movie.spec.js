@@ -105,11 +105,13 @@ test("a broken line: the alert shows MTASC's line for it, the editor marks it, t
   expect(problems).toEqual([]);
 });
 
-test("trace() appears in Output, which each Test Movie clears", async ({ page }) => {
+test("trace() appears in Output; Book's code puts the listing back, and its Test Movie serves swf/ch14_07.swf byte for byte and clears Output", async ({ page }) => {
   const problems = watchProblems(page);
   await openExample(page, "ch14_07");
   await expect(page.getByRole("region", { name: "Output" })).toBeVisible();
   await typeAtEndOf(page, "IkProbe.watch(mc);", '\ntrace("reaching with " + mc.numSegments + " segments");');
+  await typeAtEndOf(page, BOOK_SEG_LENGTH, "80;", { erase: 3 });
+  await expect(page.locator("#edited-marker")).toBeVisible();
   await pressTestMovie(page);
   await testOutcome(page, "playing");
   const output = page.getByRole("region", { name: "Output" });
@@ -117,24 +119,17 @@ test("trace() appears in Output, which each Test Movie clears", async ({ page })
   expect((await output.locator("pre").textContent()).trim().split("\n")).toEqual(["reaching with 2 segments"]);
 
   await page.getByRole("button", { name: "Book's code" }).click();
-  await pressTestMovie(page);
-  await testOutcome(page, "playing");
-  await expect(output).not.toContainText("reaching with");
-  expect(problems).toEqual([]);
-});
-
-test("Book's code and Test Movie: the SWF served back is byte-identical to swf/ch14_07.swf", async ({ page }) => {
-  await openExample(page, "ch14_07");
-  await typeAtEndOf(page, BOOK_SEG_LENGTH, "80;", { erase: 3 });
-  await expect(page.locator("#edited-marker")).toBeVisible();
-  await page.getByRole("button", { name: "Book's code" }).click();
   await expect(page.locator("#edited-marker")).toBeHidden();
   await expect(editorLine(page, BOOK_SEG_LENGTH)).toHaveCount(1);
+  await expect(editorLine(page, "var segLength:Number = 80;")).toHaveCount(0);
+  await expect(editorLine(page, "reaching with")).toHaveCount(0);
   const served = await testMovieSwf(page, "ch14_07");
   const committed = readFileSync(join(ROOT, "swf", "ch14_07.swf"));
   expect(served.length).toBe(committed.length);
-  expect(served.equals(committed)).toBe(true);
+  expect(served.equals(committed), "Test Movie's SWF is swf/ch14_07.swf").toBe(true);
   await expect(page.locator("#test-status")).toContainText(`${(committed.length / 1024).toFixed(1)} KB SWF`);
+  await expect(output).not.toContainText("reaching with");
+  expect(problems).toEqual([]);
 });
 
 test("the edit is still there after a reload, marked edited, with its changes against the book", async ({ page }) => {
