@@ -180,10 +180,11 @@ test("a missing SWF fails with a message naming the file", async ({ page }) => {
 });
 
 // Pages of one worker share a browser profile and a tab (helpers.js): what one test's page stores,
-// and what the test does to the tab, must not reach the next test's page. Serial: the second test
-// runs after the first, in the same worker.
+// and what the test does to the tab, must not reach the next test's page; and the tab a test uses,
+// its page's or the harness's, is the one in front. Serial: the tests run in this order, in one
+// worker, the harness opened before the tests' pages and brought back in front after them.
 const heardByTheFirstTest = [];
-test.describe.serial("a test's page starts without what the test before stored or did", () => {
+test.describe.serial("a test's tab starts without what the test before stored or did, and in front", () => {
   test("the harness page gets the display's animation frames", async ({ harness }) => {
     expect(await harnessFramesInASecond(harness), "animation frames in 1 s").toBeGreaterThanOrEqual(MIN_FRONT_FRAMES);
   });
@@ -230,8 +231,7 @@ test.describe.serial("a test's page starts without what the test before stored o
     expect(await page.evaluate(() => window.moves)).toEqual([[5, 5], [10, 10]]);
   });
 
-  // Chromium gives a tab that is not in front an animation frame a second or less, so each test
-  // brings the tab it uses to the front: here the harness, opened before the tests' pages above.
+  // Chromium gives a tab that is not in front an animation frame a second or less.
   test("the harness page, used after a test's page, gets the display's animation frames", async ({ harness }) => {
     expect(await harnessFramesInASecond(harness), "animation frames in 1 s").toBeGreaterThanOrEqual(MIN_FRONT_FRAMES);
   });
