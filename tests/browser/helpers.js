@@ -109,7 +109,10 @@ export const test = base.extend({
     await use(page);
     const left = await leaveTab(tab, listeners);
     await forgetSiteData(profile, tab.session, origins);
-    if (!left) Object.assign(tab, await openTab(profile, page));
+    if (!left) {
+      await page.close();
+      Object.assign(tab, await openTab(profile));
+    }
   },
   harnessTab: [
     async ({ profile }, use) => {
@@ -127,8 +130,7 @@ export const test = base.extend({
   },
 });
 
-async function openTab(profile, replaced) {
-  await replaced?.close();
+async function openTab(profile) {
   const page = await profile.newPage();
   return { page, session: await profile.newCDPSession(page) };
 }
