@@ -22,6 +22,7 @@
 // - Only requests whose Host is a loopback name with this server's port (127.0.0.1, localhost,
 //   [::1]); others get 403, so a page elsewhere cannot reach it by rebinding its DNS name.
 // - GET and HEAD of what the pages need (PUBLIC below); no dotfiles; 405 for other methods.
+//   "/", "/index.html", "/web" and "/web/" redirect to the index, /web/index.html; a 404 names it.
 // - GET /test-movie: {"testMovie": true}, so a page knows it can compile (a plain static server of
 //   the same files answers 404 there).
 // - POST /test-movie/<example name> with the class's text as the body: compiled by web/server/compile.js;
@@ -53,6 +54,7 @@ const LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]"];
 const LOOPBACK_ADDRESSES = ["127.0.0.1", "::1", "localhost"];
 export const MAX_SOURCE_BYTES = 256 * 1024;
 const TEST_MOVIE = "/test-movie";
+const FRONT_PAGE_ALIASES = ["/", "/index.html", "/web", "/web/"];
 
 // What the pages load: their own files, the movies, the example sources, and the npm packages.
 // The server's own code (this file and web/server/) is not among them.
@@ -193,7 +195,7 @@ function makeHandler({ root, swfDir, port, compile }) {
   const servePackages = sirv(root, { dev: true, etag: true, dotfiles: false });
   const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false, dotfiles: false }) : null;
   const testMovie = createTestMovie({ root, ...compile });
-  const notFound = (res, pathname) => answer(res, 404, `Not found: ${pathname}`);
+  const notFound = (res, pathname) => answer(res, 404, `Not found: ${pathname}\nThe teach-along pages start at /web/index.html.`);
 
   return (req, res) => {
     if (!hostAllowed(req.headers.host, port())) {
@@ -220,8 +222,8 @@ function makeHandler({ root, swfDir, port, compile }) {
       answer(res, 405, `Method ${req.method} not allowed: this server only serves files (GET, HEAD)`, { Allow: "GET, HEAD" });
       return;
     }
-    // The teach-along index is the front page.
-    if (pathname === "/" || pathname === "/index.html") {
+    // The teach-along index is the front page, also for a URL cut back to its folder.
+    if (FRONT_PAGE_ALIASES.includes(pathname)) {
       res.writeHead(302, { Location: "/web/index.html" });
       res.end();
       return;

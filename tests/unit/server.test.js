@@ -163,6 +163,16 @@ test("the pages' files are served; dotfiles, the server's own code and the rest 
     const res = await request(server, { path });
     assert.equal(res.status, 404, `${path}: expected 404, got ${res.status}`);
     assert.doesNotMatch(res.text, /\[core\]|repositoryformatversion/, `${path} leaked git's config`);
+    assert.match(res.text, /The teach-along pages start at \/web\/index\.html\./, `${path}: the 404 names the front page`);
+  }
+});
+
+test("the front page answers at /, /index.html and the pages' folder, /web and /web/", async () => {
+  const server = await serve();
+  for (const path of ["/", "/index.html", "/web", "/web/", "/web/?name=ch14_07"]) {
+    const res = await request(server, { path });
+    assert.equal(res.status, 302, `${path}: expected 302, got ${res.status}`);
+    assert.equal(res.headers.location, "/web/index.html", `${path}: redirected to ${res.headers.location}`);
   }
 });
 
