@@ -36,7 +36,7 @@ export default defineConfig({
   workers: WORKERS,
   fullyParallel: true,
   timeout: 120_000,
-  reporter: process.env.CI ? [["list"]] : [["list"]],
+  reporter: "list",
   snapshotPathTemplate: "{testDir}/__screenshots__/{arg}{ext}",
   expect: {
     toHaveScreenshot: { maxDiffPixelRatio: 0.01, animations: "allow" },
