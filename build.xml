@@ -274,7 +274,18 @@
 
   <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep
        about a core busy or less, so they run at once; then the browser suite, which keeps both busy. -->
-  <target name="test" depends="check-swf,npm,chromium"
+  <!-- The browser suite's settings (WORKERS, PW_PORT) are checked by its config: loaded here, first,
+       a wrong one is told before the minutes the other parts take. -->
+  <target name="browser-settings" depends="npm">
+    <exec executable="node" failonerror="false" resultproperty="browser.settings.rc" errorproperty="browser.settings.problem">
+      <arg value="--input-type=module"/><arg value="-e"/><arg value="await import('./playwright.config.js')"/>
+    </exec>
+    <fail message="${browser.settings.problem}">
+      <condition><not><equals arg1="${browser.settings.rc}" arg2="0"/></not></condition>
+    </fail>
+  </target>
+
+  <target name="test" depends="browser-settings,check-swf,chromium"
           description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite (WORKERS=1: one browser)">
     <delete dir="${test.logs}"/>
     <mkdir dir="${test.logs}"/>

@@ -11,8 +11,19 @@ import path from "node:path";
 import { defineConfig } from "@playwright/test";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
-const PORT = Number(process.env.PW_PORT || 47331);
-const WORKERS = Number(process.env.WORKERS || 2);
+
+// A whole number from the environment within bounds, or one line saying what is wrong (exit 2).
+function wholeNumberFrom(name, fallback, min, max) {
+  const text = process.env[name];
+  if (text === undefined || text === "") return fallback;
+  const value = Number(text);
+  if (Number.isInteger(value) && value >= min && value <= max) return value;
+  console.error(`playwright.config.js: ${name} must be a whole number from ${min} to ${max}, not ${JSON.stringify(text)}`);
+  process.exit(2);
+}
+
+const PORT = wholeNumberFrom("PW_PORT", 47331, 1024, 65535);
+const WORKERS = wholeNumberFrom("WORKERS", 2, 1, 16);
 const swfDir = path.resolve(process.env.SWF_DIR || "swf");
 
 // Flags Chromium needs to run as root here without reaching for the network.

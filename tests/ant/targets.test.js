@@ -178,13 +178,27 @@ test("from a clone without node_modules: clean, build, play and test each set up
   assertNoStackTrace(result.output, "ant test");
   assert.equal(result.status, 0, result.output);
   assert.deepEqual(calls().filter((line) => !line.startsWith("cargo metadata")), [
-    "cargo build --release --locked -p as2c -p fla2swf",
     "npm ci --no-audit --no-fund",
+    "cargo build --release --locked -p as2c -p fla2swf",
     "cargo test --release --locked --workspace",
     "npx playwright test",
   ]);
   assert.match(result.output, /swf\/ is current/);
   assert.match(result.output, /# pass [1-9]/, "the unit tests ran");
+});
+
+test("a WORKERS or PW_PORT the browser suite cannot take: ant test says so in one line, before any part runs", { skip }, () => {
+  for (const [name, value, bounds] of [
+    ["WORKERS", "abc", "1 to 16"], ["WORKERS", "0", "1 to 16"], ["WORKERS", "1e9", "1 to 16"], ["PW_PORT", "80", "1024 to 65535"],
+  ]) {
+    const started = Date.now();
+    const { status, output } = run("ant", ["test"], { env: { [name]: value } });
+    assertNoStackTrace(output, `${name}=${value} ant test`);
+    assert.notEqual(status, 0);
+    assert.equal(failureLine(output), `playwright.config.js: ${name} must be a whole number from ${bounds}, not ${JSON.stringify(value)}`);
+    assert.doesNotMatch(output, /check-swf:|Running side by side/, `${name}=${value}: a part of the suite ran first`);
+    console.log(`${name}=${value}: told in ${Date.now() - started} ms`);
+  }
 });
 
 test("without cargo and without built tools, ant build says in one line what to run", { skip }, () => {
