@@ -39,6 +39,7 @@
 // load (no-cache), so a browser keeps Ruffle's 14 MB wasm and asks only whether it changed. ".wasm"
 // gets application/wasm so Ruffle can stream-compile it.
 
+import fs from "node:fs";
 import http from "node:http";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -249,12 +250,20 @@ export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = 
   }
   const resolvedRoot = path.resolve(root);
   const resolvedSwfDir = swfDir ? path.resolve(resolvedRoot, swfDir) : null;
+  // A root or SWF folder that is not there would serve nothing but 404s: said now, not page by page.
+  const isDirectory = (dir) => fs.statSync(dir, { throwIfNoEntry: false })?.isDirectory() ?? false;
+  if (!fs.existsSync(path.join(resolvedRoot, "web", "index.html"))) {
+    return Promise.reject(new Error(`the root ${resolvedRoot} has no web/index.html: it is not a checkout of this project`));
+  }
+  if (resolvedSwfDir && !isDirectory(resolvedSwfDir)) {
+    return Promise.reject(new Error(`the SWF folder ${resolvedSwfDir} is not a directory`));
+  }
   let actualPort = port;
   const server = http.createServer(makeHandler({ root: resolvedRoot, swfDir: resolvedSwfDir, port: () => actualPort, compile }));
   return new Promise((resolve, reject) => {
-    server.once("error", reject);
+    server.once("error", (error) => reject(new Error(`cannot listen on port ${port}: ${error.message}`)));
     server.listen(port, host, () => {
-      server.off("error", reject);
+      server.removeAllListeners("error");
       actualPort = server.address().port;
       const close = () =>
         new Promise((done) => {
@@ -303,7 +312,7 @@ async function main() {
   try {
     server = await startServer(options);
   } catch (error) {
-    console.error(`web/server.js: cannot listen on port ${options.port}: ${error.message}`);
+    console.error(`web/server.js: ${error.message}`);
     process.exit(1);
   }
   console.log(`Serving ${server.root} at ${server.url}`);

@@ -7,7 +7,7 @@
 // directory, and skipped, saying why, when they are not built (./ch14 test builds them first).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
+import { execFileSync, spawnSync } from "node:child_process";
 import { createHash } from "node:crypto";
 import { chmodSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from "node:fs";
 import http from "node:http";
@@ -133,6 +133,21 @@ test("only a loopback Host with the server's port is answered; any other Host ge
 
 test("the server refuses to listen anywhere but on loopback", async () => {
   await assert.rejects(startServer({ port: 0, host: "0.0.0.0" }), /loopback address only/);
+});
+
+test("a root that is not this project, a SWF folder that is not there or a port taken: one line, before serving", async () => {
+  await assert.rejects(startServer({ port: 0, root: scratch }),
+    { message: `the root ${scratch} has no web/index.html: it is not a checkout of this project` });
+  const missing = join(scratch, "no-such-swf");
+  await assert.rejects(startServer({ port: 0, swfDir: missing }), { message: `the SWF folder ${missing} is not a directory` });
+  const file = join(ROOT, "README.md");
+  await assert.rejects(startServer({ port: 0, swfDir: file }), { message: `the SWF folder ${file} is not a directory` });
+  const taken = await serve();
+  await assert.rejects(startServer({ port: taken.port }), /^Error: cannot listen on port \d+: listen EADDRINUSE/);
+  // The command line says the same, in one line, and exits non-zero.
+  const cli = spawnSync(process.execPath, [join(ROOT, "web", "server.js"), "--port", "0", "--swf-dir", missing], { encoding: "utf8", timeout: 10_000 });
+  assert.equal(cli.status, 1);
+  assert.equal(cli.stderr, `web/server.js: the SWF folder ${missing} is not a directory\n`);
 });
 
 test("Test Movie answers only the page's own Origin", async () => {
