@@ -40,14 +40,27 @@ const PROGRESS_EVERY = 10000;
 const LOAD_ATTEMPTS = 4;
 const PLAYER = { width: 55, height: 40 };
 
-const { values: args } = parseArgs({
-  options: {
-    "model-frames": { type: "string", default: "1000000" },
-    "ruffle-frames": { type: "string", default: "100000" },
-    only: { type: "string" },
-    "swf-dir": { type: "string", default: "swf" },
-  },
-});
+const USAGE = "usage: node bench/soak.js [--model-frames 1000000] [--ruffle-frames 100000] [--only NAME] [--swf-dir swf]\n" +
+  `  NAME: one of ${MOVIES.join(", ")}; ./ch14 soak passes these on`;
+let args;
+try {
+  ({ values: args } = parseArgs({
+    options: {
+      "model-frames": { type: "string", default: "1000000" },
+      "ruffle-frames": { type: "string", default: "100000" },
+      only: { type: "string" },
+      "swf-dir": { type: "string", default: "swf" },
+      help: { type: "boolean", short: "h" },
+    },
+  }));
+} catch (error) {
+  console.error(`soak: ${error.message}\n${USAGE}`);
+  process.exit(2);
+}
+if (args.help) {
+  console.log(USAGE);
+  process.exit(0);
+}
 const modelFrames = Number(args["model-frames"]);
 const ruffleFrames = Number(args["ruffle-frames"]);
 const movies = args.only ? [args.only] : MOVIES;

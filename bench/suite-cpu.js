@@ -20,16 +20,22 @@ const SAMPLE_MS = 250;
 const TICKS_PER_SECOND = 100; // USER_HZ, 100 on Linux
 const ZYGOTE = "Chromium zygote";
 
+const USAGE = "usage: node bench/suite-cpu.js [--runs N] [-- <playwright test arguments>]";
+
 function usage(problem) {
-  console.error(`bench/suite-cpu.js: ${problem}\nusage: node bench/suite-cpu.js [--runs N] [-- <playwright test arguments>]`);
+  console.error(`bench/suite-cpu.js: ${problem}\n${USAGE}`);
   process.exit(2);
 }
 
 let options;
 try {
-  options = parseArgs({ options: { runs: { type: "string", default: "1" } }, allowPositionals: true });
+  options = parseArgs({ options: { runs: { type: "string", default: "1" }, help: { type: "boolean", short: "h" } }, allowPositionals: true });
 } catch (error) {
   usage(error.message);
+}
+if (options.values.help) {
+  console.log(USAGE);
+  process.exit(0);
 }
 const runs = Number(options.values.runs);
 if (!Number.isInteger(runs) || runs < 1 || runs > 20) usage(`--runs must be a whole number from 1 to 20, not ${options.values.runs}`);
