@@ -272,8 +272,6 @@
     </sequential>
   </macrodef>
 
-  <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep
-       about a core busy or less, so they run at once; then the browser suite, which keeps both busy. -->
   <!-- The browser suite's settings (WORKERS, PW_PORT) are checked by its config: loaded here, first,
        a wrong one is told before the minutes the other parts take. -->
   <target name="browser-settings" depends="npm">
@@ -285,6 +283,8 @@
     </fail>
   </target>
 
+  <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep
+       about a core busy or less, so they run at once; then the browser suite, which keeps both busy. -->
   <target name="test" depends="browser-settings,check-swf,chromium"
           description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite (WORKERS=1: one browser)">
     <delete dir="${test.logs}"/>

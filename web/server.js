@@ -261,9 +261,10 @@ export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = 
   let actualPort = port;
   const server = http.createServer(makeHandler({ root: resolvedRoot, swfDir: resolvedSwfDir, port: () => actualPort, compile }));
   return new Promise((resolve, reject) => {
-    server.once("error", (error) => reject(new Error(`cannot listen on port ${port}: ${error.message}`)));
+    const failed = (error) => reject(new Error(`cannot listen on port ${port}: ${error.message}`));
+    server.once("error", failed);
     server.listen(port, host, () => {
-      server.removeAllListeners("error");
+      server.off("error", failed);
       actualPort = server.address().port;
       const close = () =>
         new Promise((done) => {
