@@ -13,6 +13,7 @@ import { spawn, spawnSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
+import { assertNoStackTrace } from "../stack-trace.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const INSIDE = "CH14_INSIDE_ANT_TEST";
@@ -23,8 +24,6 @@ const skip = process.env[INSIDE] ? "this is the clone's own ant test"
   : !onPath("cargo") ? "cargo is not installed"
   : false;
 
-// A Java or Node stack trace: "\tat org.apache..." or "    at file:///...:12:3".
-const STACK_TRACE = /^\s+at \S+.*(\(.*\)|:\d+:\d+)$|^Exception in thread|^\S+Exception: /m;
 
 let work;
 let seed;
@@ -39,11 +38,6 @@ function run(command, args, { cwd = ROOT, env = {}, path: pathDirs } = {}) {
   const result = spawnSync(command, args, { cwd, env: fullEnv, encoding: "utf8", timeout: 600_000 });
   const output = `${result.stdout}${result.stderr}`;
   return { status: result.status, output };
-}
-
-function assertNoStackTrace(output, what) {
-  const trace = STACK_TRACE.exec(output);
-  assert.equal(trace, null, `${what} printed a stack trace:\n${output}`);
 }
 
 // The one message of a failed build: the line after "BUILD FAILED" (build.xml:NN: message).

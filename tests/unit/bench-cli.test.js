@@ -5,9 +5,9 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawnSync } from "node:child_process";
 import { join } from "node:path";
+import { assertNoStackTrace } from "../stack-trace.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
-const STACK_TRACE = /^\s+at \S+.*(\(.*\)|:\d+:\d+)$/m;
 
 function run(script, args) {
   const result = spawnSync(process.execPath, [join(ROOT, "bench", script), ...args], { encoding: "utf8", timeout: 20_000 });
@@ -22,7 +22,7 @@ for (const [script, name] of [["soak.js", "soak"], ["suite-cpu.js", "bench/suite
 
     const unknown = run(script, ["--bogus"]);
     assert.equal(unknown.status, 2);
-    assert.doesNotMatch(unknown.stderr, STACK_TRACE);
+    assertNoStackTrace(unknown.stderr, `bench/${script} --bogus`);
     const [first, second] = unknown.stderr.split("\n");
     assert.match(first, new RegExp(`^${name.replace(/[./]/g, "\\$&")}: Unknown option '--bogus'`));
     assert.match(second, new RegExp(`^usage: node bench/${script.replace(".", "\\.")} `));
