@@ -9,6 +9,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { defineConfig } from "@playwright/test";
+import { wholeNumber } from "./web/server/command-line.js";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
 
@@ -16,8 +17,8 @@ const SYSTEM_CHROMIUM = "/usr/bin/chromium";
 function wholeNumberFrom(name, fallback, min, max) {
   const text = process.env[name];
   if (text === undefined || text === "") return fallback;
-  const value = Number(text);
-  if (Number.isInteger(value) && value >= min && value <= max) return value;
+  const value = wholeNumber(text);
+  if (value >= min && value <= max) return value;
   console.error(`playwright.config.js: ${name} must be a whole number from ${min} to ${max}, not ${JSON.stringify(text)}`);
   process.exit(2);
 }

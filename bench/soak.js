@@ -3,10 +3,7 @@
 // basketball and two_arms_play_catch for many frames, in the model and in
 // Ruffle (stepped with the manual clock, no waiting for real time), checking
 // every frame. A benchmark, not a test: it prints figures, and exits non-zero
-// when a check failed.
-//
-//   node bench/soak.js [--model-frames 1000000] [--ruffle-frames 100000] [--only NAME] [--swf-dir swf]
-//   ./ch14 soak        (the same, with the defaults)
+// when a check failed. `node bench/soak.js --help` gives its options; `./ch14 soak` passes them on.
 //
 // Every frame: no NaN or Infinity anywhere in the reading (and in the model's
 // own variables); every segment's length, pivot to pivot, kept within a twip
@@ -16,7 +13,6 @@
 // (two_arms_play_catch) must stay within DROUGHT_LIMIT. In Ruffle every frame
 // is also held against the model stepped from the previous frame (as the
 // browser tests do), and the exercises' own invariants (tests/browser/exercises.js).
-import { parseArgs } from "node:util";
 import { performance } from "node:perf_hooks";
 import fs from "node:fs";
 import path from "node:path";
@@ -24,6 +20,7 @@ import { fileURLToPath } from "node:url";
 import { EXAMPLES, step } from "../tests/model/ik-model.js";
 import { LENGTH_TOLERANCE, trackerFor } from "../tests/browser/exercises.js";
 import { FrameChecker } from "../tests/browser/compare.js";
+import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const MOVIES = ["ch14_08", "basketball", "two_arms_play_catch"];
@@ -44,14 +41,12 @@ const USAGE = "usage: node bench/soak.js [--model-frames 1000000] [--ruffle-fram
   `  NAME: one of ${MOVIES.join(", ")}; ./ch14 soak passes these on`;
 let args;
 try {
-  ({ values: args } = parseArgs({
-    options: {
-      "model-frames": { type: "string", default: "1000000" },
-      "ruffle-frames": { type: "string", default: "100000" },
-      only: { type: "string" },
-      "swf-dir": { type: "string", default: "swf" },
-      help: { type: "boolean", short: "h" },
-    },
+  ({ values: args } = readCommandLine(process.argv.slice(2), {
+    "model-frames": { type: "string", default: "1000000" },
+    "ruffle-frames": { type: "string", default: "100000" },
+    only: { type: "string" },
+    "swf-dir": { type: "string", default: "swf" },
+    help: { type: "boolean", short: "h" },
   }));
 } catch (error) {
   console.error(`soak: ${error.message}\n${USAGE}`);
@@ -61,8 +56,8 @@ if (args.help) {
   console.log(USAGE);
   process.exit(0);
 }
-const modelFrames = Number(args["model-frames"]);
-const ruffleFrames = Number(args["ruffle-frames"]);
+const modelFrames = wholeNumber(args["model-frames"]);
+const ruffleFrames = wholeNumber(args["ruffle-frames"]);
 const movies = args.only ? [args.only] : MOVIES;
 for (const name of movies) {
   if (!MOVIES.includes(name)) {
@@ -71,7 +66,7 @@ for (const name of movies) {
   }
 }
 for (const [flag, n] of [["--model-frames", modelFrames], ["--ruffle-frames", ruffleFrames]]) {
-  if (!Number.isInteger(n) || n < 0) {
+  if (!(n >= 0)) {
     console.error(`soak: ${flag} takes a whole number of frames, not "${args[flag.slice(2)]}"`);
     process.exit(2);
   }

@@ -3,8 +3,7 @@
 // machine's busy CPU time over it, and the CPU time of each kind of process (Chromium's renderers,
 // browser, GPU and network processes; Playwright's Node processes; the test server). A benchmark,
 // not a test: it prints figures, the median of --runs runs. Linux only (it reads /proc).
-//
-//   node bench/suite-cpu.js [--runs 1] [-- <playwright test arguments>]
+// `node bench/suite-cpu.js --help` gives its usage.
 //
 // A process's CPU time after its last sample is not seen (it ended in between), so the kinds add up
 // to a little less than the machine's busy time; "not attributed" is the rest, other work included.
@@ -13,7 +12,7 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { parseArgs } from "node:util";
+import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const SAMPLE_MS = 250;
@@ -29,7 +28,7 @@ function usage(problem) {
 
 let options;
 try {
-  options = parseArgs({ options: { runs: { type: "string", default: "1" }, help: { type: "boolean", short: "h" } }, allowPositionals: true });
+  options = readCommandLine(process.argv.slice(2), { runs: { type: "string", default: "1" }, help: { type: "boolean", short: "h" } }, { allowPositionals: true });
 } catch (error) {
   usage(error.message);
 }
@@ -37,8 +36,8 @@ if (options.values.help) {
   console.log(USAGE);
   process.exit(0);
 }
-const runs = Number(options.values.runs);
-if (!Number.isInteger(runs) || runs < 1 || runs > 20) usage(`--runs must be a whole number from 1 to 20, not ${options.values.runs}`);
+const runs = wholeNumber(options.values.runs);
+if (!(runs >= 1 && runs <= 20)) usage(`--runs must be a whole number from 1 to 20, not ${JSON.stringify(options.values.runs)}`);
 if (os.platform() !== "linux" || !fs.existsSync("/proc/stat")) usage("it reads /proc, so it runs on Linux only");
 
 // The kind of a process, from its command line.

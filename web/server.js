@@ -43,11 +43,11 @@ import fs from "node:fs";
 import http from "node:http";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { parseArgs as parseCommandLine } from "node:util";
 import sirv from "sirv";
 import { findExample } from "./examples.js";
 import { PAGE_PACKAGES } from "./server/vendor.js";
 import { findTools } from "./server/cargo-tools.js";
+import { readCommandLine, wholeNumber } from "./server/command-line.js";
 import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -281,18 +281,13 @@ export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = 
 const USAGE = "usage: node web/server.js [--port N] [--root DIR] [--swf-dir DIR]";
 
 function parseArgs(argv) {
-  const { values } = parseCommandLine({
-    args: argv,
-    options: { port: { type: "string" }, root: { type: "string" }, "swf-dir": { type: "string" } },
-    strict: true,
-    allowPositionals: false,
-  });
+  const { values } = readCommandLine(argv, { port: { type: "string" }, root: { type: "string" }, "swf-dir": { type: "string" } });
   const options = {};
   if (values.root !== undefined) options.root = values.root;
   if (values["swf-dir"] !== undefined) options.swfDir = values["swf-dir"];
   if (values.port !== undefined) {
-    const port = Number(values.port);
-    if (!Number.isInteger(port) || port < 0 || port > 65535) {
+    const port = wholeNumber(values.port);
+    if (!(port >= 0) || port > 65535 || port > 65535) {
       throw new Error(`--port needs a number from 0 to 65535, got ${JSON.stringify(values.port)}`);
     }
     options.port = port;
