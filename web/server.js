@@ -37,7 +37,10 @@
 // The project's own files are served uncached (sirv dev mode) because SWFs are rebuilt while a page
 // is open. The npm packages change only with npm ci: they carry an ETag and are revalidated on every
 // load (no-cache), so a browser keeps Ruffle's 14 MB wasm and asks only whether it changed. ".wasm"
-// gets application/wasm so Ruffle can stream-compile it.
+// gets application/wasm so Ruffle can stream-compile it. A page's entry module (web/app/*-page.js)
+// comes as one module with all it imports inlined, built again when one of its files has changed
+// and revalidated by an ETag of its text (web/server/bundle.js); a plain static server serves the
+// same modules one by one.
 
 import fs from "node:fs";
 import http from "node:http";
@@ -48,6 +51,7 @@ import { findExample } from "./examples.js";
 import { PAGE_PACKAGES } from "./server/vendor.js";
 import { findTools } from "./server/cargo-tools.js";
 import { readCommandLine, wholeNumber } from "./server/command-line.js";
+import { createBundler } from "./server/bundle.js";
 import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -196,6 +200,7 @@ function makeHandler({ root, swfDir, port, compile }) {
   const servePackages = sirv(root, { dev: true, etag: true, dotfiles: false });
   const serveSwf = swfDir ? sirv(swfDir, { dev: true, etag: false, dotfiles: false }) : null;
   const testMovie = createTestMovie({ root, ...compile });
+  const bundle = createBundler(root);
   const notFound = (res, pathname) => answer(res, 404, `Not found: ${pathname}\nThe teach-along pages start at /web/index.html.`);
 
   return (req, res) => {
@@ -240,8 +245,23 @@ function makeHandler({ root, swfDir, port, compile }) {
       return;
     }
     const serve = pathname.startsWith("/node_modules/") ? servePackages : serveRoot;
-    serve(req, res, () => notFound(res, pathname));
+    bundle(pathname).then((bundled) => {
+      if (bundled) serveBundle(req, res, bundled);
+      else serve(req, res, () => notFound(res, pathname));
+    });
   };
+}
+
+// A page's entry module as one (web/server/bundle.js), revalidated like the npm packages.
+function serveBundle(req, res, { code, etag }) {
+  const headers = { "Content-Type": "text/javascript", "Cache-Control": "no-cache", ETag: etag };
+  if (req.headers["if-none-match"] === etag) {
+    res.writeHead(304, headers);
+    res.end();
+    return;
+  }
+  res.writeHead(200, { ...headers, "Content-Length": Buffer.byteLength(code) });
+  res.end(req.method === "HEAD" ? undefined : code);
 }
 
 export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = "127.0.0.1", compile = {} } = {}) {

@@ -1,7 +1,8 @@
-// The editor is loaded without a bundler: example.html's import map names a file in node_modules
-// for every bare module name the editor's modules import, directly or through each other. This
-// checks the map against the installed packages, so an `npm update` that adds or moves a module
-// fails here rather than as a blank editor.
+// The editor's modules are written without a bundler: example.html's import map names a file in
+// node_modules for every bare module name they import, directly or through each other (the local
+// server bundles the page's modules by this same map; a plain static server serves them as they
+// are). This checks the map against the installed packages, so an `npm update` that adds or moves
+// a module fails here rather than as a blank editor.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";

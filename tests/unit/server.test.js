@@ -15,6 +15,7 @@ import os from "node:os";
 import { join } from "node:path";
 import { startServer } from "../../web/server.js";
 import { cargoTargetDir, findTools } from "../../web/server/cargo-tools.js";
+import { createBundler } from "../../web/server/bundle.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const BOOK_CH14_07 = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8");
@@ -222,6 +223,60 @@ test("only GET and HEAD are served (405 otherwise)", async () => {
   const getCompile = await request(server, { path: "/test-movie/ch14_07" });
   assert.equal(getCompile.status, 405);
   assert.equal((await request(server, { path: "/test-movie" })).json.testMovie, true);
+});
+
+// ---------- the pages' entry modules, bundled ----------
+
+// import and export ... from with a string: what a module asks the browser to load.
+const STATIC_IMPORT = /^\s*(?:import|export)\s[^;]*?\bfrom\s*["']|^\s*import\s*["']/m;
+
+test("a page's entry module is served as one module that loads nothing more, revalidated by its ETag", async () => {
+  const server = await serve();
+  const entry = "/web/app/example-page.js";
+  const first = await request(server, { path: entry });
+  assert.equal(first.status, 200);
+  assert.equal(first.headers["content-type"], "text/javascript");
+  assert.equal(first.headers["cache-control"], "no-cache", `${entry}: Cache-Control`);
+  assert.doesNotMatch(first.text, STATIC_IMPORT, `${entry} still imports a module`);
+  // What it imports is in it: one of its own modules, one of the editor's and the manual clock.
+  for (const part of ["web/app/dom.js", "node_modules/@codemirror/state/dist/index.js", "web/lib/clock.js"]) {
+    assert.ok(first.text.includes(`// ${part}\n`), `${entry} has no ${part}`);
+  }
+  const again = await request(server, { path: entry, headers: { "If-None-Match": first.headers.etag } });
+  assert.equal(again.status, 304, `${entry} with its own ETag: expected 304, got ${again.status}`);
+  // Any other module is served as it stands.
+  const module = await request(server, { path: "/web/app/dom.js" });
+  assert.equal(module.text, readFileSync(join(ROOT, "web", "app", "dom.js"), "utf8"));
+});
+
+test("an entry module is built again once one of its files changes; one that does not build is served as it stands", async () => {
+  const root = mkdtempSync(join(scratch, "bundle-root-"));
+  const write = (file, text) => {
+    execFileSync("mkdir", ["-p", join(root, file, "..")]);
+    writeFileSync(join(root, file), text);
+  };
+  write("web/example.html", '<script type="importmap">{"imports": {"greeting": "/web/lib/greeting.js"}}</script>');
+  write("web/app/example-page.js", 'import { word } from "./word.js";\nimport { greet } from "greeting";\ngreet(word);\n');
+  write("web/app/word.js", 'export const word = "segment";\n');
+  write("web/lib/greeting.js", "export const greet = (name) => console.log(name);\n");
+  const bundle = createBundler(root);
+  const first = await bundle("/web/app/example-page.js");
+  assert.match(first.code, /"segment"/);
+  assert.doesNotMatch(first.code, STATIC_IMPORT);
+  assert.deepEqual(await bundle("/web/app/example-page.js"), first, "built again with nothing changed");
+
+  write("web/app/word.js", 'export const word = "another segment";\n');
+  const edited = await bundle("/web/app/example-page.js");
+  assert.match(edited.code, /"another segment"/, "an edit of an imported file is not in the next answer");
+  assert.notEqual(edited.etag, first.etag);
+
+  // A name the page's import map does not have fails in the browser, so it is left to the browser.
+  write("web/example.html", "<p>no import map</p>");
+  assert.equal(await bundle("/web/app/example-page.js"), null);
+  write("web/example.html", '<script type="importmap">{"imports": {"greeting": "/web/lib/greeting.js"}}</script>');
+  write("web/app/word.js", "export const word = ;\n");
+  assert.equal(await bundle("/web/app/example-page.js"), null, "a module with a syntax error was bundled");
+  assert.equal(await bundle("/web/app/word.js"), null, "a module that is no page's entry was bundled");
 });
 
 // ---------- what a compile request may be ----------
