@@ -3,9 +3,10 @@
 // The pages are written as plain ES modules (no build step: edit a file, reload the page), and a
 // plain static server serves them as they are. A page's load then asks for some forty files, each
 // revalidated, and those requests cost more than the code they bring: an example page took about
-// 0.4 s more of the browser's CPU to load that way than as one module. So this server answers an
-// entry module's URL with the same module bundled by esbuild: bare names resolved by the page's own
-// import map, "/web/..." and "/node_modules/..." as the browser resolves them, no syntax changed.
+// half a second more of the browser's CPU to load that way than as one module. So this server
+// answers an entry module's URL with the same module bundled by esbuild: bare names resolved by the
+// page's own import map, "/web/..." and "/node_modules/..." as the browser resolves them, no syntax
+// changed.
 // It is rebuilt whenever one of its files has changed since (their times and sizes are checked on
 // every request), so an edit shows on the next reload. A module that does not build is served as it
 // stands, so the browser reports its error where it is.
