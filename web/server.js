@@ -51,7 +51,7 @@ import { findExample } from "./examples.js";
 import { PAGE_PACKAGES } from "./server/vendor.js";
 import { findTools } from "./server/cargo-tools.js";
 import { readCommandLine, wholeNumber } from "./server/command-line.js";
-import { createBundler } from "./server/bundle.js";
+import { PAGE_ENTRIES, createBundler } from "./server/bundle.js";
 import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -234,6 +234,14 @@ function makeHandler({ root, swfDir, port, compile }) {
       res.end();
       return;
     }
+    const mapOf = pathname.endsWith(".js.map") ? pathname.slice(0, -".map".length) : null;
+    if (mapOf && Object.hasOwn(PAGE_ENTRIES, mapOf)) {
+      bundle(mapOf).then((bundled) => {
+        if (bundled) serveBundle(req, res, { code: bundled.map, etag: `${bundled.etag.slice(0, -1)}.map"`, type: "application/json" });
+        else notFound(res, pathname);
+      });
+      return;
+    }
     if (!isPublicPath(pathname)) {
       notFound(res, pathname);
       return;
@@ -252,9 +260,10 @@ function makeHandler({ root, swfDir, port, compile }) {
   };
 }
 
-// A page's entry module as one (web/server/bundle.js), revalidated like the npm packages.
-function serveBundle(req, res, { code, etag }) {
-  const headers = { "Content-Type": "text/javascript", "Cache-Control": "no-cache", ETag: etag };
+// A page's entry module as one (web/server/bundle.js), or its source map, revalidated like the npm
+// packages.
+function serveBundle(req, res, { code, etag, type = "text/javascript" }) {
+  const headers = { "Content-Type": type, "Cache-Control": "no-cache", ETag: etag };
   if (req.headers["if-none-match"] === etag) {
     res.writeHead(304, headers);
     res.end();

@@ -244,6 +244,16 @@ test("a page's entry module is served as one module that loads nothing more, rev
   }
   const again = await request(server, { path: entry, headers: { "If-None-Match": first.headers.etag } });
   assert.equal(again.status, 304, `${entry} with its own ETag: expected 304, got ${again.status}`);
+  // Its source map names the files as written, by URLs from the entry's own, each served.
+  assert.match(first.text, /\n\/\/# sourceMappingURL=example-page\.js\.map\n$/);
+  const map = await request(server, { path: `${entry}.map` });
+  assert.equal(map.status, 200);
+  assert.ok(map.json.sources.includes("dom.js") && map.json.sources.includes("../lib/clock.js"), `sources: ${map.json.sources}`);
+  for (const source of map.json.sources) {
+    const url = new URL(source, `http://127.0.0.1${entry}`).pathname;
+    assert.equal((await request(server, { path: url })).status, 200, `${source} (${url}) is not served`);
+  }
+  assert.equal((await request(server, { path: "/web/app/dom.js.map" })).status, 404);
   // Any other module is served as it stands.
   const module = await request(server, { path: "/web/app/dom.js" });
   assert.equal(module.text, readFileSync(join(ROOT, "web", "app", "dom.js"), "utf8"));

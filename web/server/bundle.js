@@ -9,7 +9,8 @@
 // changed.
 // It is rebuilt whenever one of its files has changed since (their times and sizes are checked on
 // every request), so an edit shows on the next reload. A module that does not build is served as it
-// stands, so the browser reports its error where it is.
+// stands, so the browser reports its error where it is. Its source map (the entry's URL + ".map",
+// fetched only by the browser's developer tools) leads them back to the files as written.
 import fs from "node:fs/promises";
 import path from "node:path";
 import { createHash } from "node:crypto";
@@ -28,7 +29,8 @@ export function importMapOf(html) {
   return text ? JSON.parse(text).imports ?? {} : {};
 }
 
-// → bundle(url): { code, etag } for an entry module's URL, or null when it is none or does not build.
+// → bundle(url): { code, map, etag } for an entry module's URL, or null when it is none or does not
+// build.
 export function createBundler(root) {
   const built = new Map(); // url → Promise of { code, etag, inputs: [{ file, stamp }] }
 
@@ -47,17 +49,22 @@ export function createBundler(root) {
     const imports = importMapOf(await fs.readFile(page, "utf8"));
     const result = await build({
       entryPoints: [path.join(root, url)],
+      // Not written: it names the map, whose sources are then relative to the entry's own URL.
+      outfile: path.join(root, url),
       bundle: true,
       format: "esm",
+      sourcemap: "linked",
+      sourcesContent: false,
       write: false,
       metafile: true,
       logLevel: "silent",
       plugins: [{ name: "as-the-browser-resolves", setup: (plugin) => resolveAsTheBrowser(plugin, root, imports) }],
     });
-    const code = result.outputFiles[0].text;
+    const output = (extension) => result.outputFiles.find((file) => file.path.endsWith(extension)).text;
+    const code = output(".js");
     const files = [page, ...Object.keys(result.metafile.inputs).map((input) => path.resolve(input))];
     const inputs = await Promise.all(files.map(async (file) => ({ file, stamp: await stampOf(file) })));
-    return { code, etag: `"${createHash("sha256").update(code).digest("base64url").slice(0, 27)}"`, inputs };
+    return { code, map: output(".js.map"), etag: `"${createHash("sha256").update(code).digest("base64url").slice(0, 27)}"`, inputs };
   }
 
   return async function bundle(url) {
@@ -68,7 +75,7 @@ export function createBundler(root) {
       built.set(url, building);
       entry = await building.catch(() => null);
     }
-    return entry && { code: entry.code, etag: entry.etag };
+    return entry && { code: entry.code, map: entry.map, etag: entry.etag };
   };
 }
 
