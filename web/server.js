@@ -316,7 +316,7 @@ function parseArgs(argv) {
   if (values["swf-dir"] !== undefined) options.swfDir = values["swf-dir"];
   if (values.port !== undefined) {
     const port = wholeNumber(values.port);
-    if (!(port >= 0) || port > 65535 || port > 65535) {
+    if (!(port >= 0 && port <= 65535)) {
       throw new Error(`--port needs a number from 0 to 65535, got ${JSON.stringify(values.port)}`);
     }
     options.port = port;

@@ -32,7 +32,7 @@ export function importMapOf(html) {
 // → bundle(url): { code, map, etag } for an entry module's URL, or null when it is none or does not
 // build.
 export function createBundler(root) {
-  const built = new Map(); // url → Promise of { code, etag, inputs: [{ file, stamp }] }
+  const built = new Map(); // url → Promise of { code, map, etag, inputs: [{ file, stamp }] }
 
   async function stampOf(file) {
     const stat = await fs.stat(file).catch(() => null);
