@@ -51,7 +51,7 @@ import { findExample } from "./examples.js";
 import { PAGE_PACKAGES } from "./server/vendor.js";
 import { findTools } from "./server/cargo-tools.js";
 import { readCommandLine, wholeNumber } from "./server/command-line.js";
-import { PAGE_ENTRIES, createBundler } from "./server/bundle.js";
+import { createBundler, servesBundle } from "./server/bundle.js";
 import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
@@ -234,10 +234,11 @@ function makeHandler({ root, swfDir, port, compile }) {
       res.end();
       return;
     }
-    const mapOf = pathname.endsWith(".js.map") ? pathname.slice(0, -".map".length) : null;
-    if (mapOf && Object.hasOwn(PAGE_ENTRIES, mapOf)) {
-      bundle(mapOf).then((bundled) => {
-        if (bundled) serveBundle(req, res, { code: bundled.map, etag: `${bundled.etag.slice(0, -1)}.map"`, type: "application/json" });
+    // A page's entry module, or its map; one that does not build is served as it stands.
+    if (servesBundle(pathname)) {
+      bundle(pathname).then((bundled) => {
+        if (bundled) serveBundle(req, res, bundled);
+        else if (isPublicPath(pathname)) serveRoot(req, res, () => notFound(res, pathname));
         else notFound(res, pathname);
       });
       return;
@@ -253,24 +254,21 @@ function makeHandler({ root, swfDir, port, compile }) {
       return;
     }
     const serve = pathname.startsWith("/node_modules/") ? servePackages : serveRoot;
-    bundle(pathname).then((bundled) => {
-      if (bundled) serveBundle(req, res, bundled);
-      else serve(req, res, () => notFound(res, pathname));
-    });
+    serve(req, res, () => notFound(res, pathname));
   };
 }
 
 // A page's entry module as one (web/server/bundle.js), or its source map, revalidated like the npm
 // packages.
-function serveBundle(req, res, { code, etag, type = "text/javascript" }) {
+function serveBundle(req, res, { body, etag, type }) {
   const headers = { "Content-Type": type, "Cache-Control": "no-cache", ETag: etag };
   if (req.headers["if-none-match"] === etag) {
     res.writeHead(304, headers);
     res.end();
     return;
   }
-  res.writeHead(200, { ...headers, "Content-Length": Buffer.byteLength(code) });
-  res.end(req.method === "HEAD" ? undefined : code);
+  res.writeHead(200, { ...headers, "Content-Length": Buffer.byteLength(body) });
+  res.end(req.method === "HEAD" ? undefined : body);
 }
 
 export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = "127.0.0.1", compile = {} } = {}) {

@@ -24,7 +24,6 @@ const skip = process.env[INSIDE] ? "this is the clone's own ant test"
   : !onPath("cargo") ? "cargo is not installed"
   : false;
 
-
 let work;
 let seed;
 

@@ -271,13 +271,13 @@ test("an entry module is built again once one of its files changes; one that doe
   write("web/lib/greeting.js", "export const greet = (name) => console.log(name);\n");
   const bundle = createBundler(root);
   const first = await bundle("/web/app/example-page.js");
-  assert.match(first.code, /"segment"/);
-  assert.doesNotMatch(first.code, STATIC_IMPORT);
+  assert.match(first.body, /"segment"/);
+  assert.doesNotMatch(first.body, STATIC_IMPORT);
   assert.deepEqual(await bundle("/web/app/example-page.js"), first, "built again with nothing changed");
 
   write("web/app/word.js", 'export const word = "another segment";\n');
   const edited = await bundle("/web/app/example-page.js");
-  assert.match(edited.code, /"another segment"/, "an edit of an imported file is not in the next answer");
+  assert.match(edited.body, /"another segment"/, "an edit of an imported file is not in the next answer");
   assert.notEqual(edited.etag, first.etag);
 
   // A name the page's import map does not have fails in the browser, so it is left to the browser.

@@ -29,8 +29,13 @@ export function importMapOf(html) {
   return text ? JSON.parse(text).imports ?? {} : {};
 }
 
-// → bundle(url): { code, map, etag } for an entry module's URL, or null when it is none or does not
-// build.
+// An entry module's URL, or its source map's.
+export function servesBundle(url) {
+  return Object.hasOwn(PAGE_ENTRIES, url.replace(/\.map$/, ""));
+}
+
+// → bundle(url): { body, etag, type } for an entry module's URL or its source map's, or null when it
+// is neither or does not build.
 export function createBundler(root) {
   const built = new Map(); // url → Promise of { code, map, etag, inputs: [{ file, stamp }] }
 
@@ -68,14 +73,19 @@ export function createBundler(root) {
   }
 
   return async function bundle(url) {
-    if (!Object.hasOwn(PAGE_ENTRIES, url)) return null;
-    let entry = await built.get(url)?.catch(() => null);
+    if (!servesBundle(url)) return null;
+    const map = url.endsWith(".map");
+    const module = map ? url.slice(0, -".map".length) : url;
+    let entry = await built.get(module)?.catch(() => null);
     if (!entry || !(await fresh(entry))) {
-      const building = bundleOf(url);
-      built.set(url, building);
+      const building = bundleOf(module);
+      built.set(module, building);
       entry = await building.catch(() => null);
     }
-    return entry && { code: entry.code, map: entry.map, etag: entry.etag };
+    if (!entry) return null;
+    return map
+      ? { body: entry.map, etag: `${entry.etag.slice(0, -1)}.map"`, type: "application/json" }
+      : { body: entry.code, etag: entry.etag, type: "text/javascript" };
   };
 }
 
