@@ -357,3 +357,228 @@ impl Expr {
         }
     }
 }
+
+/// What a [`Visitor`] wants after seeing a node: its insides too, or not.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    Into,
+    Over,
+}
+
+/// A walk over statements and expressions, in source order, each node seen before what
+/// is inside it. Every hook may stop the whole walk with an error `E` (the parser's check
+/// does; a walk that cannot fail leaves `E` as [`Infallible`](std::convert::Infallible)).
+///
+/// Nested functions (local function statements and function expressions) are met as
+/// nodes like any other, and then through [`Visitor::function`]: return [`Step::Over`]
+/// there to stay in the function being walked, or walk on into the body and count
+/// the depth with [`Visitor::leave_function`].
+///
+/// The walk recurses as deep as the tree: run it where the phases run, on
+/// [`crate::stack::deep`].
+pub trait Visitor<'a, E = std::convert::Infallible> {
+    fn stmt(&mut self, _stmt: &'a Stmt) -> Result<Step, E> {
+        Ok(Step::Into)
+    }
+    fn expr(&mut self, _expr: &'a Expr) -> Result<Step, E> {
+        Ok(Step::Into)
+    }
+    /// A nested function, met as a statement or an expression: whether to walk its body.
+    fn function(&mut self, _function: &'a Function) -> Result<Step, E> {
+        Ok(Step::Into)
+    }
+    /// After the body of a nested function that [`Visitor::function`] walked into.
+    fn leave_function(&mut self, _function: &'a Function) {}
+}
+
+/// Walks `stmts` (a function's body, a block) with `v`.
+pub fn walk_stmts<'a, E>(v: &mut impl Visitor<'a, E>, stmts: &'a [Stmt]) -> Result<(), E> {
+    stmts.iter().try_for_each(|s| walk_stmt(v, s))
+}
+
+/// Walks `stmt` and, as `v` asks, the statements and expressions inside it.
+pub fn walk_stmt<'a, E>(v: &mut impl Visitor<'a, E>, stmt: &'a Stmt) -> Result<(), E> {
+    if v.stmt(stmt)? == Step::Over {
+        return Ok(());
+    }
+    let decls = |v: &mut _, decls: &'a [VarDecl]| decls.iter().filter_map(|d| d.init.as_ref()).try_for_each(|e| walk_expr(v, e));
+    match &stmt.kind {
+        StmtKind::Empty | StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => Ok(()),
+        StmtKind::Var(list) => decls(v, list),
+        StmtKind::Expr(e) | StmtKind::Throw(e) | StmtKind::Return(Some(e)) => walk_expr(v, e),
+        StmtKind::Block(b) => walk_stmts(v, &b.stmts),
+        StmtKind::Function(f) => walk_function(v, f),
+        StmtKind::If { cond, then, otherwise } => {
+            walk_expr(v, cond)?;
+            walk_stmt(v, then)?;
+            otherwise.as_deref().map_or(Ok(()), |o| walk_stmt(v, o))
+        }
+        StmtKind::While { cond, body } => {
+            walk_expr(v, cond)?;
+            walk_stmt(v, body)
+        }
+        StmtKind::DoWhile { body, cond } => {
+            walk_stmt(v, body)?;
+            walk_expr(v, cond)
+        }
+        StmtKind::For { init, cond, update, body } => {
+            match init {
+                Some(ForInit::Var(list)) => decls(v, list)?,
+                Some(ForInit::Exprs(exprs)) => exprs.iter().try_for_each(|e| walk_expr(v, e))?,
+                None => {}
+            }
+            cond.iter().chain(update).try_for_each(|e| walk_expr(v, e))?;
+            walk_stmt(v, body)
+        }
+        StmtKind::ForIn { target, object, body } => {
+            match target {
+                ForInTarget::Var(d) => decls(v, std::slice::from_ref(d))?,
+                ForInTarget::Expr(e) => walk_expr(v, e)?,
+            }
+            walk_expr(v, object)?;
+            walk_stmt(v, body)
+        }
+        StmtKind::Switch { subject, cases } => {
+            walk_expr(v, subject)?;
+            cases.iter().try_for_each(|c| {
+                c.test.as_ref().map_or(Ok(()), |t| walk_expr(v, t))?;
+                walk_stmts(v, &c.body)
+            })
+        }
+        StmtKind::Try { body, catches, finally } => {
+            walk_stmts(v, &body.stmts)?;
+            catches.iter().try_for_each(|c| walk_stmts(v, &c.body.stmts))?;
+            finally.as_ref().map_or(Ok(()), |f| walk_stmts(v, &f.stmts))
+        }
+        StmtKind::With { object, body } => {
+            walk_expr(v, object)?;
+            walk_stmt(v, body)
+        }
+    }
+}
+
+/// Walks `expr` and, as `v` asks, the expressions inside it ([`Expr::children`]) and the
+/// bodies of function expressions.
+pub fn walk_expr<'a, E>(v: &mut impl Visitor<'a, E>, expr: &'a Expr) -> Result<(), E> {
+    if v.expr(expr)? == Step::Over {
+        return Ok(());
+    }
+    match &expr.kind {
+        ExprKind::Function(f) => walk_function(v, f),
+        _ => expr.children().into_iter().try_for_each(|e| walk_expr(v, e)),
+    }
+}
+
+fn walk_function<'a, E>(v: &mut impl Visitor<'a, E>, function: &'a Function) -> Result<(), E> {
+    if v.function(function)? == Step::Over {
+        return Ok(());
+    }
+    if let Some(body) = &function.body {
+        walk_stmts(v, &body.stmts)?;
+    }
+    v.leave_function(function);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BODY: &str = "var a = x1;\n\
+        if (c1) f1(); else { f2(); }\n\
+        do { d1(); } while (c2);\n\
+        for (var i = i0; c3; u1++) s1();\n\
+        for (k in o1) {}\n\
+        switch (s) { case t1: b1(); default: b2(); }\n\
+        try { t(); } catch (e) { h(); } finally { z(); }\n\
+        with (w) { y = 1; }\n\
+        g = function () { inner(); };\n\
+        local = function () { l(); };\n\
+        return r;";
+
+    /// The statements of `function f() { BODY }`, with `local = function ...` made the
+    /// local function statement `function local() ...` (which MTASC's parser refuses).
+    fn body() -> Vec<Stmt> {
+        let module = crate::parser::parse_module(crate::error::FileId(0), &format!("class A {{ function f() {{ {BODY} }} }}"))
+            .expect("the test's class parses");
+        let Some(Member::Function(f)) = module.class.members.into_iter().next() else { panic!("a method expected") };
+        let mut stmts = f.func.body.expect("a body").stmts;
+        let local = &mut stmts[9];
+        let StmtKind::Expr(Expr { kind: ExprKind::Assign { value, .. }, .. }) = &local.kind else { panic!("an assignment expected") };
+        let ExprKind::Function(function) = &value.kind else { panic!("a function expected") };
+        local.kind = StmtKind::Function(Function { name: Some("local".into()), ..(**function).clone() });
+        stmts
+    }
+
+    /// Writes down the names it meets, and `{`/`}` around the nested functions it enters.
+    #[derive(Default)]
+    struct Names {
+        seen: Vec<String>,
+        skip_functions: bool,
+        fail_at: Option<&'static str>,
+    }
+
+    impl<'a> Visitor<'a, String> for Names {
+        fn expr(&mut self, e: &'a Expr) -> Result<Step, String> {
+            if let ExprKind::Ident(name) = &e.kind {
+                self.seen.push(name.clone());
+                if self.fail_at == Some(name.as_str()) {
+                    return Err(format!("stopped at {name}"));
+                }
+            }
+            Ok(Step::Into)
+        }
+        fn function(&mut self, _: &'a Function) -> Result<Step, String> {
+            if self.skip_functions {
+                return Ok(Step::Over);
+            }
+            self.seen.push("{".into());
+            Ok(Step::Into)
+        }
+        fn leave_function(&mut self, _: &'a Function) {
+            self.seen.push("}".into());
+        }
+    }
+
+    fn names(visitor: &mut Names) -> (Result<(), String>, String) {
+        let stmts = body();
+        let result = walk_stmts(visitor, &stmts);
+        (result, visitor.seen.join(" "))
+    }
+
+    #[test]
+    fn the_walk_meets_every_statement_and_expression_in_source_order() {
+        let (result, seen) = names(&mut Names::default());
+        assert_eq!(result, Ok(()));
+        assert_eq!(seen, "x1 c1 f1 f2 d1 c2 i0 c3 u1 s1 k o1 s t1 b1 b2 t h z w y g { inner } { l } r");
+    }
+
+    #[test]
+    fn a_visitor_may_stay_out_of_nested_functions() {
+        let (_, seen) = names(&mut Names { skip_functions: true, ..Names::default() });
+        assert_eq!(seen, "x1 c1 f1 f2 d1 c2 i0 c3 u1 s1 k o1 s t1 b1 b2 t h z w y g r");
+    }
+
+    #[test]
+    fn an_error_ends_the_walk() {
+        let (result, seen) = names(&mut Names { fail_at: Some("c2"), ..Names::default() });
+        assert_eq!(result, Err("stopped at c2".to_string()));
+        assert_eq!(seen, "x1 c1 f1 f2 d1 c2");
+    }
+
+    #[test]
+    fn over_leaves_out_what_is_inside_a_node() {
+        /// Counts the statements, but goes into none but the body's own.
+        struct TopLevel(usize);
+        impl<'a> Visitor<'a> for TopLevel {
+            fn stmt(&mut self, _: &'a Stmt) -> Result<Step, std::convert::Infallible> {
+                self.0 += 1;
+                Ok(Step::Over)
+            }
+        }
+        let stmts = body();
+        let mut top = TopLevel(0);
+        let Ok(()) = walk_stmts(&mut top, &stmts);
+        assert_eq!(top.0, 11);
+    }
+}

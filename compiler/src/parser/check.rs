@@ -1,4 +1,5 @@
-//! MTASC's check of statements, run on each file once it is parsed.
+//! MTASC's check of statements (`check_sign` in its `expr.ml`), run on each file once it is
+//! parsed.
 
 use super::*;
 
@@ -11,7 +12,7 @@ pub(super) fn check_module(module: &Module) -> PResult<()> {
         for member in &class.members {
             if let Member::Function(f) = member {
                 if let Some(body) = &f.func.body {
-                    check_block(&body.stmts)?;
+                    walk_stmts(&mut StatementCheck, &body.stmts)?;
                 }
             }
         }
@@ -19,40 +20,22 @@ pub(super) fn check_module(module: &Module) -> PResult<()> {
     Ok(())
 }
 
-fn check_block(stmts: &[Stmt]) -> PResult<()> {
-    stmts.iter().try_for_each(check_statement)
-}
+/// MTASC's `check_expr`: every statement, local function statements' included;
+/// expressions are not walked into, so neither are function expressions.
+struct StatementCheck;
 
-fn check_statement(s: &Stmt) -> PResult<()> {
-    match &s.kind {
-        StmtKind::Expr(e) => check_effect(e),
-        StmtKind::Block(b) => check_block(&b.stmts),
-        StmtKind::For { init, body, .. } => {
-            if let Some(ForInit::Exprs(exprs)) = init {
-                exprs.iter().try_for_each(check_effect)?;
-            }
-            check_statement(body)
+impl Visitor<'_, Diagnostic> for StatementCheck {
+    fn stmt(&mut self, s: &Stmt) -> PResult<Step> {
+        match &s.kind {
+            StmtKind::Expr(e) => check_effect(e)?,
+            StmtKind::For { init: Some(ForInit::Exprs(exprs)), .. } => exprs.iter().try_for_each(check_effect)?,
+            _ => {}
         }
-        StmtKind::ForIn { body, .. } | StmtKind::While { body, .. } | StmtKind::DoWhile { body, .. } | StmtKind::With { body, .. } => {
-            check_statement(body)
-        }
-        StmtKind::If { then, otherwise, .. } => {
-            check_statement(then)?;
-            otherwise.as_deref().map_or(Ok(()), check_statement)
-        }
-        StmtKind::Switch { cases, .. } => cases.iter().try_for_each(|c| check_block(&c.body)),
-        StmtKind::Try { body, catches, finally } => {
-            check_block(&body.stmts)?;
-            catches.iter().try_for_each(|c| check_block(&c.body.stmts))?;
-            finally.as_ref().map_or(Ok(()), |f| check_block(&f.stmts))
-        }
-        StmtKind::Function(f) => f.body.as_ref().map_or(Ok(()), |b| check_block(&b.stmts)),
-        StmtKind::Empty
-        | StmtKind::Var(_)
-        | StmtKind::Break
-        | StmtKind::Continue
-        | StmtKind::Return(_)
-        | StmtKind::Throw(_) => Ok(()),
+        Ok(Step::Into)
+    }
+
+    fn expr(&mut self, _: &Expr) -> PResult<Step> {
+        Ok(Step::Over)
     }
 }
 

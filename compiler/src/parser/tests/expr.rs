@@ -181,53 +181,21 @@ fn parentheses_are_kept() {
 #[test]
 fn expression_ids_are_unique_and_dense() {
     let m = parse(CH14_07);
-    let mut ids = Vec::new();
-    fn collect(e: &Expr, ids: &mut Vec<u32>) {
-        ids.push(e.id.0);
-        match &e.kind {
-            ExprKind::Field(a, _) | ExprKind::Unary(_, a) | ExprKind::Paren(a) => collect(a, ids),
-            ExprKind::Update { target, .. } => collect(target, ids),
-            ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
-                collect(a, ids);
-                collect(b, ids);
-            }
-            ExprKind::Assign { target, value, .. } => {
-                collect(target, ids);
-                collect(value, ids);
-            }
-            ExprKind::Call(f, args) | ExprKind::New(f, args) => {
-                collect(f, ids);
-                args.iter().for_each(|a| collect(a, ids));
-            }
-            ExprKind::Array(items) | ExprKind::Sequence(items) => items.iter().for_each(|a| collect(a, ids)),
-            ExprKind::Object(fields) => fields.iter().for_each(|(_, v)| collect(v, ids)),
-            _ => {}
+    struct Ids(Vec<u32>);
+    impl<'a> Visitor<'a> for Ids {
+        fn expr(&mut self, e: &'a Expr) -> Result<Step, std::convert::Infallible> {
+            self.0.push(e.id.0);
+            Ok(Step::Into)
         }
     }
-    fn walk_stmt(s: &Stmt, ids: &mut Vec<u32>) {
-        match &s.kind {
-            StmtKind::Var(d) => d.iter().filter_map(|d| d.init.as_ref()).for_each(|e| collect(e, ids)),
-            StmtKind::Expr(e) | StmtKind::Return(Some(e)) => collect(e, ids),
-            StmtKind::Block(b) => b.stmts.iter().for_each(|s| walk_stmt(s, ids)),
-            StmtKind::For { init, cond, update, body } => {
-                match init {
-                    Some(ForInit::Var(d)) => d.iter().filter_map(|d| d.init.as_ref()).for_each(|e| collect(e, ids)),
-                    Some(ForInit::Exprs(e)) => e.iter().for_each(|e| collect(e, ids)),
-                    None => {}
-                }
-                cond.iter().for_each(|e| collect(e, ids));
-                update.iter().for_each(|e| collect(e, ids));
-                walk_stmt(body, ids);
-            }
-            _ => {}
-        }
-    }
+    let mut ids = Ids(Vec::new());
     for member in &m.class.members {
-        match member {
-            Member::Var(v) => v.init.iter().for_each(|e| collect(e, &mut ids)),
-            Member::Function(f) => f.func.body.iter().flat_map(|b| &b.stmts).for_each(|s| walk_stmt(s, &mut ids)),
-        }
+        let Ok(()) = match member {
+            Member::Var(v) => v.init.iter().try_for_each(|e| walk_expr(&mut ids, e)),
+            Member::Function(f) => f.func.body.iter().try_for_each(|b| walk_stmts(&mut ids, &b.stmts)),
+        };
     }
+    let mut ids = ids.0;
     assert!(ids.len() > 50);
     ids.sort_unstable();
     let expected: Vec<u32> = (0..ids.len() as u32).collect();
