@@ -312,7 +312,8 @@ mod tests {
 
     #[test]
     fn find_reads_directories() {
-        let dir = std::env::temp_dir().join(format!("as2c-cp-test-{}", std::process::id()));
+        let temp = tempfile::Builder::new().prefix("as2c-cp-test-").tempdir().unwrap();
+        let dir = temp.path();
         fs::create_dir_all(dir.join("pk")).unwrap();
         fs::write(dir.join("pk/K.as"), "\u{feff}class pk.K {}").unwrap();
         fs::write(dir.join("pk/L.as"), "class pk.L {}").unwrap();
@@ -328,7 +329,6 @@ mod tests {
         let (none, warning) = cp.package_classes("nothere");
         assert!(none.is_empty());
         assert_eq!(warning.unwrap().message, "package nothere not found");
-        fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

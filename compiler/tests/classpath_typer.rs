@@ -1,7 +1,6 @@
 //! The class path and the typer together, on real directories.
 
 use std::fs;
-use std::path::PathBuf;
 
 use as2c::ast::TypePath;
 use as2c::classpath::ClassPath;
@@ -9,30 +8,21 @@ use as2c::error::{PosStyle, SourceMap};
 use as2c::typer::{type_program, TyperOptions};
 
 /// A fresh directory under the system temp dir, removed when dropped.
-struct TempDir(PathBuf);
+struct TempDir(tempfile::TempDir);
 
 impl TempDir {
     fn new(tag: &str) -> TempDir {
-        let dir = std::env::temp_dir().join(format!("as2c-{tag}-{}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
+        TempDir(tempfile::Builder::new().prefix(&format!("as2c-{tag}-")).tempdir().unwrap())
     }
 
     fn write(&self, relative: &str, text: &str) {
-        let path = self.0.join(relative);
+        let path = self.0.path().join(relative);
         fs::create_dir_all(path.parent().unwrap()).unwrap();
         fs::write(path, text).unwrap();
     }
 
     fn path(&self) -> String {
-        self.0.to_string_lossy().into_owned()
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
+        self.0.path().to_string_lossy().into_owned()
     }
 }
 

@@ -26,7 +26,8 @@ fn compile(dir: &Path, main: &str, version: &str, threads: usize, out: &Path) ->
 }
 
 fn assert_same_bytes_whatever_the_threads(dir: &Path, main: &str, version: &str) {
-    let out = std::env::temp_dir().join(format!("as2c-determinism-{}-{version}-{main}.swf", std::process::id()));
+    let temp = tempfile::Builder::new().prefix(&format!("as2c-determinism-{version}-{main}-")).tempdir().unwrap();
+    let out = temp.path().join("out.swf");
     let one = compile(dir, main, version, 1, &out);
     for run in 1..=2 {
         let four = compile(dir, main, version, 4, &out);
@@ -39,7 +40,6 @@ fn assert_same_bytes_whatever_the_threads(dir: &Path, main: &str, version: &str)
             one.len()
         );
     }
-    let _ = std::fs::remove_file(out);
 }
 
 #[test]

@@ -5,7 +5,6 @@
 
 use std::fmt::Write as _;
 use std::fs;
-use std::path::PathBuf;
 
 use as2c::ast::TypePath;
 use as2c::classpath::ClassPath;
@@ -21,24 +20,16 @@ const VIEWS: usize = 60;
 /// Interfaces; every second one extends the one before.
 const INTERFACES: usize = 12;
 
-struct TempDir(PathBuf);
+/// A fresh folder, removed when dropped.
+struct TempDir(tempfile::TempDir);
 
 impl TempDir {
     fn new(tag: &str) -> TempDir {
-        let dir = std::env::temp_dir().join(format!("as2c-gen-{tag}-{}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
+        TempDir(tempfile::Builder::new().prefix(&format!("as2c-gen-{tag}-")).tempdir().unwrap())
     }
 
     fn path(&self) -> String {
-        self.0.to_string_lossy().into_owned()
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
+        self.0.path().to_string_lossy().into_owned()
     }
 }
 
@@ -722,7 +713,7 @@ fn corpus() -> Vec<GenClass> {
 
 fn write_corpus(dir: &TempDir, classes: &[GenClass]) {
     for c in classes {
-        let path = dir.0.join(c.relative_file());
+        let path = dir.0.path().join(c.relative_file());
         fs::create_dir_all(path.parent().unwrap()).unwrap();
         fs::write(path, &c.text).unwrap();
     }

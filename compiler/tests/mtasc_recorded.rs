@@ -36,8 +36,8 @@ const RECORDED: &[(&str, &str, &[&str], &str)] = &[
 fn as2c_prints_the_first_line_mtasc_1_14_printed() {
     let mut failures = Vec::new();
     for (name, source, flags, mtasc) in RECORDED {
-        let dir = std::env::temp_dir().join(format!("as2c-recorded-{}-{name}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
+        let temp = tempfile::Builder::new().prefix(&format!("as2c-recorded-{name}-")).tempdir().unwrap();
+        let dir = temp.path();
         fs::write(dir.join("Main.as"), source).unwrap();
         let mut args = vec!["-header", "10:10:10", "-main", "-version", "8"];
         args.extend(flags.iter());
@@ -49,7 +49,6 @@ fn as2c_prints_the_first_line_mtasc_1_14_printed() {
             failures.push(format!("{name}: expected (exit 1) {mtasc:?}\n  got (exit {:?}) {first:?}", run.status.code()));
         }
         assert!(!dir.join("a.swf").exists(), "{name}: no SWF on error");
-        let _ = fs::remove_dir_all(&dir);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -125,11 +125,9 @@ fn compile_in_time(dir: PathBuf, program: &Program, text: String) -> Option<Stri
     }
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("as2c-mutations-{tag}-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh folder, removed when dropped.
+fn temp_dir(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("as2c-mutations-{tag}-")).tempdir().unwrap()
 }
 
 #[test]
@@ -146,7 +144,8 @@ fn the_format_check_knows_mtascs_lines() {
 
 #[test]
 fn random_edits_end_in_a_swf_or_an_error_in_mtascs_format() {
-    let dir = temp_dir("random");
+    let temp = temp_dir("random");
+    let dir = temp.path();
     let programs = programs();
     assert!(programs.len() > 30, "the examples and conformance programs are found");
     let mut rng = Rng(0x5DEE_CE66_D1CE_4E5B);
@@ -155,7 +154,7 @@ fn random_edits_end_in_a_swf_or_an_error_in_mtascs_format() {
     for _ in 0..2000 {
         let program = &programs[rng.below(programs.len())];
         let text = mutate(&mut rng, &program.text);
-        match compile_in_time(dir.clone(), program, text.clone()) {
+        match compile_in_time(dir.to_path_buf(), program, text.clone()) {
             None => compiled += 1,
             Some(line) => {
                 assert!(is_mtasc_line(&line), "{}: not MTASC's format: {line:?}\n--- mutant ---\n{text}", program.name);
@@ -163,7 +162,6 @@ fn random_edits_end_in_a_swf_or_an_error_in_mtascs_format() {
             }
         }
     }
-    let _ = fs::remove_dir_all(&dir);
     eprintln!("{compiled} compiled, {refused} refused, in {:?}", started.elapsed());
     assert!(refused > compiled, "most random edits break a program ({compiled} compiled, {refused} refused)");
 }
@@ -196,7 +194,8 @@ fn method_body_starts(text: &str) -> Vec<usize> {
 
 #[test]
 fn edits_with_a_verdict_derived_from_mtascs_rules() {
-    let dir = temp_dir("derived");
+    let temp = temp_dir("derived");
+    let dir = temp.path();
     let programs = programs();
     let mut rng = Rng(0x0123_4567_89AB_CDEF);
     let mut checked = 0;
@@ -213,7 +212,7 @@ fn edits_with_a_verdict_derived_from_mtascs_rules() {
             let mutant = format!("{} {statement};{}", &text[..body], &text[body..]);
             let (line, a) = line_col(&mutant, body + 1);
             let expected = format!("{path}:{line}: characters {a}-{} : parse error Invalid Expression", a + statement.len());
-            assert_eq!(compile_in_time(dir.clone(), program, mutant.clone()), Some(expected), "{}", program.name);
+            assert_eq!(compile_in_time(dir.to_path_buf(), program, mutant.clone()), Some(expected), "{}", program.name);
             checked += 1;
         }
         // A parse error earlier in the file than an unterminated string and a bad
@@ -221,18 +220,17 @@ fn edits_with_a_verdict_derived_from_mtascs_rules() {
         let mutant = format!("{} var = ;{}\n\"unterminated @", &text[..body], &text[body..]);
         let (line, a) = line_col(&mutant, body + 5);
         let expected = format!("{path}:{line}: characters {a}-{} : parse error Unexpected =", a + 1);
-        assert_eq!(compile_in_time(dir.clone(), program, mutant), Some(expected), "{}", program.name);
+        assert_eq!(compile_in_time(dir.to_path_buf(), program, mutant), Some(expected), "{}", program.name);
         // The same bad character with nothing wrong before it is the first error.
         let mutant = format!("{text}\n@");
         let (line, a) = line_col(&mutant, mutant.len() - 1);
         assert_eq!(
-            compile_in_time(dir.clone(), program, mutant),
+            compile_in_time(dir.to_path_buf(), program, mutant),
             Some(format!("{path}:{line}: character {a} : syntax error Invalid character '@'")),
             "{}",
             program.name
         );
         checked += 2;
     }
-    let _ = fs::remove_dir_all(&dir);
     assert!(checked > 100, "{checked} derived verdicts checked");
 }

@@ -268,9 +268,8 @@ const FLASH8_CALLS: &str = r#"
 /// Types `program_using(...)` in a directory of its own: `tag` keeps tests running at the
 /// same time out of each other's way.
 fn type_library_program(tag: &str, version: u8, calls: &str) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("as2c-std-api-{tag}-{version}-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let temp = tempfile::Builder::new().prefix(&format!("as2c-std-api-{tag}-{version}-")).tempdir().map_err(|e| e.to_string())?;
+    let dir = temp.path();
     let program = program_using(&library_classes(version), calls);
     fs::write(dir.join("Main.as"), &program).map_err(|e| e.to_string())?;
     let cp = ClassPath::new(&[dir.to_string_lossy().into_owned()], version);
@@ -279,7 +278,6 @@ fn type_library_program(tag: &str, version: u8, calls: &str) -> Result<(), Strin
     let result = type_program(&cp, &[TypePath::simple("Main")], &opts, &mut sources)
         .map(|_| ())
         .map_err(|f| format!("{}\n--- program ---\n{program}", sources.render(&f.error, PosStyle::Java)));
-    let _ = fs::remove_dir_all(&dir);
     result
 }
 

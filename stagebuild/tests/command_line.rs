@@ -4,20 +4,19 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use tempfile::TempDir;
+
 const GOOD: &str = "[stage]\nwidth = 550\nheight = 400\nframe_rate = 24\nbackground = \"#FFFFFF\"\n\n[[symbol]]\nname = \"segment\"\nkind = \"segment\"\n\n[[instance]]\nsymbol = \"segment\"\nname = \"seg0\"\nx = 275\ny = 200\ndepth = 1\n";
 
-/// A fresh folder for one test.
-fn scratch(test: &str) -> PathBuf {
-    let folder = std::env::temp_dir().join(format!("fla2swf-{test}-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&folder);
-    fs::create_dir_all(&folder).unwrap();
-    folder
+/// A fresh folder for one test, removed when dropped.
+fn scratch(test: &str) -> TempDir {
+    tempfile::Builder::new().prefix(&format!("fla2swf-{test}-")).tempdir().unwrap()
 }
 
 /// A fresh folder for one test holding `text` as stage.toml: (folder, file).
-fn stage_file(test: &str, text: &str) -> (PathBuf, PathBuf) {
+fn stage_file(test: &str, text: &str) -> (TempDir, PathBuf) {
     let folder = scratch(test);
-    let input = folder.join("stage.toml");
+    let input = folder.path().join("stage.toml");
     fs::write(&input, text).unwrap();
     (folder, input)
 }
@@ -43,7 +42,7 @@ fn build_with_manifest(input: &Path, swf: &Path, json: &Path) -> std::process::O
 #[test]
 fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
     let (folder, input) = stage_file("good", GOOD);
-    let (swf, json) = (folder.join("out.swf"), folder.join("out.json"));
+    let (swf, json) = (folder.path().join("out.swf"), folder.path().join("out.json"));
     let output = build_with_manifest(&input, &swf, &json);
     assert!(
         output.status.success(),
@@ -53,7 +52,7 @@ fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
     assert!(output.stderr.is_empty());
     assert_eq!(&fs::read(&swf).unwrap()[..4], b"FWS\x08");
     assert!(fs::read_to_string(&json).unwrap().contains("\"seg0\""));
-    let mut left: Vec<String> = fs::read_dir(&folder)
+    let mut left: Vec<String> = fs::read_dir(folder.path())
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
@@ -68,7 +67,7 @@ fn a_good_file_gives_a_swf_and_a_manifest_and_nothing_else() {
 #[test]
 fn compress_writes_a_cws_file() {
     let (folder, input) = stage_file("compress", GOOD);
-    let swf = folder.join("out.swf");
+    let swf = folder.path().join("out.swf");
     let output = fla2swf(&[
         input.as_os_str(),
         "-o".as_ref(),
@@ -82,9 +81,9 @@ fn compress_writes_a_cws_file() {
 #[test]
 fn a_bad_file_exits_1_with_the_message_and_leaves_the_old_output_alone() {
     let (folder, input) = stage_file("bad", &GOOD.replace("x = 275", "x = \"left\""));
-    let swf = folder.join("out.swf");
+    let swf = folder.path().join("out.swf");
     fs::write(&swf, b"previous build").unwrap();
-    let json = folder.join("out.json");
+    let json = folder.path().join("out.json");
     let output = build_with_manifest(&input, &swf, &json);
     assert_eq!(output.status.code(), Some(1));
     let stderr = String::from_utf8(output.stderr).unwrap();
@@ -98,7 +97,7 @@ fn a_bad_file_exits_1_with_the_message_and_leaves_the_old_output_alone() {
     assert_eq!(fs::read(&swf).unwrap(), b"previous build");
     assert!(!json.exists());
     assert_eq!(
-        fs::read_dir(&folder).unwrap().count(),
+        fs::read_dir(folder.path()).unwrap().count(),
         2,
         "no temporary files are left"
     );
@@ -107,9 +106,9 @@ fn a_bad_file_exits_1_with_the_message_and_leaves_the_old_output_alone() {
 #[test]
 fn a_missing_input_file_exits_1() {
     let folder = scratch("missing");
-    let swf = folder.join("out.swf");
+    let swf = folder.path().join("out.swf");
     let output = fla2swf(&[
-        folder.join("nope.toml").as_os_str(),
+        folder.path().join("nope.toml").as_os_str(),
         "-o".as_ref(),
         swf.as_os_str(),
     ]);
