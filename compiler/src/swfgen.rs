@@ -8,19 +8,37 @@
 use std::fmt;
 use std::path::Path;
 
+use swf::read::Reader;
 use swf::{Color, Compression, ExportedAsset, FileAttributes, Fixed8, Header, Rectangle, Sprite, SwfStr, Tag, TagCode, Twips};
 
-const TAG_END: u16 = TagCode::End as u16;
-const TAG_SHOW_FRAME: u16 = TagCode::ShowFrame as u16;
-const TAG_SET_BACKGROUND_COLOR: u16 = TagCode::SetBackgroundColor as u16;
-const TAG_DO_ACTION: u16 = TagCode::DoAction as u16;
-const TAG_DEFINE_SPRITE: u16 = TagCode::DefineSprite as u16;
-const TAG_EXPORT_ASSETS: u16 = TagCode::ExportAssets as u16;
-const TAG_DO_INIT_ACTION: u16 = TagCode::DoInitAction as u16;
-const TAG_FILE_ATTRIBUTES: u16 = TagCode::FileAttributes as u16;
-
 /// Tags whose body starts with the character id they define.
-const DEFINITION_TAGS: &[u16] = &[2, 6, 7, 10, 11, 14, 20, 21, 22, 32, 33, 34, 35, 36, 37, 39, 46, 48, 60, 75, 83, 84, 87, 91];
+const DEFINITION_TAGS: &[TagCode] = &[
+    TagCode::DefineShape,
+    TagCode::DefineBits,
+    TagCode::DefineButton,
+    TagCode::DefineFont,
+    TagCode::DefineText,
+    TagCode::DefineSound,
+    TagCode::DefineBitsLossless,
+    TagCode::DefineBitsJpeg2,
+    TagCode::DefineShape2,
+    TagCode::DefineShape3,
+    TagCode::DefineText2,
+    TagCode::DefineButton2,
+    TagCode::DefineBitsJpeg3,
+    TagCode::DefineBitsLossless2,
+    TagCode::DefineEditText,
+    TagCode::DefineSprite,
+    TagCode::DefineMorphShape,
+    TagCode::DefineFont2,
+    TagCode::DefineVideoStream,
+    TagCode::DefineFont3,
+    TagCode::DefineShape4,
+    TagCode::DefineMorphShape2,
+    TagCode::DefineBinaryData,
+    TagCode::DefineBitsJpeg4,
+    TagCode::DefineFont4,
+];
 
 /// Where MTASC starts numbering its class sprites.
 const FIRST_CLASS_SPRITE_ID: u16 = 0x5000;
@@ -104,7 +122,8 @@ impl fmt::Display for SwfError {
 /// A tag of the input, kept as its original bytes.
 #[derive(Clone, Copy, Debug)]
 struct RawTag<'a> {
-    code: u16,
+    /// `None` for a code the `swf` crate does not know.
+    code: Option<TagCode>,
     body: &'a [u8],
     /// Header and body exactly as read.
     bytes: &'a [u8],
@@ -132,7 +151,7 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
         None => None,
     };
     let raw_tags = match &input {
-        Some(buf) => split_tags(&buf.data)?,
+        Some(buf) => split_tags(&buf.data, buf.header.version())?,
         None => Vec::new(),
     };
     let version = plan.version.unwrap_or_else(|| input.as_ref().map_or(7, |b| b.header.version()));
@@ -160,7 +179,7 @@ pub fn build(plan: &SwfPlan) -> Result<Vec<u8>, SwfError> {
         write_updated_timeline(&mut out, plan, &raw_tags, version)?;
     }
     out.extend_from_slice(&[0, 0]); // End tag
-    header.num_frames = count_frames(&out);
+    header.num_frames = count_frames(&out, version);
 
     let mut bytes = Vec::new();
     swf::write::write_swf_raw_tags(&header, &out, &mut bytes).map_err(|e| SwfError::Corrupt(e.to_string()))?;
@@ -226,7 +245,7 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
     let mut frame = 1u16;
     let mut inserted = false;
     let mut i = 0;
-    if version >= 8 && tags.first().map(|t| t.code) != Some(TAG_FILE_ATTRIBUTES) {
+    if version >= 8 && tags.first().and_then(|t| t.code) != Some(TagCode::FileAttributes) {
         kept_tags.push(tag_bytes(&Tag::FileAttributes(FileAttributes::empty()), version));
     }
     while i < tags.len() {
@@ -237,16 +256,16 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
             continue;
         }
         match tag.code {
-            TAG_DO_ACTION if is_main_call(tag.body) => {}
-            TAG_DO_INIT_ACTION if !inserted && registers_class(tag.body) => registrations.push(tag.bytes),
-            TAG_SET_BACKGROUND_COLOR if plan.header.and_then(|h| h.background).is_some() => {
+            Some(TagCode::DoAction) if is_main_call(tag.body) => {}
+            Some(TagCode::DoInitAction) if !inserted && registers_class(tag.body) => registrations.push(tag.bytes),
+            Some(TagCode::SetBackgroundColor) if plan.header.and_then(|h| h.background).is_some() => {
                 let color = plan.header.and_then(|h| h.background).unwrap_or(0xFFFFFF);
                 kept_tags.push(tag_bytes(&Tag::SetBackgroundColor(rgb(color)), version));
             }
-            TAG_SHOW_FRAME if frame == plan.frame && !inserted => {
+            Some(TagCode::ShowFrame) if frame == plan.frame && !inserted => {
                 // The frame's own script (a DoAction just before ShowFrame) runs after the classes.
                 let frame_script = match kept_tags.last() {
-                    Some(last) if tag_code_of(last) == TAG_DO_ACTION => kept_tags.pop(),
+                    Some(last) if tag_code_of(last) == Some(TagCode::DoAction) => kept_tags.pop(),
                     _ => None,
                 };
                 let ids = class_sprite_ids(pending.len(), &used_ids);
@@ -265,7 +284,7 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
                 inserted = true;
                 frame += 1;
             }
-            TAG_SHOW_FRAME => {
+            Some(TagCode::ShowFrame) => {
                 kept_tags.push(tag.bytes.to_vec());
                 frame = frame.saturating_add(1);
             }
@@ -294,7 +313,7 @@ fn handle_old_class(
     if !plan.keep || export_name == GROUP_EXPORT_NAME {
         return;
     }
-    let id = read_u16(triple[0].body, 0).unwrap_or(0);
+    let id = character_id(triple[0].body).unwrap_or(0);
     kept_tags.push(triple[0].bytes.to_vec());
     kept_tags.push(triple[1].bytes.to_vec());
     match pending.iter().position(|c| c.export_name == export_name) {
@@ -309,16 +328,17 @@ fn handle_old_class(
 /// `DefineSprite` + `ExportAssets("__Packages.*")` + `DoInitAction` for that sprite, at `i`.
 fn class_sprite_at(tags: &[RawTag], i: usize) -> Option<String> {
     let [sprite, export, init] = tags.get(i..i + 3)? else { return None };
-    if sprite.code != TAG_DEFINE_SPRITE || export.code != TAG_EXPORT_ASSETS || init.code != TAG_DO_INIT_ACTION {
+    let codes = [sprite.code, export.code, init.code];
+    if codes != [Some(TagCode::DefineSprite), Some(TagCode::ExportAssets), Some(TagCode::DoInitAction)] {
         return None;
     }
-    let sprite_id = read_u16(sprite.body, 0)?;
-    if read_u16(export.body, 0)? != 1 || read_u16(export.body, 2)? != sprite_id || read_u16(init.body, 0)? != sprite_id {
+    let sprite_id = character_id(sprite.body)?;
+    let assets = tag_reader(export.body).read_export_assets().ok()?;
+    let [asset] = assets.as_slice() else { return None };
+    if asset.id != sprite_id || character_id(init.body)? != sprite_id {
         return None;
     }
-    let name_bytes = &export.body[4..];
-    let name = &name_bytes[..name_bytes.iter().position(|&b| b == 0)?];
-    let name = String::from_utf8_lossy(name).into_owned();
+    let name = asset.name.to_string_lossy(swf::UTF_8);
     name.starts_with("__Packages.").then_some(name)
 }
 
@@ -365,62 +385,61 @@ fn used_character_ids(tags: &[RawTag], keep: bool) -> Vec<u16> {
     while i < tags.len() {
         if let Some(name) = class_sprite_at(tags, i) {
             if keep && name != GROUP_EXPORT_NAME {
-                ids.extend(read_u16(tags[i].body, 0));
+                ids.extend(character_id(tags[i].body));
             }
             i += 3;
             continue;
         }
-        if DEFINITION_TAGS.contains(&tags[i].code) {
-            ids.extend(read_u16(tags[i].body, 0));
+        if tags[i].code.is_some_and(|code| DEFINITION_TAGS.contains(&code)) {
+            ids.extend(character_id(tags[i].body));
         }
         i += 1;
     }
     ids
 }
 
-/// Splits a tag stream into raw tags, up to the `End` tag.
-fn split_tags(data: &[u8]) -> Result<Vec<RawTag<'_>>, SwfError> {
+/// Splits a tag stream into raw tags, up to the `End` tag: each tag's header is read by
+/// the `swf` crate, its body kept unread.
+fn split_tags(data: &[u8], version: u8) -> Result<Vec<RawTag<'_>>, SwfError> {
     let mut tags = Vec::new();
-    let mut pos = 0;
-    while pos < data.len() {
-        let start = pos;
-        let code_and_length = read_u16(data, pos).ok_or_else(|| truncated(pos))?;
-        pos += 2;
-        let code = code_and_length >> 6;
-        let mut length = (code_and_length & 0x3F) as usize;
-        if length == 0x3F {
-            length = read_u32(data, pos).ok_or_else(|| truncated(pos))? as usize;
-            pos += 4;
-        }
-        let end = pos.checked_add(length).filter(|&e| e <= data.len()).ok_or_else(|| truncated(start))?;
-        if code == TAG_END {
+    let mut reader = Reader::new(data, version);
+    while !reader.get_ref().is_empty() {
+        let start = data.len() - reader.get_ref().len();
+        let truncated = || SwfError::Corrupt(format!("tag at byte {start} runs past the end of the file"));
+        let (code, length) = reader.read_tag_code_and_length().map_err(|_| truncated())?;
+        let rest = reader.get_ref();
+        let body = rest.get(..length).ok_or_else(truncated)?;
+        let code = TagCode::from_u16(code);
+        if code == Some(TagCode::End) {
             return Ok(tags);
         }
-        tags.push(RawTag { code, body: &data[pos..end], bytes: &data[start..end] });
-        pos = end;
+        let end = data.len() - rest.len() + length;
+        tags.push(RawTag { code, body, bytes: &data[start..end] });
+        *reader.get_mut() = &rest[length..];
     }
     // Some tools omit the End tag: what was read is complete.
     Ok(tags)
 }
 
-fn truncated(at: usize) -> SwfError {
-    SwfError::Corrupt(format!("tag at byte {at} runs past the end of the file"))
+fn count_frames(tag_stream: &[u8], version: u8) -> u16 {
+    let tags = split_tags(tag_stream, version).unwrap_or_default();
+    tags.iter().filter(|t| t.code == Some(TagCode::ShowFrame)).count() as u16
 }
 
-fn count_frames(tag_stream: &[u8]) -> u16 {
-    split_tags(tag_stream).map(|tags| tags.iter().filter(|t| t.code == TAG_SHOW_FRAME).count() as u16).unwrap_or(0)
+/// The code of a tag written out (`kept_tags`).
+fn tag_code_of(bytes: &[u8]) -> Option<TagCode> {
+    tag_reader(bytes).read_tag_code().ok().and_then(TagCode::from_u16)
 }
 
-fn tag_code_of(bytes: &[u8]) -> u16 {
-    read_u16(bytes, 0).map_or(TAG_END, |v| v >> 6)
+/// The character id a definition tag's body starts with.
+fn character_id(body: &[u8]) -> Option<u16> {
+    tag_reader(body).read_character_id().ok()
 }
 
-fn read_u16(data: &[u8], at: usize) -> Option<u16> {
-    Some(u16::from_le_bytes([*data.get(at)?, *data.get(at + 1)?]))
-}
-
-fn read_u32(data: &[u8], at: usize) -> Option<u32> {
-    Some(u32::from_le_bytes(data.get(at..at + 4)?.try_into().ok()?))
+/// The `swf` crate's reader on a tag's bytes. The SWF version matters to none of the
+/// reads made here (class names are UTF-8 in every version MTASC writes).
+fn tag_reader(bytes: &[u8]) -> Reader<'_> {
+    Reader::new(bytes, 8)
 }
 
 fn rgb(color: u32) -> Color {
