@@ -306,7 +306,7 @@
 
   <target name="play" depends="build,npm" description="Serves the teach-along page on 127.0.0.1 (port 8014; PORT=... to change)">
     <exec executable="node" failonerror="false">
-      <arg value="web/server.js"/>
+      <arg value="server/server.js"/>
       <arg value="--port"/><arg value="${port}"/>
     </exec>
   </target>

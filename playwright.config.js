@@ -1,5 +1,5 @@
 // Browser tests: Ruffle plays the chapter's SWFs in Chromium, checked frame by
-// frame against tests/model/ik-model.js. See tests/README.md.
+// frame against model/ik-model.js. See tests/README.md.
 //
 // Options: SWF_DIR (default "swf") is the directory whose SWFs are tested,
 // e.g. SWF_DIR=/tmp/mtasc-build npx playwright test; PW_PORT (default 47331) is
@@ -9,7 +9,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { defineConfig } from "@playwright/test";
-import { wholeNumber } from "./web/server/command-line.js";
+import { wholeNumber } from "./server/command-line.js";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
 
@@ -61,7 +61,7 @@ export default defineConfig({
   },
   projects: [{ name: "chromium", use: { browserName: "chromium" } }],
   webServer: {
-    command: `node web/server.js --port ${PORT} --swf-dir ${JSON.stringify(swfDir)}`,
+    command: `node server/server.js --port ${PORT} --swf-dir ${JSON.stringify(swfDir)}`,
     url: `http://127.0.0.1:${PORT}/web/test-harness.html`,
     reuseExistingServer: false,
     stdout: "ignore",

@@ -12,15 +12,15 @@
 // without a hit (ch14_08), a catch and a basket (basketball), a pass
 // (two_arms_play_catch) must stay within DROUGHT_LIMIT. In Ruffle every frame
 // is also held against the model stepped from the previous frame (as the
-// browser tests do), and the exercises' own invariants (tests/browser/exercises.js).
+// browser tests do), and the exercises' own invariants (model/exercise-checks.js).
 import { performance } from "node:perf_hooks";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { EXAMPLES, step } from "../tests/model/ik-model.js";
-import { LENGTH_TOLERANCE, trackerFor } from "../tests/browser/exercises.js";
-import { FrameChecker } from "../tests/browser/compare.js";
-import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
+import { EXAMPLES, step } from "../model/ik-model.js";
+import { LENGTH_TOLERANCE, trackerFor } from "../model/exercise-checks.js";
+import { FrameChecker } from "../model/frame-check.js";
+import { readCommandLine, wholeNumber } from "../server/command-line.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const MOVIES = ["ch14_08", "basketball", "two_arms_play_catch"];
@@ -269,7 +269,7 @@ async function main() {
   if (modelFrames > 0) for (const name of movies) failures += soakModel(name);
   if (ruffleFrames > 0) {
     const { chromium } = await import("@playwright/test");
-    const { startServer } = await import("../web/server.js");
+    const { startServer } = await import("../server/server.js");
     const server = await startServer({ port: 0, swfDir: path.resolve(ROOT, args["swf-dir"]) });
     const executablePath = fs.existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined;
     const browser = await chromium.launch({ executablePath, args: ["--no-sandbox", "--disable-gpu", "--no-first-run"] });

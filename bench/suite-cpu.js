@@ -12,7 +12,7 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
+import { readCommandLine, wholeNumber } from "../server/command-line.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const SAMPLE_MS = 250;
@@ -50,7 +50,7 @@ function kindOf(commandLine) {
     const service = /--utility-sub-type=[\w.]*?(\w+)(?:\s|$)/.exec(commandLine)?.[1];
     return `Chromium ${type}${service ? ` (${service})` : ""}`;
   }
-  if (/web\/server\.js/.test(commandLine)) return "test server (Node)";
+  if (/server\/server\.js/.test(commandLine)) return "test server (Node)";
   if (/playwright/.test(commandLine)) return "Playwright (Node)";
   return null;
 }

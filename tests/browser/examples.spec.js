@@ -1,12 +1,13 @@
-// Every example, every frame, every segment against tests/model/ik-model.js.
+// Every example, every frame, every segment against model/ik-model.js.
 // The SWFs come from SWF_DIR (default swf/), served at /swf/.
 import { expect } from "@playwright/test";
-import { EXAMPLES, cosinesGeometry } from "../model/ik-model.js";
-import { FrameChecker, runPath } from "./compare.js";
+import { EXAMPLES, cosinesGeometry } from "../../model/ik-model.js";
+import { FrameChecker } from "../../model/frame-check.js";
+import { runPath } from "./run-path.js";
 import { expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
 import { standardPath, STAGE } from "./paths.js";
 import { exportedNames, swfPath } from "./swf-info.js";
-import { LENGTH_TOLERANCE, trackerFor } from "./exercises.js";
+import { LENGTH_TOLERANCE, trackerFor } from "../../model/exercise-checks.js";
 import fs from "node:fs";
 
 // The stage builder's manifest (build/stage/<name>.json), when it was built:
@@ -123,7 +124,7 @@ function lawOfCosinesHolds(checker, example, segLength, first) {
       checker.fail(frame, `tip ${where} (px off)`, `<= ${GEOMETRY_TOLERANCE}`, g.tipError, context);
     }
     // The bend only shows where the arm is clearly bent (bend_either_way's
-    // choice is checked by its tracker, tests/browser/exercises.js).
+    // choice is checked by its tracker, model/exercise-checks.js).
     if (example.bend !== "either" && g.dist < 2 * segLength - 1 && Math.abs(g.elbowSide) > 1) {
       const side = Math.sign(g.elbowSide);
       if (side !== example.bend) {
@@ -154,7 +155,7 @@ function armsHold(checker, params, first) {
   };
 }
 
-// The exercise's own invariants (tests/browser/exercises.js), frame by frame.
+// The exercise's own invariants (model/exercise-checks.js), frame by frame.
 function exerciseHolds(checker, tracker) {
   return (observed, mouse, context, expected) => {
     for (const problem of tracker.frame(observed, mouse, expected)) checker.fail(observed.frame, "invariant", "none", problem, context);

@@ -9,7 +9,7 @@
 //
 // Regenerate after a deliberate change: npx playwright test screenshots --update-snapshots
 import { expect } from "@playwright/test";
-import { EXAMPLES, step } from "../model/ik-model.js";
+import { EXAMPLES, step } from "../../model/ik-model.js";
 import { expectNoConsoleErrors, openInHarness, stepAlong, test } from "./helpers.js";
 
 const SHOT_FRAMES = 36;

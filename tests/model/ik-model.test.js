@@ -14,7 +14,7 @@ import {
   storeRotation,
   storeTwips,
   throwVelocity,
-} from "./ik-model.js";
+} from "../../model/ik-model.js";
 
 const close = (actual, expected, tolerance, what) =>
   assert.ok(Math.abs(actual - expected) <= tolerance, `${what}: expected ${expected}, got ${actual}`);
@@ -197,7 +197,7 @@ test("every example has a model, a class name and a segment count", () => {
 });
 
 test("twipCandidates: two neighbouring twips only right at a boundary", async () => {
-  const { twipCandidates } = await import("./ik-model.js");
+  const { twipCandidates } = await import("../../model/ik-model.js");
   assert.deepEqual(twipCandidates(100.123), [100.1]);
   assert.deepEqual(twipCandidates(0.35 * 3), [1, 1.05]);
   assert.deepEqual(twipCandidates(-0.35 * 3), [-1.05, -1]);

@@ -7,7 +7,7 @@ import assert from "node:assert/strict";
 import { spawnSync } from "node:child_process";
 import { join } from "node:path";
 import { assertNoStackTrace } from "../stack-trace.js";
-import { readCommandLine, wholeNumber } from "../../web/server/command-line.js";
+import { readCommandLine, wholeNumber } from "../../server/command-line.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 
@@ -35,16 +35,16 @@ test("a whole number is written as one; a blank text is none", () => {
   for (const text of ["", " ", "1.5", "abc", "NaN", "Infinity", "8080x", undefined]) assert.ok(Number.isNaN(wholeNumber(text)), `${JSON.stringify(text)} is no whole number`);
 });
 
-test("web/server.js: a port that is negative, blank or missing its value is one line and the usage", () => {
-  const usage = "usage: node web/server.js [--port N] [--root DIR] [--swf-dir DIR]\n";
+test("server/server.js: a port that is negative, blank or missing its value is one line and the usage", () => {
+  const usage = "usage: node server/server.js [--port N] [--root DIR] [--swf-dir DIR]\n";
   for (const [args, line] of [
-    [["--port", "-1"], 'web/server.js: --port needs a number from 0 to 65535, got "-1"'],
-    [["--port="], 'web/server.js: --port needs a number from 0 to 65535, got ""'],
-    [["--port", "--root", "."], "web/server.js: --port needs a value"],
+    [["--port", "-1"], 'server/server.js: --port needs a number from 0 to 65535, got "-1"'],
+    [["--port="], 'server/server.js: --port needs a number from 0 to 65535, got ""'],
+    [["--port", "--root", "."], "server/server.js: --port needs a value"],
   ]) {
-    const result = run("web/server.js", args);
-    assert.equal(result.status, 2, `web/server.js ${args.join(" ")}`);
-    assert.equal(result.stderr, `${line}\n${usage}`, `web/server.js ${args.join(" ")}`);
+    const result = run("server/server.js", args);
+    assert.equal(result.status, 2, `server/server.js ${args.join(" ")}`);
+    assert.equal(result.stderr, `${line}\n${usage}`, `server/server.js ${args.join(" ")}`);
   }
 });
 

@@ -7,8 +7,8 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
-import { EDITOR_PACKAGES, PAGE_PACKAGES } from "../../web/server/vendor.js";
-import { isPublicPath } from "../../web/server.js";
+import { EDITOR_PACKAGES, PAGE_PACKAGES } from "../../server/vendor.js";
+import { isPublicPath } from "../../server/server.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const html = readFileSync(join(ROOT, "web", "example.html"), "utf8");

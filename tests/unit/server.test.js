@@ -13,9 +13,9 @@ import { chmodSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, 
 import http from "node:http";
 import os from "node:os";
 import { join } from "node:path";
-import { startServer } from "../../web/server.js";
-import { cargoTargetDir, findTools } from "../../web/server/cargo-tools.js";
-import { createBundler } from "../../web/server/bundle.js";
+import { startServer } from "../../server/server.js";
+import { cargoTargetDir, findTools } from "../../server/cargo-tools.js";
+import { createBundler } from "../../server/bundle.js";
 
 const ROOT = new URL("../..", import.meta.url).pathname;
 const BOOK_CH14_07 = readFileSync(join(ROOT, "as2", "Ch14_07.as"), "utf8");
@@ -146,9 +146,9 @@ test("a root that is not this project, a SWF folder that is not there or a port 
   const taken = await serve();
   await assert.rejects(startServer({ port: taken.port }), /^Error: cannot listen on port \d+: listen EADDRINUSE/);
   // The command line says the same, in one line, and exits non-zero.
-  const cli = spawnSync(process.execPath, [join(ROOT, "web", "server.js"), "--port", "0", "--swf-dir", missing], { encoding: "utf8", timeout: 10_000 });
+  const cli = spawnSync(process.execPath, [join(ROOT, "server", "server.js"), "--port", "0", "--swf-dir", missing], { encoding: "utf8", timeout: 10_000 });
   assert.equal(cli.status, 1);
-  assert.equal(cli.stderr, `web/server.js: the SWF folder ${missing} is not a directory\n`);
+  assert.equal(cli.stderr, `server/server.js: the SWF folder ${missing} is not a directory\n`);
 });
 
 test("Test Movie answers only the page's own Origin", async () => {
@@ -173,7 +173,7 @@ test("the pages' files are served; dotfiles, the server's own code and the rest 
     assert.equal(res.status, 200, `${path}: expected 200, got ${res.status}`);
   }
   for (const path of ["/.git/config", "/.git/HEAD", "/.gitignore", "/as2/.hidden.as", "/web/app/../../.git/config",
-    "/web/%2e%2e/.git/config", "/web/app/%2E%2E/%2E%2E/package.json", "/web/server.js", "/web/server/compile.js", "/web/server/vendor.js",
+    "/web/%2e%2e/.git/config", "/web/app/%2E%2E/%2E%2E/package.json", "/server/server.js", "/server/compile.js", "/server/vendor.js", "/web/server.js",
     "/package.json", "/build.xml", "/Cargo.toml", "/compiler/src/lib.rs", "/fla_equivalents/ch14_07.toml",
     "/node_modules/sirv/build.js", "/node_modules/.package-lock.json", "/target/release/as2c", "/etc/passwd"]) {
     const res = await request(server, { path });

@@ -1,4 +1,4 @@
-// Test Movie from the page: sends the edited class to the local server (web/server.js), which
+// Test Movie from the page: sends the edited class to the local server (server/server.js), which
 // compiles it as the build does and answers with the SWF or the compiler's messages.
 
 export const TEST_MOVIE_URL = "/test-movie";

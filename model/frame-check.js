@@ -1,11 +1,9 @@
-// Drives one movie along a mouse path and holds every frame against the model.
-//
-// Each frame: move the mouse, step the movie exactly one frame, read the
-// probe (all of the path in one go inside the page: helpers.js stepAlong),
-// then, here, compare each frame with the model's step from the previous frame
-// as the movie showed it. Starting every frame from the observed state keeps one
+// One frame of a movie held against the model: the model's step from the
+// previous frame as the movie showed it, compared value by value with what the
+// movie shows now. Starting every frame from the observed state keeps one
 // frame's difference from spreading, so each failure points at the frame
-// whose arithmetic differed.
+// whose arithmetic differed. Used by the browser suite (tests/browser/run-path.js
+// drives a movie along a mouse path) and by the overnight run (bench/soak.js).
 //
 // Tolerances (see tests/README.md):
 //   _x/_y      exact: both sides are whole twips. Where the model's unrounded
@@ -19,8 +17,7 @@
 //              browser's pointer coordinate becomes _xmouse).
 //   ball       x, y, vx, vy exact (no libm between them); checkHit's random
 //              kick: vx changed by [-1, 1), vy by exactly -1.
-import { checkKick, mousePixel, step, storeTwips } from "../model/ik-model.js";
-import { PLAYER_ORIGIN, stepAlong } from "./helpers.js";
+import { checkKick, step, storeTwips } from "./ik-model.js";
 
 export const ROTATION_TOLERANCE = 1e-9;
 
@@ -127,24 +124,4 @@ export class FrameChecker {
       this.fail(frame, "vy", want.vy, got.vy, `${context}${note}`);
     }
   }
-}
-
-// Runs `path` on the open movie; every frame is checked. extraChecks(observed,
-// mouse, frameContext, expected) may add checks of its own through checker.fail
-// (expected: the model's prediction for the frame, with its events).
-export async function runPath(page, checker, first, path, extraChecks = () => {}) {
-  let previous = first;
-  let mouse = { x: first.mouseX, y: first.mouseY };
-  const frames = await stepAlong(page, first.frame, path);
-  for (const [i, point] of path.entries()) {
-    mouse = mousePixel(mouse, point.x, point.y, { origin: PLAYER_ORIGIN });
-    const observed = frames[i];
-    const context = `${point.part}, pointer at ${point.x},${point.y}`;
-    checker.checkMouse(observed, mouse, context);
-    const expected = checker.checkFrame(previous, observed, mouse, context);
-    extraChecks(observed, mouse, context, expected);
-    // The movie's variables the probe doesn't show go on from the model's own prediction.
-    previous = expected.memory ? { ...observed, memory: expected.memory } : observed;
-  }
-  return previous;
 }

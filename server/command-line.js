@@ -1,4 +1,4 @@
-// How the project's command lines (web/server.js, bench/soak.js, bench/suite-cpu.js) and the
+// How the project's command lines (server/server.js, bench/soak.js, bench/suite-cpu.js) and the
 // browser suite's settings read what a user typed. Every mistake is one line saying what is wrong.
 import { parseArgs } from "node:util";
 

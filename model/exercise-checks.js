@@ -6,12 +6,12 @@
 //   basketball            holds the ball on the tip, throws with a velocity
 //                         whose arc passes through the hoop, scores baskets
 //   two_arms_play_catch   passes: each catch by the arm the ball was thrown to
-// Used by examples.spec.js and by bench/soak.js. Each tracker's
+// Used by tests/browser/examples.spec.js and by bench/soak.js. Each tracker's
 // frame(observed, mouse, expected) returns the problems (strings) it finds in
 // that frame; `expected` (the model's prediction, optional) is only used to
 // hold the movie's release velocities against the model's. counts: what it saw.
 
-import { cosinesGeometry } from "../model/ik-model.js";
+import { cosinesGeometry } from "./ik-model.js";
 
 // Positions are whole twips: a stored pivot is up to one twip off per axis.
 export const TWIP = 0.05;

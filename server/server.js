@@ -2,7 +2,7 @@
 //
 // API (kept stable; the pages and the test suite depend on it):
 //
-//   import { startServer } from "./web/server.js";
+//   import { startServer } from "./server/server.js";
 //   const { url, close } = await startServer({ port, root, swfDir, host, compile });
 //     port    TCP port; 0 (the default) picks a free one.
 //     root    the repository served at "/"; default: this one.
@@ -15,7 +15,7 @@
 //     close() resolves once the server has stopped.
 //
 // Command line:
-//   node web/server.js [--port N] [--root DIR] [--swf-dir DIR]
+//   node server/server.js [--port N] [--root DIR] [--swf-dir DIR]
 // prints "Serving <root> at <url>" and stops cleanly on SIGINT or SIGTERM.
 //
 // What it answers, and to whom:
@@ -25,7 +25,7 @@
 //   "/", "/index.html", "/web" and "/web/" redirect to the index, /web/index.html; a 404 names it.
 // - GET /test-movie: {"testMovie": true}, so a page knows it can compile (a plain static server of
 //   the same files answers 404 there).
-// - POST /test-movie/<example name> with the class's text as the body: compiled by web/server/compile.js;
+// - POST /test-movie/<example name> with the class's text as the body: compiled by server/compile.js;
 //   only from the page's own Origin (403), at most 256 KiB (413). The request names an example,
 //   never a file: the server chooses every path. The answer is JSON:
 //     200 {ok: true, swf: <base64>, size, compileMs, messages: [warning lines]}
@@ -39,7 +39,7 @@
 // load (no-cache), so a browser keeps Ruffle's 14 MB wasm and asks only whether it changed. ".wasm"
 // gets application/wasm so Ruffle can stream-compile it. A page's entry module (web/app/*-page.js)
 // comes as one module with all it imports inlined, built again when one of its files has changed
-// and revalidated by an ETag of its text (web/server/bundle.js); a plain static server serves the
+// and revalidated by an ETag of its text (server/bundle.js); a plain static server serves the
 // same modules one by one.
 
 import fs from "node:fs";
@@ -47,12 +47,12 @@ import http from "node:http";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import sirv from "sirv";
-import { findExample } from "./examples.js";
-import { PAGE_PACKAGES } from "./server/vendor.js";
-import { findTools } from "./server/cargo-tools.js";
-import { readCommandLine, wholeNumber } from "./server/command-line.js";
-import { createBundler, servesBundle } from "./server/bundle.js";
-import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./server/compile.js";
+import { findExample } from "../web/examples.js";
+import { PAGE_PACKAGES } from "./vendor.js";
+import { findTools } from "./cargo-tools.js";
+import { readCommandLine, wholeNumber } from "./command-line.js";
+import { createBundler, servesBundle } from "./bundle.js";
+import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]"];
@@ -62,10 +62,9 @@ const TEST_MOVIE = "/test-movie";
 const FRONT_PAGE_ALIASES = ["/", "/index.html", "/web", "/web/"];
 
 // What the pages load: their own files, the movies, the example sources, and the npm packages.
-// The server's own code (this file and web/server/) is not among them.
+// The server's own code is in server/, outside them.
 const PUBLIC = [
-  /^\/web\/[\w-]+\.(html|css)$/,
-  /^\/web\/(?!server\.js$)[\w-]+\.js$/,
+  /^\/web\/[\w-]+\.(html|css|js)$/,
   /^\/web\/(app|lib)\/[\w-]+\.js$/,
   /^\/swf\/[\w-]+\.swf$/,
   /^\/as2\/[\w-]+\.as$/,
@@ -258,7 +257,7 @@ function makeHandler({ root, swfDir, port, compile }) {
   };
 }
 
-// A page's entry module as one (web/server/bundle.js), or its source map, revalidated like the npm
+// A page's entry module as one (server/bundle.js), or its source map, revalidated like the npm
 // packages.
 function serveBundle(req, res, { body, etag, type }) {
   const headers = { "Content-Type": type, "Cache-Control": "no-cache", ETag: etag };
@@ -305,7 +304,7 @@ export function startServer({ port = 0, root = REPO_ROOT, swfDir = null, host = 
   });
 }
 
-const USAGE = "usage: node web/server.js [--port N] [--root DIR] [--swf-dir DIR]";
+const USAGE = "usage: node server/server.js [--port N] [--root DIR] [--swf-dir DIR]";
 
 function parseArgs(argv) {
   const { values } = readCommandLine(argv, { port: { type: "string" }, root: { type: "string" }, "swf-dir": { type: "string" } });
@@ -327,7 +326,7 @@ async function main() {
   try {
     options = parseArgs(process.argv.slice(2));
   } catch (error) {
-    console.error(`web/server.js: ${error.message}\n${USAGE}`);
+    console.error(`server/server.js: ${error.message}\n${USAGE}`);
     process.exit(2);
   }
   if (options.port === undefined) options.port = 8080;
@@ -335,7 +334,7 @@ async function main() {
   try {
     server = await startServer(options);
   } catch (error) {
-    console.error(`web/server.js: ${error.message}`);
+    console.error(`server/server.js: ${error.message}`);
     process.exit(1);
   }
   console.log(`Serving ${server.root} at ${server.url}`);
