@@ -411,6 +411,14 @@ test("grav reaches ch14_08's ball through FlashVars", async ({ page }) => {
 
 // ---------- failures are reported on the page ----------
 
+test("a movie is fetched twice: once by the page's check of the file, once by Ruffle", async ({ page }) => {
+  const fetched = [];
+  page.on("request", (request) => { if (new URL(request.url()).pathname === "/swf/ch14_01.swf") fetched.push(request.url()); });
+  await openExample(page, "ch14_01");
+  await framesAdvance(page);
+  expect(fetched.length, `requests for /swf/ch14_01.swf: ${fetched.join(", ")}`).toBe(2);
+});
+
 test("a missing SWF is named on the page with the HTTP status", async ({ page }) => {
   watchProblems(page, { allowFailedLoads: true });
   await page.route("**/swf/ch14_02.swf", (route) => route.fulfill({ status: 404, body: "not here" }));

@@ -2,7 +2,7 @@
 // SWF, a player that never comes up or a probe that never answers all end in a message on the page
 // naming the file and what went wrong, after at most timeoutMs (per stage: fetch, then start).
 
-import { loadMovie } from "/web/lib/movie.js";
+import { checkSwf, startMovie, SwfFileError } from "/web/lib/movie.js";
 import { STAGE } from "/web/examples.js";
 
 export const DEFAULT_TIMEOUT_MS = 20000;
@@ -32,22 +32,6 @@ function withTimeout(promise, ms, onTimeout) {
   return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
 }
 
-// Checks the file before handing it to Ruffle, whose own failures are less specific.
-async function checkSwf(url) {
-  let response;
-  try {
-    response = await fetch(url, { cache: "no-store" });
-  } catch (error) {
-    throw new MovieLoadError(url, `could not be fetched (${error.message})`);
-  }
-  if (!response.ok) throw new MovieLoadError(url, `HTTP ${response.status} ${response.statusText}`.trim());
-  const bytes = new Uint8Array(await response.arrayBuffer());
-  const signature = String.fromCharCode(...bytes.slice(0, 3));
-  if (!["FWS", "CWS", "ZWS"].includes(signature)) {
-    throw new MovieLoadError(url, `is not a SWF file (${bytes.length} bytes, starts with ${JSON.stringify(signature)})`);
-  }
-}
-
 async function readProbeSafely(movie) {
   try {
     const probe = await movie.readProbe();
@@ -59,11 +43,14 @@ async function readProbeSafely(movie) {
 
 // url: another SWF than the committed one (a Test Movie's blob: URL); onTrace(line) gets its trace() lines.
 export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS, url = swfUrl(name), onTrace } = {}) {
-  await withTimeout(checkSwf(url), timeoutMs, () => new MovieLoadError(url, `no answer from the server in ${timeoutMs / 1000} s`));
+  // The one look at the file before Ruffle's (movie.js): it says what is wrong with it.
+  await checkSwf(url, { timeoutMs }).catch((error) => {
+    throw error instanceof SwfFileError ? new MovieLoadError(url, error.detail) : error;
+  });
   const loading = Promise.resolve()
-    .then(() => loadMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas", timeoutMs, onTrace }))
+    .then(() => startMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas", timeoutMs, onTrace }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
-  // loadMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
+  // startMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,
     () => new MovieLoadError(url, `the player or its probe (IkProbe) did not start within ${timeoutMs / 1000} s`));
   if (!(await readProbeSafely(movie))) throw new MovieLoadError(url, "the movie's probe (IkProbe) gives no reading");

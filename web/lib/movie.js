@@ -4,6 +4,8 @@
 // API (kept stable; the teach-along page and the tests depend on it):
 //
 //   import { loadMovie, parseProbe } from "/web/lib/movie.js";
+//   (loadMovie is checkSwf(url), then startMovie(container, url, options): a page that reports
+//   the two steps apart calls them itself; either way the file is looked at once before Ruffle.)
 //   const movie = await loadMovie(container, "/swf/ch14_01.swf", {
 //     width: 550, height: 400,        // player size in CSS pixels
 //     flashvars: { numSegments: 5 },  // object or "a=1&b=2"; values reach _root as strings
@@ -33,7 +35,7 @@
 //   movie.destroy()     removes the player.
 //
 // loadMovie rejects with a message naming the file when the file can't be
-// fetched, isn't a SWF, or Ruffle doesn't start it in time.
+// fetched or isn't a SWF (a SwfFileError, from checkSwf), or Ruffle doesn't start it in time.
 //
 // Probe array (IkProbe.snapshot, via ExternalInterface callback "ikProbe"):
 //   [frame, _xmouse, _ymouse, n,
@@ -123,20 +125,37 @@ function flashvarsToObject(flashvars) {
   return Object.fromEntries(Object.entries(flashvars).map(([k, v]) => [k, String(v)]));
 }
 
-async function checkSwfReachable(url) {
-  let response;
+// A file that cannot be fetched, or is not a SWF: detail says why, for a page to show beside the file.
+export class SwfFileError extends Error {
+  constructor(url, detail) {
+    super(`${url}: ${detail}`);
+    this.url = url;
+    this.detail = detail;
+  }
+}
+
+// The one look at the file before Ruffle fetches it: Ruffle's own failures are less specific.
+// A server that does not answer within timeoutMs is said so (and the request dropped).
+export async function checkSwf(url, { timeoutMs = LOAD_TIMEOUT_MS } = {}) {
+  const abort = new AbortController();
+  const timer = setTimeout(() => abort.abort(), timeoutMs);
   try {
-    response = await fetch(url, { cache: "no-store" });
-  } catch (error) {
-    throw new Error(`loadMovie: could not fetch ${url}: ${error.message}`);
-  }
-  if (!response.ok) {
-    throw new Error(`loadMovie: could not fetch ${url}: HTTP ${response.status}`);
-  }
-  const head = new Uint8Array(await response.arrayBuffer()).slice(0, 3);
-  const signature = String.fromCharCode(...head);
-  if (!["FWS", "CWS", "ZWS"].includes(signature)) {
-    throw new Error(`loadMovie: ${url} is not a SWF (starts with ${JSON.stringify(signature)})`);
+    let response;
+    let bytes;
+    try {
+      response = await fetch(url, { cache: "no-store", signal: abort.signal });
+      if (response.ok) bytes = new Uint8Array(await response.arrayBuffer());
+    } catch (error) {
+      if (abort.signal.aborted) throw new SwfFileError(url, `no answer from the server in ${timeoutMs / 1000} s`);
+      throw new SwfFileError(url, `could not be fetched (${error.message})`);
+    }
+    if (!response.ok) throw new SwfFileError(url, `HTTP ${response.status} ${response.statusText}`.trim());
+    const signature = String.fromCharCode(...bytes.slice(0, 3));
+    if (!["FWS", "CWS", "ZWS"].includes(signature)) {
+      throw new SwfFileError(url, `is not a SWF file (${bytes.length} bytes, starts with ${JSON.stringify(signature)})`);
+    }
+  } finally {
+    clearTimeout(timer);
   }
 }
 
@@ -178,9 +197,14 @@ export function parseProbe(values) {
 }
 
 export async function loadMovie(container, url, options = {}) {
+  await checkSwf(url, options);
+  return startMovie(container, url, options);
+}
+
+// loadMovie after checkSwf: Ruffle fetches the file and starts it.
+export async function startMovie(container, url, options = {}) {
   const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace,
     timeoutMs = LOAD_TIMEOUT_MS } = options;
-  await checkSwfReachable(url);
   const RufflePlayer = await loadRuffleScript();
   const player = RufflePlayer.newest().createPlayer();
   player.style.width = `${width}px`;
