@@ -83,26 +83,50 @@
     </sequential>
   </macrodef>
 
-  <!-- The chapter's movies in the book's order, then the exercises. -->
+  <!-- Every example of the catalogue (examples.json), in its order: node reads it for Ant as
+       "name:Class name:Class ...", and each-example builds the first and then, itself, the rest. -->
   <macrodef name="all-examples">
     <attribute name="out" default="${swf.dir}"/>
     <sequential>
-      <example out="@{out}" name="ch14_01" class="Ch14_01"/>
-      <example out="@{out}" name="ch14_02" class="Ch14_02"/>
-      <example out="@{out}" name="drag_two_segments_inline" class="DragTwoSegmentsInline"/>
-      <example out="@{out}" name="ch14_03" class="Ch14_03"/>
-      <example out="@{out}" name="ch14_04" class="Ch14_04"/>
-      <example out="@{out}" name="ch14_05" class="Ch14_05"/>
-      <example out="@{out}" name="ch14_06" class="Ch14_06"/>
-      <example out="@{out}" name="reach_with_reach_function" class="ReachWithReachFunction"/>
-      <example out="@{out}" name="ch14_07" class="Ch14_07"/>
-      <example out="@{out}" name="ch14_08" class="Ch14_08"/>
-      <example out="@{out}" name="ch14_09" class="Ch14_09"/>
-      <example out="@{out}" name="law_of_cosines_bend_other" class="LawOfCosinesBendOther"/>
-      <!-- Beyond the chapter: this project's answers to the exercises the chapter leaves open. -->
-      <example out="@{out}" name="bend_either_way" class="BendEitherWay"/>
-      <example out="@{out}" name="basketball" class="Basketball"/>
-      <example out="@{out}" name="two_arms_play_catch" class="TwoArmsPlayCatch"/>
+      <local name="catalogue"/>
+      <local name="catalogue.rc"/>
+      <local name="catalogue.problem"/>
+      <local name="node.found"/>
+      <available property="node.found" file="node" filepath="${env.PATH}"/>
+      <fail message="node (Node.js 20 or newer) is needed to read the examples from examples.json: sudo apt-get install -y nodejs" unless:set="node.found"/>
+      <exec executable="node" failonerror="false" outputproperty="catalogue" resultproperty="catalogue.rc"
+            errorproperty="catalogue.problem">
+        <arg value="-p"/>
+        <arg value="require('./examples.json').examples.map((e) => e.name + ':' + e.className).join(' ')"/>
+      </exec>
+      <fail message="node could not read examples.json: ${catalogue.problem}">
+        <condition><not><equals arg1="${catalogue.rc}" arg2="0"/></not></condition>
+      </fail>
+      <each-example list="${catalogue}" out="@{out}"/>
+    </sequential>
+  </macrodef>
+
+  <macrodef name="each-example">
+    <attribute name="list"/>
+    <attribute name="out"/>
+    <sequential>
+      <local name="first.name"/>
+      <local name="first.class"/>
+      <local name="rest"/>
+      <loadresource property="first.name">
+        <string value="@{list}"/>
+        <filterchain><replaceregex pattern="^(\w+):.*$" replace="\1"/></filterchain>
+      </loadresource>
+      <loadresource property="first.class">
+        <string value="@{list}"/>
+        <filterchain><replaceregex pattern="^\w+:(\w+).*$" replace="\1"/></filterchain>
+      </loadresource>
+      <loadresource property="rest" quiet="true">
+        <string value="@{list}"/>
+        <filterchain><replaceregex pattern="^\S+\s*" replace=""/></filterchain>
+      </loadresource>
+      <example out="@{out}" name="${first.name}" class="${first.class}"/>
+      <each-example list="${rest}" out="@{out}" if:set="rest"/>
     </sequential>
   </macrodef>
 

@@ -2,6 +2,8 @@
 // (../shared/book/chapter14-inverse-kinematics.txt beside the repository), not from the compiled
 // code. For each example, step(state, mouse, options) returns the state one
 // frame later: what the example's onEnterFrame leaves in the display list.
+// Which examples there are, and the book's values of their FlashVars
+// variables, come from the catalogue (examples.json); the rest is here.
 //
 // state  = { segments: [{x, y, rotation}, ...], ball: {x, y, vx, vy} | null }
 //          (the same shape as a probe snapshot; seg0 first)
@@ -151,6 +153,8 @@ function withSegments(state, clips, options, extra = {}) {
   return { ...state, segments: clips.map((c) => c.plain()), ambiguities: options.ambiguities, ...extra };
 }
 
+import catalogue from "../examples.json" with { type: "json" };
+
 // ---- the chapter's functions ---------------------------------------------
 
 // "Reaching with a single segment": turn toward (x, y).
@@ -291,31 +295,29 @@ function moveSegments(state, options, move) {
 
 // How many segments a step moves: the example's numSegments variable where the
 // book has one (FlashVars can change it), else the fixed count in its code.
-function chainLength(params, bookParams) {
-  return "numSegments" in bookParams ? params.numSegments : bookParams.segments;
+function chainLength(params) {
+  return params.numSegments ?? params.segments;
 }
 
 // "Dragging": seg0 follows the mouse, each next segment follows the one before.
-function dragExample(className, bookParams) {
+function dragExample(own) {
   return {
-    className,
-    kind: "drag",
-    params: bookParams,
+    motion: "drag",
+    params: own,
     step: (state, mouse, options) =>
-      moveSegments(state, options, (clips, p) => dragChain(clips, mouse, chainLength(p, bookParams), p.segLength)),
+      moveSegments(state, options, (clips, p) => dragChain(clips, mouse, chainLength(p), p.segLength)),
   };
 }
 
 // reposition(clips, numSegments, segLength) after reaching: positionAll, or
 // positionSeg0 for the version that only puts seg0 back on seg1's end.
-function reachExample(className, bookParams, reposition) {
+function reachExample(own, reposition) {
   return {
-    className,
-    kind: "reach",
-    params: bookParams,
+    motion: "reach",
+    params: own,
     step: (state, mouse, options) =>
       moveSegments(state, options, (clips, p) => {
-        const count = chainLength(p, bookParams);
+        const count = chainLength(p);
         reachAll(clips, mouse.x, mouse.y, count, p.segLength);
         reposition(clips, count, p.segLength);
       }),
@@ -327,45 +329,42 @@ function positionSeg0(clips, numSegments, segLength) {
 }
 
 // bend: +1 as in the book, -1 the other way (see lawOfCosines).
-function cosinesExample(className, bend) {
+function cosinesExample(bend) {
   return {
-    className,
-    kind: "cosines",
+    motion: "cosines",
     bend,
-    params: { segLength: 60, segments: 2 },
+    params: { segments: 2 },
     step: (state, mouse, options) =>
       moveSegments(state, options, (clips, p) => lawOfCosines(clips[0], clips[1], mouse, p.segLength, () => bend)),
   };
 }
 
-// params: the book's values; `segments` is how many clips the movie needs
-// (the stage has them, or IkProbe/the example attaches them).
-export const EXAMPLES = {
+// Each example's onEnterFrame, by its name in the catalogue. motion: how the
+// chain moves, which the browser suite's checks beside the frame comparison
+// follow ("drag": seg0's free end on the mouse; "reach": the base stays put;
+// "ball": so, and the arm hits the ball; "cosines": the triangle's geometry;
+// "basketball", "catch": the exercises' own rules, model/exercise-checks.js).
+// params: the values the movie has that are no FlashVars (the catalogue gives
+// those); `segments` is how many clips it shows after frame 1 (the stage has
+// them, or IkProbe/the example attaches them).
+const STEPS = {
   ch14_01: {
-    className: "Ch14_01",
-    kind: "reach",
+    motion: "reach",
     params: { segments: 1 },
     step: (state, mouse, options) => moveSegments(state, options, (clips) => rotateToward(clips[0], mouse.x, mouse.y)),
   },
-  ch14_02: dragExample("Ch14_02", { segLength: 120, segments: 1 }),
-  drag_two_segments_inline: dragExample("DragTwoSegmentsInline", { segLength: 60, segments: 2 }),
-  ch14_03: dragExample("Ch14_03", { segLength: 60, segments: 2 }),
-  ch14_04: dragExample("Ch14_04", { segLength: 60, segments: 6 }),
-  ch14_05: dragExample("Ch14_05", { segLength: 24, numSegments: 50, segments: 50 }),
-  ch14_06: reachExample("Ch14_06", { segLength: 60, segments: 2 }, positionSeg0),
-  reach_with_reach_function: reachExample("ReachWithReachFunction", { segLength: 60, numSegments: 2, segments: 2 }, positionSeg0),
-  ch14_07: reachExample("Ch14_07", { segLength: 60, numSegments: 2, segments: 2 }, positionAll),
+  ch14_02: dragExample({ segments: 1 }),
+  drag_two_segments_inline: dragExample({ segments: 2 }),
+  ch14_03: dragExample({ segments: 2 }),
+  ch14_04: dragExample({ segments: 6 }),
+  ch14_05: dragExample({ segments: 50 }),
+  ch14_06: reachExample({ segments: 2 }, positionSeg0),
+  reach_with_reach_function: reachExample({ segments: 2 }, positionSeg0),
+  ch14_07: reachExample({ segments: 2 }, positionAll),
   ch14_08: {
-    className: "Ch14_08",
-    kind: "ball",
+    motion: "ball",
     params: {
-      segLength: 60,
-      numSegments: 2,
       segments: 2,
-      vx: 5,
-      vy: 0,
-      grav: 0.5,
-      bounce: -0.9,
       ballWidth: 40,
       ballHeight: 40,
       ...STAGE,
@@ -385,18 +384,18 @@ export const EXAMPLES = {
       });
     },
   },
-  ch14_09: cosinesExample("Ch14_09", +1),
-  law_of_cosines_bend_other: cosinesExample("LawOfCosinesBendOther", -1),
+  ch14_09: cosinesExample(+1),
+  law_of_cosines_bend_other: cosinesExample(-1),
 };
 
 // ---- beyond the chapter: the exercises the book leaves open ---------------
 //
-// This project's answers, not the book's code (as2/BendEitherWay.as,
-// Basketball.as, TwoArmsPlayCatch.as), modelled from the rules their page
-// text states. These movies keep variables the probe doesn't show (which way
-// the arm bends, whether the ball is held, the score ...): a state's `memory`
-// holds them; the tests carry it from one frame's prediction to the next
-// (a state without memory is the movie's first frame).
+// This project's answers, not the book's code (the catalogue's part "Beyond
+// the chapter"), modelled from the rules their page text states. These movies
+// keep variables the probe doesn't show (which way the arm bends, whether the
+// ball is held, the score ...): a state's `memory` holds them; the tests carry
+// it from one frame's prediction to the next (a state without memory is the
+// movie's first frame).
 
 // bend_either_way: the elbow stays up. The arm keeps its bend while that bend
 // keeps the elbow level with the base or above it (on screen, y grows down);
@@ -475,11 +474,9 @@ function ballClip(state, options) {
 const BALL_GAME = {
   vx: 5,
   vy: 0,
-  grav: 0.5,
   bounce: -0.9,
   ballWidth: 40,
   ballHeight: 40,
-  throwSpeed: 7,
   easing: 0.2,
   liftReach: 0.75,
   liftRange: 2,
@@ -597,12 +594,11 @@ function twoArmsStep(state, mouse, options) {
   return withSegments(state, clips, options, { ball: { x: ball.x, y: ball.y, vx: motion.vx, vy: motion.vy }, memory, events });
 }
 
-export const EXERCISES = {
+Object.assign(STEPS, {
   bend_either_way: {
-    className: "BendEitherWay",
-    kind: "cosines",
+    motion: "cosines",
     bend: "either",
-    params: { segLength: 60, segments: 2 },
+    params: { segments: 2 },
     step(state, mouse, options) {
       const memory = { ...(state.memory ?? { bend: 1 }) };
       const events = { flipped: false, bend: memory.bend };
@@ -612,20 +608,26 @@ export const EXERCISES = {
     },
   },
   basketball: {
-    className: "Basketball",
-    kind: "basketball",
-    params: { segLength: 60, numSegments: 2, segments: 2, ...BALL_GAME, liftAngle: -60, hoopX: 450, hoopY: 150, hoopWidth: 50 },
+    motion: "basketball",
+    params: { numSegments: 2, segments: 2, ...BALL_GAME, liftAngle: -60, hoopWidth: 50 },
     step: basketballStep,
   },
   two_arms_play_catch: {
-    className: "TwoArmsPlayCatch",
-    kind: "catch",
-    params: { segLength: 60, segments: 4, ...BALL_GAME, throwSpeed: 5, liftAngle: -75, readyAngle: -30 },
+    motion: "catch",
+    params: { segments: 4, ...BALL_GAME, liftAngle: -75, readyAngle: -30 },
     step: twoArmsStep,
   },
-};
+});
 
-Object.assign(EXAMPLES, EXERCISES);
+// The catalogue's examples, in its order, each with its step; params are the
+// book's values, the catalogue's FlashVars ones with the model's own.
+export const EXAMPLES = Object.fromEntries(catalogue.examples.map(({ name, params }) => {
+  if (!STEPS[name]) throw new Error(`model/ik-model.js has no step for ${name}, which examples.json lists`);
+  return [name, { ...STEPS[name], params: { ...STEPS[name].params, ...params } }];
+}));
+for (const name of Object.keys(STEPS)) {
+  if (!EXAMPLES[name]) throw new Error(`model/ik-model.js has a step for ${name}, which examples.json does not list`);
+}
 
 // Runs one frame of example `name`; params override the book's values.
 // options.resolve(where, candidates): see Clip. The result lists the

@@ -61,9 +61,10 @@ export const MAX_SOURCE_BYTES = 256 * 1024;
 const TEST_MOVIE = "/test-movie";
 const FRONT_PAGE_ALIASES = ["/", "/index.html", "/web", "/web/"];
 
-// What the pages load: their own files, the movies, the example sources, and the npm packages.
-// The server's own code is in server/, outside them.
+// What the pages load: their own files, the catalogue of the examples, the movies, the example
+// sources, and the npm packages. The server's own code is in server/, outside them.
 const PUBLIC = [
+  /^\/examples\.json$/,
   /^\/web\/[\w-]+\.(html|css|js)$/,
   /^\/web\/(app|lib)\/[\w-]+\.js$/,
   /^\/swf\/[\w-]+\.swf$/,

@@ -1,5 +1,6 @@
 // The book's variables a movie reads from FlashVars: one row each, the one place their kinds and
-// bounds are written. A row gives the default (the book's value) of each example that reads it.
+// bounds are written. Which example reads which, with the book's value, is in the catalogue
+// (examples.json, an example's "params").
 // as2/IkProbe.as holds the same kinds and bounds for a movie played on its own;
 // tests/unit/parameters.test.js reads both files and checks they agree.
 //
@@ -7,32 +8,24 @@
 // step is only the form's increment.
 
 export const PARAMETERS = [
-  {
-    name: "numSegments", kind: "integer", min: 1, max: 200, step: 1,
-    defaults: { ch14_05: 50, reach_with_reach_function: 2, ch14_07: 2, ch14_08: 2 },
-  },
-  {
-    name: "segLength", kind: "number", min: 5, max: 200, step: 1,
-    defaults: {
-      ch14_02: 120, drag_two_segments_inline: 60, ch14_03: 60, ch14_04: 60, ch14_05: 24, ch14_06: 60,
-      reach_with_reach_function: 60, ch14_07: 60, ch14_08: 60, ch14_09: 60, law_of_cosines_bend_other: 60,
-      bend_either_way: 60, basketball: 60, two_arms_play_catch: 60,
-    },
-  },
-  { name: "vx", kind: "number", min: -30, max: 30, step: 0.5, defaults: { ch14_08: 5 } },
-  { name: "vy", kind: "number", min: -30, max: 30, step: 0.5, defaults: { ch14_08: 0 } },
-  { name: "grav", kind: "number", min: -2, max: 2, step: 0.05, defaults: { ch14_08: 0.5, basketball: 0.5, two_arms_play_catch: 0.5 } },
-  { name: "bounce", kind: "number", min: -1.5, max: 0, step: 0.05, defaults: { ch14_08: -0.9 } },
+  { name: "numSegments", kind: "integer", min: 1, max: 200, step: 1 },
+  { name: "segLength", kind: "number", min: 5, max: 200, step: 1 },
+  { name: "vx", kind: "number", min: -30, max: 30, step: 0.5 },
+  { name: "vy", kind: "number", min: -30, max: 30, step: 0.5 },
+  { name: "grav", kind: "number", min: -2, max: 2, step: 0.05 },
+  { name: "bounce", kind: "number", min: -1.5, max: 0, step: 0.05 },
   // Beyond the chapter: the ball games' throws (px a frame across) and the hoop.
-  { name: "throwSpeed", kind: "number", min: 1, max: 20, step: 0.5, defaults: { basketball: 7, two_arms_play_catch: 5 } },
-  { name: "hoopX", kind: "number", min: 300, max: 530, step: 5, defaults: { basketball: 450 } },
-  { name: "hoopY", kind: "number", min: 60, max: 300, step: 5, defaults: { basketball: 150 } },
+  { name: "throwSpeed", kind: "number", min: 1, max: 20, step: 0.5 },
+  { name: "hoopX", kind: "number", min: 300, max: 530, step: 5 },
+  { name: "hoopY", kind: "number", min: 60, max: 300, step: 5 },
 ];
 
-// The parameters of one example, in the table's order, each with that example's default.
-export function parametersOf(exampleName) {
-  return PARAMETERS.filter((row) => Object.hasOwn(row.defaults, exampleName))
-    .map(({ defaults, ...row }) => ({ ...row, default: defaults[exampleName] }));
+// The parameters of one example, in the table's order, each with the example's default:
+// bookValues is its "params" in the catalogue, { segLength: 60, ... }.
+export function parametersOf(bookValues) {
+  const unknown = Object.keys(bookValues).filter((name) => !PARAMETERS.some((row) => row.name === name));
+  if (unknown.length) throw new Error(`${unknown.join(", ")}: not in the parameter table (web/parameters.js)`);
+  return PARAMETERS.filter((row) => Object.hasOwn(bookValues, row.name)).map((row) => ({ ...row, default: bookValues[row.name] }));
 }
 
 // Longer texts from a URL are cut in what the page prints.

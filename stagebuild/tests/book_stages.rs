@@ -41,39 +41,54 @@ const TWO_ARMS_AND_BALL: Expected = &[
     ("ball", 60, 60, 100, 5),
 ];
 
-const MOVIES: &[(&str, &str, Expected)] = &[
-    ("ch14_01", "Ch14_01", ONE_REACHING),
-    ("ch14_02", "Ch14_02", ONE_DRAGGING),
-    (
-        "drag_two_segments_inline",
-        "DragTwoSegmentsInline",
-        TWO_DRAGGING,
-    ),
-    ("ch14_03", "Ch14_03", TWO_DRAGGING),
-    ("ch14_04", "Ch14_04", SIX_DRAGGING),
-    ("ch14_05", "Ch14_05", &[]),
-    ("ch14_06", "Ch14_06", TWO_REACHING),
-    (
-        "reach_with_reach_function",
-        "ReachWithReachFunction",
-        TWO_REACHING,
-    ),
-    ("ch14_07", "Ch14_07", TWO_REACHING),
-    ("ch14_08", "Ch14_08", ARM_AND_BALL),
-    ("ch14_09", "Ch14_09", TWO_REACHING),
-    (
-        "law_of_cosines_bend_other",
-        "LawOfCosinesBendOther",
-        TWO_REACHING,
-    ),
-    ("bend_either_way", "BendEitherWay", TWO_REACHING),
-    ("basketball", "Basketball", ARM_LEFT_AND_BALL),
-    (
-        "two_arms_play_catch",
-        "TwoArmsPlayCatch",
-        TWO_ARMS_AND_BALL,
-    ),
-];
+/// What each stage places, by its example's name (the examples and their classes come from the
+/// catalogue, examples.json).
+fn placed_on_stage(name: &str) -> Expected {
+    match name {
+        "ch14_01" => ONE_REACHING,
+        "ch14_02" => ONE_DRAGGING,
+        "drag_two_segments_inline" | "ch14_03" => TWO_DRAGGING,
+        "ch14_04" => SIX_DRAGGING,
+        "ch14_05" => &[],
+        "ch14_06"
+        | "reach_with_reach_function"
+        | "ch14_07"
+        | "ch14_09"
+        | "law_of_cosines_bend_other"
+        | "bend_either_way" => TWO_REACHING,
+        "ch14_08" => ARM_AND_BALL,
+        "basketball" => ARM_LEFT_AND_BALL,
+        "two_arms_play_catch" => TWO_ARMS_AND_BALL,
+        _ => {
+            panic!("examples.json lists {name}, for which this test expects no stage: add it here")
+        }
+    }
+}
+
+/// The catalogue's examples, in its order: (name, class).
+fn catalogue() -> Vec<(String, String)> {
+    let path: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "examples.json"]
+        .iter()
+        .collect();
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|error| panic!("{}: {error}", path.display()));
+    let catalogue: serde_json::Value =
+        serde_json::from_str(&text).unwrap_or_else(|error| panic!("{}: {error}", path.display()));
+    catalogue["examples"]
+        .as_array()
+        .expect("examples.json: no examples")
+        .iter()
+        .map(|example| {
+            let field = |key: &str| {
+                example[key]
+                    .as_str()
+                    .unwrap_or_else(|| panic!("examples.json: an example without {key}: {example}"))
+                    .to_string()
+            };
+            (field("name"), field("className"))
+        })
+        .collect()
+}
 
 fn stage_file(name: &str) -> (String, String) {
     let path: PathBuf = [
@@ -90,7 +105,7 @@ fn stage_file(name: &str) -> (String, String) {
 }
 
 #[test]
-fn there_is_a_stage_file_for_each_of_the_15_movies_and_no_other() {
+fn there_is_a_stage_file_for_each_example_of_the_catalogue_and_no_other() {
     let folder: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "fla_equivalents"]
         .iter()
         .collect();
@@ -100,15 +115,15 @@ fn there_is_a_stage_file_for_each_of_the_15_movies_and_no_other() {
         .filter_map(|name| name.strip_suffix(".toml").map(str::to_string))
         .collect();
     found.sort();
-    let mut expected: Vec<String> = MOVIES.iter().map(|(name, _, _)| name.to_string()).collect();
+    let mut expected: Vec<String> = catalogue().into_iter().map(|(name, _)| name).collect();
     expected.sort();
     assert_eq!(found, expected);
 }
 
 #[test]
 fn every_stage_builds_to_a_550_by_400_swf_8_at_24_fps() {
-    for (name, _, _) in MOVIES {
-        let (file, text) = stage_file(name);
+    for (name, _) in catalogue() {
+        let (file, text) = stage_file(&name);
         let built =
             build(&file, &text, BuildOptions::default()).unwrap_or_else(|error| panic!("{error}"));
         let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
@@ -132,8 +147,9 @@ fn every_stage_builds_to_a_550_by_400_swf_8_at_24_fps() {
 
 #[test]
 fn every_stage_places_the_instances_the_chapter_names() {
-    for (name, class, expected) in MOVIES {
-        let (file, text) = stage_file(name);
+    for (name, class) in catalogue() {
+        let expected = placed_on_stage(&name);
+        let (file, text) = stage_file(&name);
         let built = build(&file, &text, BuildOptions::default()).unwrap();
         let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
         let movie = swf::parse_swf(&buffer).unwrap();
@@ -163,7 +179,7 @@ fn every_stage_places_the_instances_the_chapter_names() {
             .collect();
         assert_eq!(placed, expected, "{name}");
         let manifest: serde_json::Value = serde_json::from_str(&built.manifest).unwrap();
-        assert_eq!(manifest["movie"]["class"], *class, "{name}");
+        assert_eq!(manifest["movie"]["class"], class.as_str(), "{name}");
     }
 }
 
@@ -230,8 +246,8 @@ fn ch14_08s_ball_reports_40_px_and_sits_inside_the_walls() {
 
 #[test]
 fn every_movie_exports_the_segment_and_only_the_segment() {
-    for (name, _, _) in MOVIES {
-        let (file, text) = stage_file(name);
+    for (name, _) in catalogue() {
+        let (file, text) = stage_file(&name);
         let built = build(&file, &text, BuildOptions::default()).unwrap();
         let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
         let movie = swf::parse_swf(&buffer).unwrap();
@@ -239,7 +255,12 @@ fn every_movie_exports_the_segment_and_only_the_segment() {
             .tags
             .iter()
             .filter_map(|tag| match tag {
-                Tag::ExportAssets(assets) => Some(assets.iter().map(|a| a.name.to_string_lossy(swf::UTF_8)).collect::<Vec<_>>()),
+                Tag::ExportAssets(assets) => Some(
+                    assets
+                        .iter()
+                        .map(|a| a.name.to_string_lossy(swf::UTF_8))
+                        .collect::<Vec<_>>(),
+                ),
                 _ => None,
             })
             .flatten()

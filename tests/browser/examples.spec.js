@@ -42,7 +42,7 @@ const FRAMES_FOR_THE_BALL = 720;
 // The ball games must show what they are within those frames.
 const BASKETS_AT_LEAST = 3;
 const PASSES_AT_LEAST = 8;
-const BALL_KINDS = ["ball", "basketball", "catch"];
+const BALL_MOTIONS = ["ball", "basketball", "catch"];
 
 // What the tests run: each example with the book's values, and some with
 // FlashVars that IkProbe turns into the example's variables.
@@ -73,7 +73,7 @@ function segmentsUsed(params) {
 function pathFrame(example, params, first) {
   const n = segmentsUsed(params);
   const length = params.segLength ?? 120;
-  if (example.kind === "reach" || example.kind === "cosines" || BALL_KINDS.includes(example.kind)) {
+  if (example.motion === "reach" || example.motion === "cosines" || BALL_MOTIONS.includes(example.motion)) {
     const base = first.segments[n - 1];
     return { base: { x: base.x, y: base.y }, reach: length * n };
   }
@@ -165,14 +165,14 @@ function exerciseHolds(checker, tracker) {
 function extraChecksFor(example, checker, params, first, tracker) {
   const n = segmentsUsed(params);
   const all = (...checks) => (...args) => checks.forEach((check) => check(...args));
-  if (example.kind === "reach") return baseStaysPut(checker, first, n);
-  if (example.kind === "drag") return seg0OnTheMouse(checker, params.segLength);
-  if (example.kind === "cosines" && tracker) {
+  if (example.motion === "reach") return baseStaysPut(checker, first, n);
+  if (example.motion === "drag") return seg0OnTheMouse(checker, params.segLength);
+  if (example.motion === "cosines" && tracker) {
     return all(lawOfCosinesHolds(checker, example, params.segLength, first), exerciseHolds(checker, tracker));
   }
-  if (example.kind === "cosines") return lawOfCosinesHolds(checker, example, params.segLength, first);
-  if (example.kind === "ball") return baseStaysPut(checker, first, n);
-  if (example.kind === "basketball" || example.kind === "catch") {
+  if (example.motion === "cosines") return lawOfCosinesHolds(checker, example, params.segLength, first);
+  if (example.motion === "ball") return baseStaysPut(checker, first, n);
+  if (example.motion === "basketball" || example.motion === "catch") {
     return all(armsHold(checker, params, first), exerciseHolds(checker, tracker));
   }
   return () => {};
@@ -197,7 +197,7 @@ function pathFor(example, params, first) {
   const { base, reach } = pathFrame(example, params, first);
   const path = standardPath(base, reach);
   if (example.name === "bend_either_way") return [...path, ...bothBendsPath(base, reach)];
-  if (!BALL_KINDS.includes(example.kind)) return path;
+  if (!BALL_MOTIONS.includes(example.motion)) return path;
   // The ball movies ignore the mouse; it gets moved anyway, for long enough
   // that the arm hits the ball (ch14_08), scores, or passes.
   const long = [];
@@ -224,7 +224,7 @@ test.describe("every segment, every frame, against the model", () => {
       expectStageAsBuilt(run.name, first);
       const wanted = params.segments;
       expect(first.segments.length, `${run.name}: segments on stage after frame 1`).toBe(wanted);
-      expect(first.ball === null, `${run.name}: ball present`).toBe(!BALL_KINDS.includes(example.kind));
+      expect(first.ball === null, `${run.name}: ball present`).toBe(!BALL_MOTIONS.includes(example.motion));
       if (run.flashvars?.vx !== undefined) {
         expect(first.ball.vx, "vx from FlashVars, as a Number").toBeCloseTo(Number(run.flashvars.vx), 0);
       }
@@ -240,12 +240,12 @@ test.describe("every segment, every frame, against the model", () => {
         `${runTitle(run)}: ${s.frames} frames x ${first.segments.length} segments, ` +
         `${s.segmentValues} segment values, ${s.exactRotations}/${s.segmentValues / 3} rotations bit-exact, ` +
         `largest rotation difference ${s.maxRotationDifference}, ${s.ambiguousTwips} twip-boundary cases (${s.twipsOtherThanTruncation} not the plain truncation)` +
-        (example.kind === "ball" ? `, ${s.hits} hits` : "") +
+        (example.motion === "ball" ? `, ${s.hits} hits` : "") +
         (tracker ? `, ${Object.entries(tracker.counts).map(([k, v]) => `${v} ${k}`).join(", ")}` : "");
       testInfo.annotations.push({ type: "checked", description: summary });
       console.log(summary);
       expect(checker.failureCount, checker.report()).toBe(0);
-      if (example.kind === "ball") {
+      if (example.motion === "ball") {
         expect(s.hits, `${run.name}: the arm never hit the ball in ${s.frames} frames`).toBeGreaterThan(0);
       }
       const c = tracker?.counts;
@@ -254,12 +254,12 @@ test.describe("every segment, every frame, against the model", () => {
         expect(c.otherBend, `${runTitle(run)}: frames with the other bend`).toBeGreaterThan(0);
         expect(c.flips, `${runTitle(run)}: flips of the bend`).toBeGreaterThan(0);
       }
-      if (example.kind === "basketball") {
+      if (example.motion === "basketball") {
         expect(c.baskets, `${runTitle(run)}: baskets in ${s.frames} frames`).toBeGreaterThanOrEqual(BASKETS_AT_LEAST);
         expect(c.modelBaskets, `${runTitle(run)}: the model's baskets`).toBe(c.baskets);
         expect(c.throws, `${runTitle(run)}: throws`).toBeGreaterThanOrEqual(c.baskets);
       }
-      if (example.kind === "catch") {
+      if (example.motion === "catch") {
         expect(c.passes, `${runTitle(run)}: passes in ${s.frames} frames`).toBeGreaterThanOrEqual(PASSES_AT_LEAST);
         expect(c.drops, `${runTitle(run)}: catches by the arm the ball was not thrown to`).toBe(0);
       }

@@ -2,8 +2,9 @@
 // say, parameters reach the movie, overlays sit on the segments, failures are reported on the page,
 // and nothing is fetched from anywhere but the local server.
 //
-// Expected values come from the book (order, figures, segLength, numSegments, grav) and from the
-// test's own arithmetic on the movie's readings, never from the page's code.
+// Expected values come from the book (order and figures through the catalogue, examples.json;
+// segLength, numSegments, grav) and from the test's own arithmetic on the movie's readings, never
+// from the page's code.
 
 import { expect } from "@playwright/test";
 import { mkdirSync, readFileSync } from "node:fs";
@@ -16,29 +17,15 @@ import {
   probe, shownLines, stageBox, stageState, stagesReady, step, test, testMovieSwf, tipOf, watchProblems,
 } from "./page-helpers.js";
 import { PROMPT } from "./helpers.js";
+import catalogue from "../../examples.json" with { type: "json" };
 
-// The chapter's examples in the book's order, with the figure each goes with (null: no figure).
-const BOOK = [
-  ["ch14_01", "Ch14_01", "14-1"],
-  ["ch14_02", "Ch14_02", null],
-  ["drag_two_segments_inline", "DragTwoSegmentsInline", null],
-  ["ch14_03", "Ch14_03", null],
-  ["ch14_04", "Ch14_04", "14-2"],
-  ["ch14_05", "Ch14_05", "14-3"],
-  ["ch14_06", "Ch14_06", "14-4"],
-  ["reach_with_reach_function", "ReachWithReachFunction", null],
-  ["ch14_07", "Ch14_07", "14-5"],
-  ["ch14_08", "Ch14_08", "14-6"],
-  ["ch14_09", "Ch14_09", "14-7"],
-  ["law_of_cosines_bend_other", "LawOfCosinesBendOther", null],
-];
-
-// Beyond the chapter: this project's answers to the exercises the chapter leaves open.
-const EXERCISES = [
-  ["bend_either_way", "BendEitherWay"],
-  ["basketball", "Basketball"],
-  ["two_arms_play_catch", "TwoArmsPlayCatch"],
-];
+// The chapter's examples in the book's order, with the figure each goes with (null: no figure), then
+// the exercises beyond it: [name, className, figure], as the catalogue lists them
+// (tests/unit/catalogue.test.js holds its order and figures to the book's text).
+const beyond = catalogue.parts.at(-1);
+const entry = ({ name, className, figure }) => [name, className, figure];
+const BOOK = catalogue.examples.filter((example) => example.part !== beyond).map(entry);
+const EXERCISES = catalogue.examples.filter((example) => example.part === beyond).map(entry);
 
 // The pages are laid out for a desktop window: the movie and the code side by side.
 test.use({ viewport: { width: 1280, height: 900 } });

@@ -35,7 +35,7 @@ test.describe("screenshots", () => {
     test(name, async ({ harness }) => {
       const { page } = harness;
       const first = await openInHarness(harness, `/swf/${name}.swf`);
-      const isBall = EXAMPLES[name].kind === "ball";
+      const isBall = EXAMPLES[name].motion === "ball";
       const frames = await stepAlong(page, first.frame, shotPath(GAME_SHOT_FRAMES[name] ?? (isBall ? BALL_SHOT_FRAMES : SHOT_FRAMES)));
       // Each frame was stepped from the one before it: a hit there would have kicked at random.
       for (const state of [first, ...frames.slice(0, -1)]) {

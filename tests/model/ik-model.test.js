@@ -5,7 +5,6 @@ import test from "node:test";
 import assert from "node:assert/strict";
 import {
   EXAMPLES,
-  EXERCISES,
   checkKick,
   cosinesGeometry,
   mousePixel,
@@ -15,6 +14,7 @@ import {
   storeTwips,
   throwVelocity,
 } from "../../model/ik-model.js";
+import catalogue from "../../examples.json" with { type: "json" };
 
 const close = (actual, expected, tolerance, what) =>
   assert.ok(Math.abs(actual - expected) <= tolerance, `${what}: expected ${expected}, got ${actual}`);
@@ -186,12 +186,11 @@ test("law of cosines with the mouse on the base keeps the arm (NaN is not stored
   assert.deepEqual(next.segments, state.segments);
 });
 
-test("every example has a model, a class name and a segment count", () => {
-  // The chapter's twelve and the three exercises beyond it.
-  assert.equal(Object.keys(EXAMPLES).length, 15);
-  assert.deepEqual(Object.keys(EXERCISES), ["bend_either_way", "basketball", "two_arms_play_catch"]);
+test("every example of the catalogue has a step, in the catalogue's order, a motion and a segment count", () => {
+  assert.deepEqual(Object.keys(EXAMPLES), catalogue.examples.map((example) => example.name));
   for (const [name, example] of Object.entries(EXAMPLES)) {
-    assert.match(example.className, /^[A-Z]\w+$/, name);
+    assert.equal(typeof example.step, "function", name);
+    assert.ok(["drag", "reach", "ball", "cosines", "basketball", "catch"].includes(example.motion), `${name}: motion ${example.motion}`);
     assert.ok(example.params.segments >= 1, name);
   }
 });
@@ -278,7 +277,7 @@ test("basketball: catches the falling ball, carries it, throws it with the arc t
   }
   const release = thrown.state.events.thrown;
   assert.deepEqual({ vx: thrown.state.ball.vx, vy: thrown.state.ball.vy },
-    throwVelocity(release.from, 450, 150, EXERCISES.basketball.params));
+    throwVelocity(release.from, 450, 150, EXAMPLES.basketball.params));
   assert.equal(basket.state.memory.score, 1);
 });
 

@@ -1,6 +1,7 @@
 // The parameter table (web/parameters.js) is the one source of the bounds: the probe compiled into
-// every movie (as2/IkProbe.as) keeps the same ones, each default is the book's value in the class,
-// and values from a URL are clamped or dropped with the words the page shows.
+// every movie (as2/IkProbe.as) keeps the same ones, each example's default (its "params" in
+// examples.json) is the book's value in its class, and values from a URL are clamped or dropped
+// with the words the page shows.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
@@ -30,32 +31,32 @@ test("IkProbe.limits() gives each parameter the table's kind and bounds, in the 
 });
 
 test("each example's default is the value its class gives the variable", () => {
-  const names = new Set(EXAMPLES.map((example) => example.name));
-  for (const row of PARAMETERS) {
-    for (const [exampleName, value] of Object.entries(row.defaults)) {
-      assert.ok(names.has(exampleName), `${row.name}: defaults name ${exampleName}, which is no example`);
-      const { className } = EXAMPLES.find((example) => example.name === exampleName);
-      const declared = new RegExp(`var ${row.name}:Number = (-?[\\d.]+);`).exec(read(`as2/${className}.as`));
-      assert.ok(declared, `as2/${className}.as declares no ${row.name}:Number with a value`);
-      assert.equal(value, Number(declared[1]), `${exampleName}: ${row.name}`);
+  for (const example of EXAMPLES) {
+    for (const param of example.params) {
+      const declared = new RegExp(`var ${param.name}:Number = (-?[\\d.]+);`).exec(read(`as2/${example.className}.as`));
+      assert.ok(declared, `as2/${example.className}.as declares no ${param.name}:Number with a value`);
+      assert.equal(param.default, Number(declared[1]), `${example.name}: ${param.name}`);
     }
   }
 });
 
-test("a row's bounds hold its defaults, and an integer's bounds are whole", () => {
+test("a row's bounds hold the examples' defaults, and an integer's bounds are whole", () => {
   for (const row of PARAMETERS) {
     assert.ok(["integer", "number"].includes(row.kind), `${row.name}: kind ${row.kind}`);
     assert.ok(row.min < row.max, `${row.name}: min ${row.min}, max ${row.max}`);
     if (row.kind === "integer") assert.ok(Number.isInteger(row.min) && Number.isInteger(row.max), row.name);
-    for (const [exampleName, value] of Object.entries(row.defaults)) {
-      assert.ok(value >= row.min && value <= row.max, `${exampleName}: ${row.name} ${value} outside ${row.min}..${row.max}`);
+  }
+  for (const example of EXAMPLES) {
+    for (const { name, min, max, default: value } of example.params) {
+      assert.ok(value >= min && value <= max, `${example.name}: ${name} ${value} outside ${min}..${max}`);
     }
   }
 });
 
-test("an example's parameters come in the table's order with its own defaults", () => {
-  assert.deepEqual(parametersOf("ch14_05").map(({ name, default: value }) => [name, value]), [["numSegments", 50], ["segLength", 24]]);
-  assert.deepEqual(parametersOf("ch14_01"), []);
+test("an example's parameters come in the table's order with its own defaults; a name not in the table is refused", () => {
+  assert.deepEqual(parametersOf({ segLength: 24, numSegments: 50 }).map(({ name, default: value }) => [name, value]), [["numSegments", 50], ["segLength", 24]]);
+  assert.deepEqual(parametersOf({}), []);
+  assert.throws(() => parametersOf({ segLenght: 60 }), /^Error: segLenght: not in the parameter table \(web\/parameters\.js\)$/);
 });
 
 const numSegments = { name: "numSegments", kind: "integer", min: 1, max: 200, default: 2 };

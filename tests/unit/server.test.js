@@ -166,7 +166,7 @@ test("Test Movie answers only the page's own Origin", async () => {
 
 test("the pages' files are served; dotfiles, the server's own code and the rest of the repository are not", async () => {
   const server = await serve();
-  for (const path of ["/web/example.html", "/web/app/example-page.js", "/web/lib/movie.js", "/web/examples.js", "/web/style.css",
+  for (const path of ["/web/example.html", "/web/app/example-page.js", "/web/lib/movie.js", "/web/examples.js", "/examples.json", "/web/style.css",
     "/swf/ch14_07.swf", "/as2/Ch14_07.as", "/node_modules/@ruffle-rs/ruffle/ruffle.js",
     "/node_modules/@codemirror/view/dist/index.js", "/node_modules/highlight.js/es/languages/actionscript.js"]) {
     const res = await request(server, { path });
