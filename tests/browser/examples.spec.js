@@ -4,11 +4,12 @@ import { expect } from "@playwright/test";
 import { EXAMPLES, cosinesGeometry } from "../../model/ik-model.js";
 import { FrameChecker } from "../../model/frame-check.js";
 import { runPath } from "./run-path.js";
-import { expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
+import { PLAYER_ORIGIN, expectNoConsoleErrors, openInHarness, test } from "./helpers.js";
 import { standardPath, STAGE } from "./paths.js";
 import { exportedNames, swfPath } from "./swf-info.js";
 import { LENGTH_TOLERANCE, trackerFor } from "../../model/exercise-checks.js";
 import fs from "node:fs";
+import catalogue from "../../examples.json" with { type: "json" };
 
 // The stage builder's manifest (build/stage/<name>.json), when it was built:
 // the instances as placed on stage before any code runs.
@@ -205,6 +206,55 @@ function pathFor(example, params, first) {
   return long.slice(0, FRAMES_FOR_THE_BALL);
 }
 
+// The ball games' counters on stage (Basketball's score, TwoArmsPlayCatch's passes): a text field
+// of the movie's own, which the probe does not read. After the run it must show the model's count.
+// It is read as pixels: the field as the movie draws it then, against the same movie opened afresh
+// with the model's count as a FlashVar of that name, which the class's init() shows in the same
+// field (a FlashVar on _root stands in front of the class's own "= 0").
+const COUNTERS = { basketball: "score", two_arms_play_catch: "passes" };
+const BALL_RADIUS = 20;
+const MORE_FRAMES_FOR_THE_COUNTER = 96;
+
+// Where the class puts the counter's field: createTextField("<counter>Field", depth, x, y, w, h).
+function counterField(name, counter) {
+  const { className } = catalogue.examples.find((example) => example.name === name);
+  const source = fs.readFileSync(`as2/${className}.as`, "utf8");
+  const call = new RegExp(`createTextField\\("${counter}Field", [^,]+, (\\d+), (\\d+), (\\d+), (\\d+)\\)`).exec(source);
+  if (!call) throw new Error(`as2/${className}.as creates no ${counter}Field with createTextField`);
+  const [x, y, width, height] = call.slice(1).map(Number);
+  return { x, y, width, height };
+}
+
+const ballOver = (field, ball) =>
+  ball.x + BALL_RADIUS > field.x && ball.x - BALL_RADIUS < field.x + field.width &&
+  ball.y + BALL_RADIUS > field.y && ball.y - BALL_RADIUS < field.y + field.height;
+
+const pixelsOf = (page, field) =>
+  page.screenshot({ clip: { x: PLAYER_ORIGIN.x + field.x, y: PLAYER_ORIGIN.y + field.y, width: field.width, height: field.height } });
+
+// The field's pixels now, once the ball is off it (further frames held against the model too),
+// and those of a fresh movie with the model's count; both images go with a failure.
+// atStart: the field's pixels before the first frame, showing 0.
+async function expectCounterOnStage(harness, run, checker, last, extraChecks, atStart, testInfo) {
+  const counter = COUNTERS[run.name];
+  const field = counterField(run.name, counter);
+  const still = { x: last.mouseX, y: last.mouseY, part: `still, the ball clear of the ${counter} field` };
+  for (let more = 0; ballOver(field, last.ball) && more < MORE_FRAMES_FOR_THE_COUNTER; more++) {
+    last = await runPath(harness.page, checker, last, [still], extraChecks);
+  }
+  expect(ballOver(field, last.ball), `${runTitle(run)}: the ball is still over the ${counter} field at frame ${last.frame}`).toBe(false);
+  const count = last.memory[counter];
+  const shown = await pixelsOf(harness.page, field);
+  await openInHarness(harness, `/swf/${run.name}.swf`, { flashvars: { ...run.flashvars, [counter]: count } });
+  const wanted = await pixelsOf(harness.page, field);
+  await testInfo.attach(`${counter} on stage at frame ${last.frame}`, { body: shown, contentType: "image/png" });
+  await testInfo.attach(`${counter}: ${count}, as the movie shows it`, { body: wanted, contentType: "image/png" });
+  expect(count, `${runTitle(run)}: the model's ${counter}`).toBeGreaterThan(0);
+  expect(wanted.equals(atStart), `${runTitle(run)}: ${counter} ${count} looks like ${counter} 0: pixels that cannot tell counts apart`).toBe(false);
+  expect(shown.equals(wanted), `${runTitle(run)}: the ${counter} field at frame ${last.frame} does not show the model's ` +
+    `${counter}: ${count} (the images attached: the field, and the movie opened with ${counter}=${count})`).toBe(true);
+}
+
 test.describe("every segment, every frame, against the model", () => {
   for (const run of RUNS) {
     test(runTitle(run), async ({ harness }, testInfo) => {
@@ -219,6 +269,7 @@ test.describe("every segment, every frame, against the model", () => {
           `fla_equivalents/${run.name}.toml needs linkage = "segment" on its segment symbol`,
       );
       const first = await openInHarness(harness, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
+      const counterAtStart = COUNTERS[run.name] && await pixelsOf(harness.page, counterField(run.name, COUNTERS[run.name]));
 
       expect(first.frame, `${run.name}: the first reading comes before any enterFrame`).toBe(0);
       expectStageAsBuilt(run.name, first);
@@ -233,7 +284,9 @@ test.describe("every segment, every frame, against the model", () => {
       const path = pathFor(example, params, first);
       const tracker = trackerFor(run.name, params);
       tracker?.frame(first, { x: first.mouseX, y: first.mouseY });
-      await runPath(harness.page, checker, first, path, extraChecksFor(example, checker, params, first, tracker));
+      const extraChecks = extraChecksFor(example, checker, params, first, tracker);
+      const last = await runPath(harness.page, checker, first, path, extraChecks);
+      if (COUNTERS[run.name]) await expectCounterOnStage(harness, run, checker, last, extraChecks, counterAtStart, testInfo);
 
       const s = checker.stats;
       const summary =
