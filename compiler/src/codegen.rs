@@ -26,14 +26,12 @@
 pub mod asm;
 pub mod func;
 pub mod pool;
-pub mod scope;
 
 use crate::ast::{AccessorKind, FunctionMember, Member, TypePath};
-use crate::classpath::Excludes;
 use crate::error::{Diagnostic, Pos, SourceMap};
 use crate::options::{Options, TraceMode};
 use crate::swfgen::{ClassBlock, GROUP_EXPORT_NAME, MAIN_MARKER};
-use crate::tast::{Binding, TypedClass, TypedProgram};
+use crate::tast::{TypedClass, TypedProgram};
 
 use asm::{Assembler, PushValue};
 use func::{FnGen, FunctionKind, CLASS_REGISTER, PROTOTYPE_REGISTER};
@@ -48,22 +46,17 @@ const CLASS_SIZE_LIMIT: usize = 1 << 15;
 pub struct CodegenOptions {
     pub version: u8,
     pub trace: TraceMode,
-    pub main: bool,
     pub group: bool,
-    /// `-exclude`: classes checked but not generated.
-    pub excluded: Excludes,
     /// Threads generating classes side by side (the output is the same for any number).
     pub threads: usize,
 }
 
 impl CodegenOptions {
-    pub fn from_options(opts: &Options, version: u8, excluded: Excludes) -> CodegenOptions {
+    pub fn from_options(opts: &Options, version: u8) -> CodegenOptions {
         CodegenOptions {
             version,
             trace: opts.trace.clone(),
-            main: opts.main,
             group: opts.group,
-            excluded,
             threads: crate::parallel::default_threads(),
         }
     }
@@ -96,67 +89,16 @@ impl BlockCtx<'_> {
     }
 }
 
+/// The program's classes, in the typer's order, and with `-main` the call of its main class.
 pub fn generate(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions) -> Result<Generated, Diagnostic> {
-    let classes: Vec<&TypedClass> = program
-        .classes
-        .iter()
-        .filter(|c| !c.module.class.is_intrinsic && !opts.excluded.contains(&c.path))
-        .collect();
-    let classes = initialisation_order(&classes);
+    let classes: Vec<&TypedClass> = program.classes.iter().collect();
     refuse_bad_escapes(&classes)?;
     let blocks = if opts.group { vec![group_block(&classes, sources, opts)?] } else { separate_blocks(&classes, sources, opts)? };
-    let main = if opts.main { Some(main_block(program, sources, opts)?) } else { None };
+    let main = match &program.main_class {
+        Some(main) => Some(main_block(program, main, sources, opts)?),
+        None => None,
+    };
     Ok(Generated { classes: blocks, main })
-}
-
-/// The order classes are written in, and so the order their static initialisers run:
-/// MTASC's `generate_class`, a class after its superclass, its interfaces and the classes
-/// its static initialisers name (not looking into function expressions), the rest in the
-/// order given.
-fn initialisation_order<'p>(classes: &[&'p TypedClass]) -> Vec<&'p TypedClass> {
-    #[derive(Clone, Copy, PartialEq)]
-    enum State {
-        NotYet,
-        Generating,
-        Done,
-    }
-    fn visit<'p>(i: usize, classes: &[&'p TypedClass], state: &mut [State], out: &mut Vec<&'p TypedClass>) {
-        if state[i] != State::NotYet {
-            return;
-        }
-        state[i] = State::Generating;
-        let class = classes[i];
-        let index_of = |path: &TypePath| classes.iter().position(|c| c.path == *path);
-        let heritage = class.superclass.iter().chain(&class.interfaces);
-        for j in heritage.filter_map(|p| index_of(p)) {
-            visit(j, classes, state, out);
-        }
-        for member in &class.module.class.members {
-            let Member::Var(v) = member else { continue };
-            let Some(init) = v.init.as_ref().filter(|_| v.is_static) else { continue };
-            let mut pending = vec![init];
-            while let Some(e) = pending.pop() {
-                let named = match class.bindings.get(&e.id) {
-                    Some(Binding::Class(path)) | Some(Binding::Static { class: path, .. }) => index_of(path),
-                    _ => None,
-                };
-                if let Some(j) = named.filter(|&j| j != i) {
-                    visit(j, classes, state, out);
-                }
-                let mut children = e.children();
-                children.reverse();
-                pending.extend(children);
-            }
-        }
-        state[i] = State::Done;
-        out.push(class);
-    }
-    let mut state = vec![State::NotYet; classes.len()];
-    let mut out = Vec::with_capacity(classes.len());
-    for i in 0..classes.len() {
-        visit(i, classes, &mut state, &mut out);
-    }
-    out
 }
 
 /// MTASC resolves a string's escapes as it writes the string's code, and stops at the
@@ -241,7 +183,7 @@ fn class_code(gen: &mut FnGen, class: &TypedClass, packages_done: &mut Vec<Vec<S
         _ => None,
     });
     let constructor_code = match constructor.filter(|c| c.func.body.is_some()) {
-        Some(c) => gen.function_code(&c.func, FunctionKind::Constructor { has_superclass: class.superclass.is_some() }, &decl.path.name)?,
+        Some(c) => gen.function_code(&c.func, FunctionKind::Method, &decl.path.name)?,
         None => default_constructor(gen, class)?,
     };
     gen.asm.function(constructor_code);
@@ -332,7 +274,7 @@ fn default_constructor(gen: &mut FnGen, class: &TypedClass) -> Result<asm::Funct
         body: Some(crate::ast::Block { stmts: Vec::new(), pos: class.module.class.pos }),
         pos: class.module.class.pos,
     };
-    gen.function_code(&empty, FunctionKind::Constructor { has_superclass: class.superclass.is_some() }, &class.path.name)
+    gen.function_code(&empty, FunctionKind::Method, &class.path.name)
 }
 
 /// `Extends`, or for SWF 6 `prototype.__proto__` and `prototype.__constructor__` by hand.
@@ -427,10 +369,10 @@ fn initialisers(gen: &mut FnGen, class: &TypedClass) -> Result<(), Diagnostic> {
 }
 
 /// The frame's `Main.main(this)`, its pool starting with MTASC's marker.
-fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions) -> Result<Vec<u8>, Diagnostic> {
-    let main = find_main(program)?;
-    let class = program.classes.iter().find(|c| c.path == main).or(program.classes.first());
-    let Some(class) = class else { return Err(Diagnostic::plain("Main entry point not found")) };
+fn main_block(program: &TypedProgram, main: &TypePath, sources: &SourceMap, opts: &CodegenOptions) -> Result<Vec<u8>, Diagnostic> {
+    let Some(class) = program.classes.iter().find(|c| c.path == *main) else {
+        return Err(Diagnostic::plain("Main entry point not found"));
+    };
     let mut ctx = BlockCtx { pool: ConstantPool::new(), opts, sources, class };
     let mut gen = FnGen::top_level(&mut ctx);
     push_name(&mut gen, MAIN_MARKER);
@@ -439,20 +381,12 @@ fn main_block(program: &TypedProgram, sources: &SourceMap, opts: &CodegenOptions
     push_name(&mut gen, "this");
     gen.asm.action(Action::GetVariable);
     gen.asm.push_one(PushValue::Int(1));
-    gen.push_class(&main, false);
+    gen.push_class(main, false);
     push_name(&mut gen, "main");
     gen.asm.action(Action::CallMethod);
     gen.asm.action(Action::Pop);
     let asm = std::mem::take(&mut gen.asm);
     finish_block(&ctx, &asm)
-}
-
-/// The typer's main class, or else the first class with a `static function main`.
-fn find_main(program: &TypedProgram) -> Result<TypePath, Diagnostic> {
-    match &program.main_class {
-        Some(main) => Ok(main.clone()),
-        None => crate::tast::find_main(program.classes.iter().map(|c| (&c.path, &c.module.class))),
-    }
 }
 
 #[cfg(test)]

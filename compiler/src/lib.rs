@@ -97,7 +97,7 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     let mut output = CompileOutput { warnings, verbose, ..CompileOutput::default() };
 
     if let Some(path) = output_path {
-        let codegen_options = codegen::CodegenOptions::from_options(opts, version, excluded);
+        let codegen_options = codegen::CodegenOptions::from_options(opts, version);
         let generated = codegen::generate(&program, &sources, &codegen_options)
             .map_err(|e| output.failed(render(&e)))?;
         let plan = swfgen::SwfPlan {

@@ -1,15 +1,24 @@
-//! The typed tree: the syntax tree of each class together with what the typer learned
-//! about it. The code generator reads only this.
+//! The typed tree: the syntax tree of each class together with everything the typer
+//! decided about it. It is the whole contract between the typer and the code generator:
+//! the generator reads only this, and only chooses how to reach what is bound here (a
+//! register number, a variable, `this.x`, `Class.x`, an action). It looks up no name,
+//! walks no tree of its own and orders nothing.
 //!
-//! Rather than copy every node, the typer records, for each identifier or dotted name it
-//! resolved, a [`Binding`] keyed by the node's [`NodeId`]. A `Field` node whose whole
-//! dotted path names a class (`flash.geom.Point`) is bound to [`Binding::Class`] itself.
+//! - Names: for each identifier or dotted name it resolved, a [`Binding`] keyed by the
+//!   node's [`NodeId`]. A `Field` node whose whole dotted path names a class
+//!   (`flash.geom.Point`) is bound to [`Binding::Class`] itself; a call MTASC compiles to
+//!   an action has its callee bound to [`Binding::Builtin`].
+//! - Functions: for each function with a body, a [`FunctionScope`] keyed by the
+//!   function's position: its locals and where each is stored, whether it needs `this`,
+//!   `super` and `arguments`, and its local function statements.
+//! - The program: the classes in the order they are written (and their static
+//!   initialisers run), and the `-main` class.
 
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
 
-use crate::ast::{AccessorKind, ClassDecl, Member, Module, NodeId, TypePath};
-use crate::error::{Diagnostic, FileId, Pos};
+use crate::ast::{Function, Module, NodeId, TypePath};
+use crate::error::{FileId, Pos};
 
 /// What a name in an expression refers to.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,23 +37,17 @@ pub enum Binding {
     Static { class: TypePath, name: String },
     /// A class or interface, by its full path: `Math`, `flash.geom.Point`.
     Class(TypePath),
-    /// A top-level function or variable the compiler reaches by its name or compiles to
-    /// its own action (`trace`, `getTimer`, `_root`, `_global`, `arguments`, ...).
+    /// A top-level function or variable of the player, reached by its name (`_root`,
+    /// `_global`, `_level0`, a built-in called with another number of arguments: `int()`).
     Global(String),
+    /// The callee of a call MTASC compiles to its own action (`trace(x)`, `int(x)`, ...):
+    /// only the top-level function itself, never a local, member or static of that name.
+    Builtin(Builtin),
+    /// The function's `arguments` object (the player's, not a local of that name).
+    Arguments,
     /// A public static of `TopLevel`, a property of `_global` (`setInterval`, `newline`,
     /// `NaN`, ...): compiled as `_global.name`.
     GlobalProperty(String),
-}
-
-/// The static type the typer gave an expression. `Dynamic` is MTASC's unknown type,
-/// which accepts everything.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Type {
-    Dynamic,
-    Void,
-    Class(TypePath),
-    /// A function value (MTASC's `Function`, with its signature when known).
-    Function { params: Vec<Type>, ret: Box<Type> },
 }
 
 /// One class, ready for code generation.
@@ -64,43 +67,130 @@ pub struct TypedClass {
     /// `__set__name` (its `Class.is_getset`, which looks no further up).
     pub super_accessors: Vec<String>,
     pub bindings: FxHashMap<NodeId, Binding>,
-    /// Class and static references whose first package name is a live local there: MTASC
-    /// reaches them through `_global`.
+    /// Class and static references whose first package name is a local there: MTASC
+    /// reaches them through `_global`. A local in reach where the reference is (as MTASC's
+    /// typer sees it), or a local of the same function kept in a variable (which a lookup
+    /// by name would find at run time).
     pub package_hidden: FxHashSet<NodeId>,
     /// The `var` declarations (by their position) that start a new local of a name whose
     /// earlier local in the function has ended with its block: MTASC gives each its own
     /// register, so it starts undefined rather than with the earlier one's value.
     pub renewed_locals: FxHashSet<Pos>,
-    /// Types of the expressions the typer typed, where the code generator may care.
-    pub types: FxHashMap<NodeId, Type>,
+    /// Every function of the class with a body, by its position (`Function::pos`); the
+    /// default constructor of a class that declares none (or one without a body) is under
+    /// the class's position.
+    pub functions: FxHashMap<Pos, FunctionScope>,
 }
 
-/// Everything to be compiled, in generation order (a class after its superclass and
-/// interfaces). Intrinsic classes are not in `classes`: they generate no code.
+/// What the typer decided about one function (method, local function statement or
+/// function expression).
+#[derive(Clone, Debug, Default)]
+pub struct FunctionScope {
+    /// Parameters first, then every `var`, for-in variable, catch variable and local
+    /// function name of the body, each once, in order of appearance. A name declared
+    /// again is the same local (Flash 8's function-wide `var`), except where
+    /// [`TypedClass::renewed_locals`] says a declaration starts a new one.
+    pub locals: Vec<Local>,
+    /// `this` is used (directly, through a member, or by the setter's return): preloaded.
+    pub this: bool,
+    /// `super` is used, or called implicitly: preloaded.
+    pub super_: bool,
+    /// The player's `arguments` object is used and no local of that name hides it: preloaded.
+    pub arguments: bool,
+    /// A constructor of a class with a superclass that never names `super`: `super()` is
+    /// called first (MTASC's rule).
+    pub implicit_super_call: bool,
+    /// The local function statements, in order: defined before the body runs, as the
+    /// player's own compiler does. Copies of the statements' functions, which stay in the tree.
+    pub hoisted: Vec<Function>,
+}
+
+impl FunctionScope {
+    pub fn local(&self, name: &str) -> Option<&Local> {
+        self.locals.iter().find(|l| l.name == name)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Local {
+    pub name: String,
+    pub storage: Storage,
+}
+
+/// Where a local lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Storage {
+    /// In a register of the function (the generator numbers them; past the 250 registers
+    /// a function may have, MTASC's limit, it keeps the rest in variables).
+    Register,
+    /// In a variable of the function's activation: the name is used inside a nested
+    /// function (by its written name, as MTASC's `used_in_block`: the closure shares the
+    /// variable), or looked up through a `with` object; at SWF 6 every local (no registers).
+    Variable,
+}
+
+/// The top-level functions MTASC compiles to their own actions (`genSwf.ml`,
+/// `generate_call`), each with the argument counts it takes so.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Builtin {
+    Trace,
+    TypeOf,
+    Chr,
+    Ord,
+    Int,
+    String,
+    Random,
+    Eval,
+    TargetPath,
+    GetTimer,
+    GetVersion,
+    StopAllSounds,
+    InstanceOf,
+    FsCommand,
+    Print,
+    FsCommand2,
+    GetUrl,
+    LoadMovie,
+    LoadVariables,
+}
+
+impl Builtin {
+    /// The built-in a call of the top-level function `name` with `args` arguments compiles to.
+    pub fn of(name: &str, args: usize) -> Option<Builtin> {
+        use Builtin::*;
+        Some(match (name, args) {
+            ("trace", _) => Trace,
+            ("typeof", 1) => TypeOf,
+            ("chr", 1) => Chr,
+            ("ord", 1) => Ord,
+            ("int", 1) => Int,
+            ("string", 1) => String,
+            ("random", 1) => Random,
+            ("eval", 1) => Eval,
+            ("targetPath", 1) => TargetPath,
+            ("getTimer", 0) => GetTimer,
+            ("getVersion", 0) => GetVersion,
+            ("stopAllSounds", 0) => StopAllSounds,
+            ("instanceof", 2) => InstanceOf,
+            ("fscommand", 1 | 2) => FsCommand,
+            ("print", 2) => Print,
+            ("FSCommand2", _) => FsCommand2,
+            ("getURL", _) => GetUrl,
+            ("loadMovie", _) => LoadMovie,
+            ("loadVariables", _) => LoadVariables,
+            _ => return None,
+        })
+    }
+}
+
+/// Everything to be compiled. Intrinsic and `-exclude`d classes are not in `classes`:
+/// they generate no code.
 #[derive(Clone, Debug, Default)]
 pub struct TypedProgram {
+    /// In the order they are written, and so their static initialisers run: MTASC's
+    /// (`class.ml`, `generate_class`), each class after its superclass, its interfaces and
+    /// the classes its static initialisers name.
     pub classes: Vec<TypedClass>,
     /// With `-main`: the class whose `static function main` is called from the frame.
     pub main_class: Option<TypePath>,
-}
-
-/// MTASC's entry point for `-main`: the first of `classes` (in generation order) declaring
-/// `static function main` with a body; a second one is an error.
-pub fn find_main<'a>(classes: impl IntoIterator<Item = (&'a TypePath, &'a ClassDecl)>) -> Result<TypePath, Diagnostic> {
-    let declares_main = |class: &ClassDecl| {
-        class.members.iter().any(|m| {
-            matches!(m, Member::Function(f) if f.name == "main" && f.is_static && f.kind == AccessorKind::Normal && f.func.body.is_some())
-        })
-    };
-    let mut found: Option<&TypePath> = None;
-    for (path, class) in classes {
-        if !declares_main(class) {
-            continue;
-        }
-        if let Some(first) = found {
-            return Err(Diagnostic::plain(format!("Duplicate main entry point : {} and {}", first.dotted(), path.dotted())));
-        }
-        found = Some(path);
-    }
-    found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
 }

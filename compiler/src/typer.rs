@@ -19,7 +19,7 @@ mod stmt;
 mod types;
 mod walk;
 
-use crate::ast::{Member, TypePath};
+use crate::ast::{AccessorKind, Member, TypePath};
 use crate::classpath::{ClassPath, Excludes};
 use crate::error::{Diagnostic, Phase, Pos, SourceMap};
 use crate::tast::{Binding, TypedClass, TypedProgram};
@@ -224,7 +224,13 @@ impl<'a> Typer<'a> {
         Ok(())
     }
 
-    /// Classes to generate, superclass and interfaces before each class.
+    /// The classes to generate, in the order they are written and their static
+    /// initialisers run: MTASC's `generate_class` (`class.ml`), over every class loaded
+    /// (intrinsic ones too, which are then left out), in the order they were loaded:
+    /// a class after its superclass, its interfaces and the classes its static
+    /// initialisers name, found in evaluation order (not inside function expressions).
+    /// A class met again while its own dependencies are being placed (a loop) is
+    /// placed where it is reached first.
     fn generation_order(&self) -> Vec<ClassId> {
         let mut order = Vec::new();
         let mut visited = vec![false; self.classes.list.len()];
@@ -264,7 +270,7 @@ impl<'a> Typer<'a> {
         for m in &c.module.class.members {
             let Member::Var(v) = m else { continue };
             let (true, Some(init)) = (v.is_static, &v.init) else { continue };
-            for e in walk::all(init) {
+            for e in walk::in_evaluation_order(init) {
                 let path = match c.bindings.get(&e.id) {
                     Some(Binding::Class(p)) => p,
                     Some(Binding::Static { class, .. }) => class,
@@ -284,6 +290,9 @@ impl<'a> Typer<'a> {
         let order = self.generation_order();
         let main_class = if self.opts.main { Some(self.find_main(&order)?) } else { None };
         let mut classes = Vec::with_capacity(order.len());
+        for &id in &order {
+            self.scope_default_constructor(id);
+        }
         for id in order {
             let superclass = self.classes.get(id).superclass.map(|s| self.classes.path(s).clone());
             let interfaces = self.classes.get(id).interfaces.iter().map(|&i| self.classes.path(i).clone()).collect();
@@ -299,10 +308,32 @@ impl<'a> Typer<'a> {
                 bindings: std::mem::take(&mut c.bindings),
                 package_hidden: std::mem::take(&mut c.package_hidden),
                 renewed_locals: std::mem::take(&mut c.renewed_locals),
-                types: std::mem::take(&mut c.types),
+                functions: std::mem::take(&mut c.functions),
             });
         }
         Ok(TypedProgram { classes, main_class })
+    }
+
+    /// A class without a constructor (or with one without a body) gets an empty one: its
+    /// scope is under the class's position.
+    fn scope_default_constructor(&mut self, id: ClassId) {
+        let c = self.classes.get(id);
+        let class = &c.module.class;
+        let has_constructor = class.members.iter().any(|m| {
+            matches!(m, Member::Function(f) if !f.is_static && f.name == class.path.name && f.kind == AccessorKind::Normal && f.func.body.is_some())
+        });
+        if has_constructor {
+            return;
+        }
+        let (pos, subclass, registers) = (class.pos, c.superclass.is_some(), self.registers());
+        let c = self.classes.get_mut(id);
+        let scope = scope::Facts::default().finish(registers, subclass, false, &mut c.package_hidden);
+        c.functions.insert(pos, scope);
+    }
+
+    /// Whether locals may live in registers: SWF 6's DefineFunction has none.
+    fn registers(&self) -> bool {
+        self.opts.version > 6
     }
 
     /// The names a class declares getters or setters for, each once, in declaration order.
@@ -317,13 +348,23 @@ impl<'a> Typer<'a> {
         names
     }
 
-    /// The generated class with a `static function main` (MTASC's rule: the first one
-    /// in generation order; a second one is an error).
+    /// MTASC's entry point for `-main`: the first class in generation order declaring
+    /// `static function main` with a body; a second one is an error.
     fn find_main(&self, order: &[ClassId]) -> R<TypePath> {
-        crate::tast::find_main(order.iter().map(|&id| {
-            let c = self.classes.get(id);
-            (&c.path, &c.module.class)
-        }))
+        let declares_main = |id: ClassId| {
+            self.classes.get(id).module.class.members.iter().any(|m| {
+                matches!(m, Member::Function(f) if f.name == "main" && f.is_static && f.kind == AccessorKind::Normal && f.func.body.is_some())
+            })
+        };
+        let mut found: Option<&TypePath> = None;
+        for &id in order.iter().filter(|&&id| declares_main(id)) {
+            let path = self.classes.path(id);
+            if let Some(first) = found {
+                return Err(Diagnostic::plain(format!("Duplicate main entry point : {} and {}", first.dotted(), path.dotted())));
+            }
+            found = Some(path);
+        }
+        found.cloned().ok_or_else(|| Diagnostic::plain("Main entry point not found"))
     }
 
     // ---- small helpers shared by the submodules ----
@@ -343,23 +384,34 @@ impl<'a> Typer<'a> {
         self.warnings.push(Diagnostic::warning(Phase::Type, pos, message));
     }
 
+    /// Records what node `id` refers to, and what that tells about the function it is in:
+    /// a member needs `this`, a `with` lookup keeps the name in a variable, a class path
+    /// may have its package hidden by a local.
     fn bind(&mut self, id: crate::ast::NodeId, binding: Binding) {
         let package_root = match &binding {
-            Binding::Class(path) | Binding::Static { class: path, .. } => path.package.first(),
+            Binding::Class(path) | Binding::Static { class: path, .. } => path.package.first().cloned(),
             _ => None,
         };
-        let hidden = package_root.is_some_and(|root| !self.scopes.is_empty() && self.live_local(root).is_some());
+        if let Some(scope) = self.scopes.last_mut() {
+            let facts = &mut scope.facts;
+            match &binding {
+                Binding::Member(_) => facts.this = true,
+                Binding::With(name) => {
+                    facts.by_name.insert(name.clone());
+                }
+                Binding::Arguments => facts.arguments = true,
+                _ => {}
+            }
+            if let Some(root) = &package_root {
+                facts.package_refs.push((id, root.clone()));
+            }
+        }
+        let hidden = package_root.is_some_and(|root| !self.scopes.is_empty() && self.live_local(&root).is_some());
         let class = self.classes.get_mut(self.current);
         if hidden {
             class.package_hidden.insert(id);
         }
         class.bindings.insert(id, binding);
-    }
-
-    fn note_type(&mut self, id: crate::ast::NodeId, t: &Ty) {
-        if let Some(t) = self.classes.to_tast(t) {
-            self.classes.get_mut(self.current).types.insert(id, t);
-        }
     }
 
     /// `ta` may be used where `tb` is expected, else MTASC's `ta should be tb` at `pos`.

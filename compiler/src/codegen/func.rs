@@ -8,11 +8,10 @@ use std::num::NonZeroU8;
 use swf::avm1::types::{Action, FunctionFlags};
 
 use super::asm::{Assembler, FunctionCode, FunctionStyle, Label, PushValue};
-use super::scope::{self, FunctionFacts};
 use super::BlockCtx;
 use crate::ast::{Expr, ExprKind, Function, NodeId};
 use crate::error::{Diagnostic, Phase, Pos};
-use crate::tast::Binding;
+use crate::tast::{Binding, FunctionScope};
 use exits::{ExitSlot, OpenBlock};
 use place::Target;
 
@@ -39,7 +38,7 @@ const EXIT_CODE: &str = "#e";
 /// MTASC keeps locals in variables past this many registers.
 const MAX_LOCAL_REGISTER: u8 = 250;
 
-/// Where a local lives.
+/// Where a local lives: the typer's [`crate::tast::Storage`], with the register's number.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Storage {
     Register(u8),
@@ -69,8 +68,6 @@ struct Flow {
 #[derive(Clone, Copy, PartialEq)]
 pub enum FunctionKind<'a> {
     Method,
-    /// The class has a superclass: `super()` is called first unless the body uses `super`.
-    Constructor { has_superclass: bool },
     /// Setters return the property's new value, read back through the getter.
     Setter { property: &'a str },
     Closure,
@@ -197,7 +194,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
     /// SWF 6: the compiled class's own object, which `super` is found from.
     fn push_own_class_member(&mut self, member: &str) {
         let class: &'p crate::tast::TypedClass = self.ctx.class;
-        self.push_class(&class.path, false);
+        let hidden = class.path.package.first().is_some_and(|root| self.is_variable_local(root));
+        self.push_class(&class.path, hidden);
         self.push_str("prototype");
         self.op(Action::GetMember);
         self.push_str(member);
@@ -238,24 +236,20 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     // ----- functions -----
 
-    /// Compiles a function to its `DefineFunction2` (not yet emitted).
+    /// Compiles a function to its `DefineFunction2` (not yet emitted), in the scope the
+    /// typer gave it.
     pub fn function_code(&mut self, function: &Function, kind: FunctionKind, name: &str) -> Result<FunctionCode, Diagnostic> {
         let class: &'p crate::tast::TypedClass = self.ctx.class;
-        let mut facts = scope::analyze(function, &class.bindings);
-        let auto_super = matches!(kind, FunctionKind::Constructor { has_superclass: true }) && !facts.uses_super;
-        if auto_super {
-            facts.uses_super = true;
-        }
-        if matches!(kind, FunctionKind::Setter { .. }) {
-            facts.uses_this = true;
-        }
+        let Some(scope) = class.functions.get(&function.pos) else {
+            return Err(Diagnostic::error(Phase::Type, function.pos, "internal error: a function the typer did not see"));
+        };
         let method_name = if matches!(kind, FunctionKind::Closure) { self.method_name.clone() } else { name.to_string() };
         let mut inner = FnGen::new(&mut *self.ctx, true, method_name);
-        let (params, flags) = inner.allocate(function, &facts);
-        if auto_super {
+        let (params, flags) = inner.allocate(function, scope);
+        if scope.implicit_super_call {
             inner.super_call(&[], function.pos, false)?;
         }
-        inner.hoisted_functions(&facts)?;
+        inner.hoisted_functions(scope)?;
         if let Some(body) = &function.body {
             inner.block(body)?;
         }
@@ -273,17 +267,16 @@ impl<'c, 'p> FnGen<'c, 'p> {
         Ok(FunctionCode { style, params, register_count, flags, body })
     }
 
-    /// Preloads, parameters and locals into registers (or variables when found by name).
-    fn allocate(&mut self, function: &Function, facts: &FunctionFacts) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
+    /// Preloads, parameters and locals into registers (or variables, where the typer says).
+    fn allocate(&mut self, function: &Function, scope: &FunctionScope) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
         if self.named_functions() {
-            return self.allocate_named(function, facts);
+            return self.allocate_named(function, scope);
         }
         let mut flags = FunctionFlags::empty();
-        let uses_arguments = facts.uses_arguments && !facts.declares("arguments");
         for (used, preload, suppress, slot) in [
-            (facts.uses_this, FunctionFlags::PRELOAD_THIS, FunctionFlags::SUPPRESS_THIS, 0),
-            (uses_arguments, FunctionFlags::PRELOAD_ARGUMENTS, FunctionFlags::SUPPRESS_ARGUMENTS, 1),
-            (facts.uses_super, FunctionFlags::PRELOAD_SUPER, FunctionFlags::SUPPRESS_SUPER, 2),
+            (scope.this, FunctionFlags::PRELOAD_THIS, FunctionFlags::SUPPRESS_THIS, 0),
+            (scope.arguments, FunctionFlags::PRELOAD_ARGUMENTS, FunctionFlags::SUPPRESS_ARGUMENTS, 1),
+            (scope.super_, FunctionFlags::PRELOAD_SUPER, FunctionFlags::SUPPRESS_SUPER, 2),
         ] {
             if used {
                 flags |= preload;
@@ -297,18 +290,19 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 flags |= suppress;
             }
         }
+        let storage_of = |name: &str| scope.local(name).map_or(crate::tast::Storage::Variable, |l| l.storage);
         let mut params = Vec::new();
+        // Each parameter its own register, even one named twice, as MTASC.
         for param in &function.params {
-            let storage = self.local_storage(&param.name, facts);
-            let register = match storage {
+            let register = match self.local_storage(&param.name, storage_of(&param.name)) {
                 Storage::Register(r) => NonZeroU8::new(r),
                 Storage::Variable => None,
             };
             params.push((param.name.clone(), register));
         }
-        for local in &facts.locals {
-            if !self.locals.contains_key(local) {
-                self.local_storage(local, facts);
+        for local in &scope.locals {
+            if !self.locals.contains_key(&local.name) {
+                self.local_storage(&local.name, local.storage);
             }
         }
         (params, flags)
@@ -316,10 +310,10 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     /// SWF 6: parameters and locals are variables of the activation; `this` and
     /// `arguments` are read with GetVariable, `super` through the class.
-    fn allocate_named(&mut self, function: &Function, facts: &FunctionFacts) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
-        self.named_super = facts.uses_super;
-        for local in &facts.locals {
-            self.locals.insert(local.clone(), Storage::Variable);
+    fn allocate_named(&mut self, function: &Function, scope: &FunctionScope) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
+        self.named_super = scope.super_;
+        for local in &scope.locals {
+            self.locals.insert(local.name.clone(), Storage::Variable);
         }
         let params = function.params.iter().map(|p| (p.name.clone(), None)).collect();
         (params, FunctionFlags::empty())
@@ -332,16 +326,21 @@ impl<'c, 'p> FnGen<'c, 'p> {
         r
     }
 
-    fn local_storage(&mut self, name: &str, facts: &FunctionFacts) -> Storage {
-        // A closure shares the variable; a `with` lookup finds it through the scope chain.
-        let in_variable = facts.by_name.contains(name);
-        let storage = if in_variable || self.next_register >= MAX_LOCAL_REGISTER {
+    fn local_storage(&mut self, name: &str, storage: crate::tast::Storage) -> Storage {
+        let storage = if storage == crate::tast::Storage::Variable || self.next_register >= MAX_LOCAL_REGISTER {
             Storage::Variable
         } else {
             Storage::Register(self.take_register())
         };
         self.locals.insert(name.to_string(), storage);
         storage
+    }
+
+    /// Whether a local of this function is kept in a variable under `name`, where a lookup
+    /// by name finds it: for the class paths the code generator adds itself (SWF 6's
+    /// `super`, the `-trace` function), which the typer never bound.
+    fn is_variable_local(&self, name: &str) -> bool {
+        self.locals.get(name) == Some(&Storage::Variable)
     }
 
     /// A `var` without a value that starts a new local of a name whose earlier local has
@@ -366,8 +365,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
     }
 
     /// Local function statements are defined before the body runs.
-    fn hoisted_functions(&mut self, facts: &FunctionFacts) -> R {
-        for function in &facts.function_statements {
+    fn hoisted_functions(&mut self, scope: &FunctionScope) -> R {
+        for function in &scope.hoisted {
             let Some(name) = &function.name else { continue };
             let target = self.local_target(name);
             let code = self.function_code(function, FunctionKind::Closure, name)?;

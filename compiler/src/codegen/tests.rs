@@ -2,244 +2,19 @@
 //! decoded back with the `swf` crate, listed, and (for control flow) run on a tiny AVM1
 //! subset interpreter.
 
-use rustc_hash::FxHashMap;
-
 use swf::avm1::read::Reader;
-use swf::avm1::types::{Action, Value};
+use swf::avm1::types::Action;
 
 use super::*;
 use crate::ast::*;
-use crate::error::{FileId, SourceFile};
-use crate::tast::Binding;
 
-mod super_accessors;
 mod block_exits;
+mod fixture;
 mod names;
+mod super_accessors;
 mod vm;
 
-// ----- building typed programs -----
-
-#[derive(Default)]
-struct Build {
-    next: u32,
-    bindings: FxHashMap<NodeId, Binding>,
-}
-
-fn p() -> Pos {
-    Pos::new(FileId(0), 0, 0)
-}
-
-impl Build {
-    fn e(&mut self, kind: ExprKind) -> Expr {
-        self.next += 1;
-        Expr { id: NodeId(self.next), kind, pos: p() }
-    }
-    fn bound(&mut self, name: &str, binding: Binding) -> Expr {
-        let e = self.e(ExprKind::Ident(name.into()));
-        self.bindings.insert(e.id, binding);
-        e
-    }
-    fn local(&mut self, name: &str) -> Expr {
-        self.bound(name, Binding::Local(name.into()))
-    }
-    fn member(&mut self, name: &str) -> Expr {
-        self.bound(name, Binding::Member(name.into()))
-    }
-    fn global(&mut self, name: &str) -> Expr {
-        self.bound(name, Binding::Global(name.into()))
-    }
-    fn class_ref(&mut self, name: &str) -> Expr {
-        self.bound(name, Binding::Class(TypePath::simple(name)))
-    }
-    fn int(&mut self, n: i32) -> Expr {
-        self.e(ExprKind::Int(n))
-    }
-    fn str(&mut self, s: &str) -> Expr {
-        self.e(ExprKind::String(s.into()))
-    }
-    fn field(&mut self, object: Expr, name: &str) -> Expr {
-        self.e(ExprKind::Field(Box::new(object), name.into()))
-    }
-    fn bin(&mut self, op: BinaryOp, a: Expr, b: Expr) -> Expr {
-        self.e(ExprKind::Binary(op, Box::new(a), Box::new(b)))
-    }
-    fn call(&mut self, callee: Expr, args: Vec<Expr>) -> Expr {
-        self.e(ExprKind::Call(Box::new(callee), args))
-    }
-    fn assign(&mut self, target: Expr, value: Expr) -> Expr {
-        self.e(ExprKind::Assign { op: None, target: Box::new(target), value: Box::new(value) })
-    }
-    fn trace(&mut self, value: Expr) -> Stmt {
-        let t = self.global("trace");
-        let c = self.call(t, vec![value]);
-        expr_stmt(c)
-    }
-}
-
-fn stmt(kind: StmtKind) -> Stmt {
-    Stmt { kind, pos: p() }
-}
-fn expr_stmt(e: Expr) -> Stmt {
-    stmt(StmtKind::Expr(e))
-}
-fn var(name: &str, init: Option<Expr>) -> Stmt {
-    stmt(StmtKind::Var(vec![VarDecl { name: name.into(), ty: None, init, pos: p() }]))
-}
-fn block(stmts: Vec<Stmt>) -> Block {
-    Block { stmts, pos: p() }
-}
-fn function(params: &[&str], body: Vec<Stmt>) -> Function {
-    Function {
-        name: None,
-        params: params.iter().map(|n| Param { name: n.to_string(), ty: None, pos: p() }).collect(),
-        ret: None,
-        body: Some(block(body)),
-        pos: p(),
-    }
-}
-fn method(name: &str, is_static: bool, func: Function) -> Member {
-    Member::Function(FunctionMember { name: name.into(), kind: AccessorKind::Normal, is_static, visibility: Visibility::Public, func, pos: p() })
-}
-fn accessor(name: &str, kind: AccessorKind, func: Function) -> Member {
-    Member::Function(FunctionMember { name: name.into(), kind, is_static: false, visibility: Visibility::Public, func, pos: p() })
-}
-fn field_var(name: &str, is_static: bool, init: Option<Expr>) -> Member {
-    Member::Var(VarMember { name: name.into(), ty: None, init, is_static, visibility: Visibility::Public, pos: p() })
-}
-
-fn path(dotted: &str) -> TypePath {
-    let mut parts: Vec<String> = dotted.split('.').map(str::to_string).collect();
-    let name = parts.pop().unwrap();
-    TypePath { package: parts, name }
-}
-
-fn class(b: Build, dotted: &str, superclass: Option<&str>, members: Vec<Member>) -> TypedClass {
-    let path = path(dotted);
-    TypedClass {
-        file: FileId(0),
-        module: std::sync::Arc::new(Module {
-            imports: Vec::new(),
-            class: ClassDecl {
-                path: path.clone(),
-                is_interface: false,
-                is_intrinsic: false,
-                is_dynamic: false,
-                extends: Vec::new(),
-                implements: Vec::new(),
-                members,
-                pos: p(),
-                name_pos: p(),
-                body_pos: p(),
-            },
-            more_classes: Vec::new(),
-            bad_escapes: Vec::new(),
-            warnings: Vec::new(),
-        }),
-        path,
-        superclass: superclass.map(self::path),
-        interfaces: Vec::new(),
-        super_accessors: Vec::new(),
-        bindings: b.bindings,
-        package_hidden: Default::default(),
-        renewed_locals: Default::default(),
-        types: FxHashMap::default(),
-    }
-}
-
-fn options() -> CodegenOptions {
-    CodegenOptions { version: 8, trace: TraceMode::Action, main: false, group: false, excluded: Excludes::default(), threads: 1 }
-}
-
-fn sources() -> SourceMap {
-    let mut map = SourceMap::default();
-    map.add(SourceFile::new("T.as", "class T {\n}\n"));
-    map
-}
-
-fn compile(classes: Vec<TypedClass>, opts: &CodegenOptions) -> Generated {
-    let program = TypedProgram { classes, main_class: None };
-    generate(&program, &sources(), opts).expect("generates")
-}
-
-// ----- listing the generated actions -----
-
-/// One line per action, constants resolved, function bodies indented under their header.
-fn listing(bytes: &[u8]) -> Vec<String> {
-    let mut lines = Vec::new();
-    list_into(bytes, &[], "", &mut lines);
-    lines
-}
-
-fn list_into(bytes: &[u8], outer_pool: &[String], indent: &str, lines: &mut Vec<String>) {
-    let mut pool: Vec<String> = outer_pool.to_vec();
-    let mut reader = Reader::new(bytes, 8);
-    while !reader.get_ref().is_empty() {
-        let action = reader.read_action().expect("decodable action");
-        let text = match &action {
-            Action::ConstantPool(p) => {
-                pool = p.strings.iter().map(|s| s.to_string_lossy(swf::UTF_8)).collect();
-                format!("pool {}", pool.join(","))
-            }
-            Action::Push(push) => {
-                let values: Vec<String> = push.values.iter().map(|v| value_text(v, &pool)).collect();
-                format!("push {}", values.join(", "))
-            }
-            Action::DefineFunction2(f) => {
-                let params: Vec<String> = f
-                    .params
-                    .iter()
-                    .map(|p| match p.register_index {
-                        Some(r) => format!("{}:r{}", p.name.to_string_lossy(swf::UTF_8), r),
-                        None => p.name.to_string_lossy(swf::UTF_8),
-                    })
-                    .collect();
-                lines.push(format!("{indent}function({}) regs={} flags={:?}", params.join(","), f.register_count, f.flags));
-                list_into(f.actions, &pool, &format!("{indent}  "), lines);
-                continue;
-            }
-            Action::DefineFunction(f) if !(f.params.is_empty() && f.actions.is_empty()) => {
-                let params: Vec<String> = f.params.iter().map(|p| p.to_string_lossy(swf::UTF_8)).collect();
-                lines.push(format!("{indent}function({}) v1", params.join(",")));
-                list_into(f.actions, &pool, &format!("{indent}  "), lines);
-                continue;
-            }
-            Action::StoreRegister(s) => format!("store r{}", s.register),
-            Action::Jump(j) => format!("jump {}", j.offset),
-            Action::If(i) => format!("if {}", i.offset),
-            Action::End => "end".into(),
-            other => format!("{other:?}"),
-        };
-        lines.push(format!("{indent}{text}"));
-    }
-}
-
-fn value_text(value: &Value, pool: &[String]) -> String {
-    match value {
-        Value::ConstantPool(i) => format!("'{}'", pool[*i as usize]),
-        Value::Str(s) => format!("\"{}\"", s.to_string_lossy(swf::UTF_8)),
-        Value::Register(r) => format!("r{r}"),
-        Value::Int(i) => i.to_string(),
-        Value::Double(d) => format!("{d}d"),
-        Value::Bool(b) => b.to_string(),
-        Value::Null => "null".into(),
-        Value::Undefined => "undefined".into(),
-        Value::Float(f) => format!("{f}f"),
-    }
-}
-
-/// The listing of the one method `name` of the first class (its body lines, unindented).
-fn method_listing(generated: &Generated, name: &str) -> Vec<String> {
-    method_listing_in(&generated.classes[0].actions, name)
-}
-
-fn method_listing_in(actions: &[u8], name: &str) -> Vec<String> {
-    let lines = listing(actions);
-    let start = lines.iter().position(|l| l.starts_with(&format!("push r2, '{name}'")) || l.ends_with(&format!("'{name}'"))).expect("method stored");
-    let header = lines[start + 1..].iter().position(|l| l.starts_with("function(")).expect("function") + start + 1;
-    let mut body = vec![lines[header].clone()];
-    body.extend(lines[header + 1..].iter().take_while(|l| l.starts_with("  ")).map(|l| l[2..].to_string()));
-    body
-}
+use fixture::*;
 
 // ----- class layout -----
 
@@ -347,25 +122,10 @@ fn group_puts_every_class_in_one_block() {
 }
 
 #[test]
-fn excluded_and_intrinsic_classes_generate_nothing() {
-    let mut opts = options();
-    opts.excluded = Excludes::of(["x.*", "Skip"]);
-    let mut intrinsic = class(Build::default(), "Native", None, vec![]);
-    std::sync::Arc::make_mut(&mut intrinsic.module).class.is_intrinsic = true;
-    let generated = compile(
-        vec![class(Build::default(), "x.y.A", None, vec![]), class(Build::default(), "Skip", None, vec![]), intrinsic, class(Build::default(), "Kept", None, vec![])],
-        &opts,
-    );
-    let names: Vec<&str> = generated.classes.iter().map(|c| c.export_name.as_str()).collect();
-    assert_eq!(names, ["__Packages.Kept"]);
-}
-
-#[test]
 fn main_call_passes_the_timeline() {
-    let mut opts = options();
-    opts.main = true;
     let members = vec![method("main", true, function(&["mc"], vec![]))];
-    let generated = compile(vec![class(Build::default(), "app.Main", None, members)], &opts);
+    let program = TypedProgram { classes: vec![class(Build::default(), "app.Main", None, members)], main_class: Some(path("app.Main")) };
+    let generated = generate(&program, &sources(), &options()).expect("generates");
     let lines = listing(generated.main.as_ref().unwrap());
     assert_eq!(
         lines,
@@ -376,15 +136,6 @@ fn main_call_passes_the_timeline() {
             "push 1, 'app'", "GetVariable", "push 'Main'", "GetMember", "push 'main'", "CallMethod", "Pop", "end",
         ]
     );
-}
-
-#[test]
-fn main_without_entry_point_is_an_error() {
-    let mut opts = options();
-    opts.main = true;
-    let program = TypedProgram { classes: vec![class(Build::default(), "C", None, vec![])], main_class: None };
-    let error = generate(&program, &sources(), &opts).unwrap_err();
-    assert_eq!(error.message, "Main entry point not found");
 }
 
 // ----- method bodies -----
@@ -424,17 +175,17 @@ fn book_example_compiles_to_registers_and_member_accesses() {
     );
 }
 
+/// The one method `name` of class `C` compiled from source through the typer.
+fn method_of_source(class_c: &str, name: &str) -> Vec<String> {
+    let main = "class Main { static function main(mc:MovieClip):Void { var c:C; } }";
+    let generated = super_accessors::compile_sources(&[("C.as", class_c), ("B.as", "class B { function m() {} }"), ("Main.as", main)], 8);
+    super_accessors::body_of(&generated, super_accessors::block_index(&generated, "C"), name)
+}
+
 #[test]
 fn a_local_captured_by_a_closure_lives_in_a_variable() {
-    let mut b = Build::default();
-    let zero = b.int(0);
-    let n_inner = b.local("n");
-    let bump = b.e(ExprKind::Update { op: UpdateOp::Increment, prefix: false, target: Box::new(n_inner) });
-    let closure = b.e(ExprKind::Function(Box::new(function(&[], vec![expr_stmt(bump)]))));
-    let body = vec![var("n", Some(zero)), var("k", None), var("g", Some(closure))];
-    let members = vec![method("f", false, function(&["p"], body))];
-    let generated = compile(vec![class(b, "C", None, members)], &options());
-    let lines = method_listing(&generated, "f");
+    let c = "class C {\n    function f(p) {\n        var n = 0;\n        var k;\n        var g = function() { n++; };\n    }\n}\n";
+    let lines = method_of_source(c, "f");
     assert_eq!(lines[0], "function(p:r1) regs=4 flags=FunctionFlags(SUPPRESS_THIS | SUPPRESS_ARGUMENTS | SUPPRESS_SUPER)");
     assert_eq!(&lines[1..3], ["push 'n', 0", "DefineLocal"]);
     // k: register 2, no code. g: register 3 holding the closure.
@@ -446,19 +197,11 @@ fn a_local_captured_by_a_closure_lives_in_a_variable() {
 
 #[test]
 fn this_arguments_super_are_preloaded_only_when_used() {
-    let mut b = Build::default();
-    let args = b.global("arguments");
-    let len = b.field(args, "length");
-    let ret = stmt(StmtKind::Return(Some(len)));
-    let sup = b.e(ExprKind::Super);
-    let sup_m = b.field(sup, "m");
-    let call = b.call(sup_m, vec![]);
-    let members = vec![method("f", false, function(&[], vec![ret])), method("g", false, function(&[], vec![expr_stmt(call)]))];
-    let generated = compile(vec![class(b, "C", Some("B"), members)], &options());
-    let f = method_listing(&generated, "f");
+    let c = "class C extends B {\n    function f() { return arguments.length; }\n    function g() { super.m(); }\n}\n";
+    let f = method_of_source(c, "f");
     assert_eq!(f[0], "function() regs=2 flags=FunctionFlags(SUPPRESS_THIS | PRELOAD_ARGUMENTS | SUPPRESS_SUPER)");
     assert_eq!(&f[1..], ["push r1, 'length'", "GetMember", "Return"]);
-    let g = method_listing(&generated, "g");
+    let g = method_of_source(c, "g");
     assert_eq!(g[0], "function() regs=2 flags=FunctionFlags(SUPPRESS_THIS | SUPPRESS_ARGUMENTS | PRELOAD_SUPER)");
     assert_eq!(&g[1..], ["push 0, r1, 'm'", "CallMethod", "Pop"]);
 }
@@ -699,8 +442,7 @@ fn run_program_at(version: u8, files: &[(&str, &str)]) -> Vec<String> {
     let typer_options = crate::typer::TyperOptions { version: 8, main: true, ..Default::default() };
     let typed = crate::typer::type_program(&cp, &[path("Main")], &typer_options, &mut sources)
         .unwrap_or_else(|f| panic!("{}", sources.render(&f.error, crate::error::PosStyle::Java)));
-    let mut opts = CodegenOptions { version, ..options() };
-    opts.main = true;
+    let opts = CodegenOptions { version, ..options() };
     let generated = generate(&typed.program, &sources, &opts).expect("generates");
     let mut machine = vm::Vm::default();
     for block in &generated.classes {
@@ -946,10 +688,8 @@ fn child_class() -> TypedClass {
 fn swf6_movie_has_no_swf7_action() {
     let mut child = child_class();
     child.interfaces = vec![path("I")];
-    let mut opts = swf6_options();
-    opts.main = true;
     let program = TypedProgram { classes: vec![base_class(), child], main_class: Some(path("Child")) };
-    let generated = generate(&program, &sources(), &opts).expect("generates");
+    let generated = generate(&program, &sources(), &swf6_options()).expect("generates");
     assert_swf6_only(&generated);
     let text = listing(&generated.classes[1].actions).join("\n");
     assert!(!text.contains("ImplementsOp"), "{text}");
@@ -957,9 +697,7 @@ fn swf6_movie_has_no_swf7_action() {
 
 #[test]
 fn swf6_functions_keep_locals_in_variables() {
-    let generated = compile(vec![child_class(), base_class()], &swf6_options());
-    // Written superclass first, whatever the order given (MTASC's generate_class).
-    assert_eq!(generated.classes.iter().map(|c| c.export_name.as_str()).collect::<Vec<_>>(), ["__Packages.Base", "__Packages.Child"]);
+    let generated = compile(vec![base_class(), child_class()], &swf6_options());
     let run = method_listing_in(&generated.classes[1].actions, "run");
     assert_eq!(run[0], "function() v1");
     assert_eq!(&run[1..4], ["push 'c', 3, 1, 'Child'", "NewObject", "DefineLocal"]);

@@ -4,7 +4,7 @@ use super::types::{ClassId, Ty};
 use super::{Typer, R};
 use crate::ast::{BinaryOp, Expr, ExprKind, Function, NodeId, TypePath, UnaryOp};
 use crate::error::Pos;
-use crate::tast::Binding;
+use crate::tast::{Binding, Builtin};
 
 impl<'a> Typer<'a> {
     /// Types an expression whose value is used.
@@ -15,9 +15,23 @@ impl<'a> Typer<'a> {
     /// `in_field`: `e` is the object of a field access, so an unresolved dotted name may
     /// still become a class path (`flash` in `flash.geom.Point`).
     fn type_expr(&mut self, e: &Expr, in_field: bool) -> R<Ty> {
-        let t = self.type_expr_kind(e, in_field)?;
-        self.note_type(e.id, &t);
-        Ok(t)
+        match &e.kind {
+            ExprKind::Ident(name) => self.note_written(name),
+            ExprKind::This => self.scope_mut().facts.this = true,
+            ExprKind::Super => self.scope_mut().facts.super_ = true,
+            _ => {}
+        }
+        self.type_expr_kind(e, in_field)
+    }
+
+    /// A name written in a nested function is looked up by name from the functions around
+    /// it (MTASC's `used_in_block`, by the name as written whatever it means): a local of
+    /// theirs of that name is kept in a variable.
+    fn note_written(&mut self, name: &str) {
+        let enclosing = self.scopes.len().saturating_sub(1);
+        for outer in &mut self.scopes[..enclosing] {
+            outer.facts.by_name.insert(name.to_string());
+        }
     }
 
     fn type_expr_kind(&mut self, e: &Expr, in_field: bool) -> R<Ty> {
@@ -138,7 +152,11 @@ impl<'a> Typer<'a> {
             return Ok(t);
         }
         if let Some((t, is_private)) = self.toplevel_lookup(name)? {
-            let binding = if is_private { Binding::Global(name.to_string()) } else { Binding::GlobalProperty(name.to_string()) };
+            let binding = match (name, is_private) {
+                ("arguments", _) => Binding::Arguments,
+                (_, true) => Binding::Global(name.to_string()),
+                (_, false) => Binding::GlobalProperty(name.to_string()),
+            };
             self.bind(e.id, binding);
             return Ok(t);
         }
@@ -270,7 +288,6 @@ impl<'a> Typer<'a> {
             if let Ty::Static(c) = object {
                 self.bind_static_access(*id, c, name);
             }
-            self.note_type(*id, &t);
         }
         Ok(t)
     }
@@ -332,9 +349,11 @@ impl<'a> Typer<'a> {
 
     fn type_call(&mut self, e: &Expr, callee: &Expr, args: &[Expr]) -> R<Ty> {
         if matches!(callee.kind, ExprKind::Super) {
+            self.scope_mut().facts.super_ = true;
             return self.type_super_call(e, args);
         }
         let t = self.type_val(callee)?;
+        self.bind_builtin(callee, args.len());
         match &t {
             Ty::Function(formals, ret) => {
                 for (i, arg) in args.iter().enumerate() {
@@ -353,6 +372,18 @@ impl<'a> Typer<'a> {
                 Ok(Ty::Class(*c))
             }
             _ => Err(self.error(callee.pos, format!("Cannot call non-function object {}", self.classes.show(&t)))),
+        }
+    }
+
+    /// A call of one of the player's top-level functions MTASC compiles to an action
+    /// (`int(x)`: ToInteger) is bound to that built-in; not a local, member, static or
+    /// `with` lookup of the same name, which is called as a function.
+    fn bind_builtin(&mut self, callee: &Expr, args: usize) {
+        let callee = strip_parens(callee);
+        let ExprKind::Ident(name) = &callee.kind else { return };
+        let is_global = matches!(self.classes.get(self.current).bindings.get(&callee.id), Some(Binding::Global(_)));
+        if let Some(builtin) = Builtin::of(name, args).filter(|_| is_global) {
+            self.bind(callee.id, Binding::Builtin(builtin));
         }
     }
 
@@ -525,4 +556,11 @@ fn dotted_chain(e: &Expr) -> Vec<(NodeId, String, Pos)> {
 /// `_level0`, `_level12`: the movie clips of loaded levels.
 fn is_level_name(name: &str) -> bool {
     name.strip_prefix("_level").is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+}
+
+fn strip_parens(e: &Expr) -> &Expr {
+    match &e.kind {
+        ExprKind::Paren(inner) => strip_parens(inner),
+        _ => e,
+    }
 }

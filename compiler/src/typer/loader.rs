@@ -105,7 +105,7 @@ impl<'a> Typer<'a> {
             bindings: FxHashMap::default(),
             package_hidden: FxHashSet::default(),
             renewed_locals: FxHashSet::default(),
-            types: FxHashMap::default(),
+            functions: FxHashMap::default(),
             module: Arc::new(module),
         };
         let id = self.classes.insert(info);

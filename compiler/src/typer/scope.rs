@@ -8,9 +8,13 @@
 //! conflict), and a local used after its block when no other meaning of the name is in
 //! reach (see `type_ident`). A `var` of a name whose block has ended declares a new local.
 
+use rustc_hash::FxHashSet;
+
 use super::types::Ty;
 use super::{Typer, R};
+use crate::ast::{Function, NodeId};
 use crate::error::Pos;
+use crate::tast::{FunctionScope, Local as ScopeLocal, Storage};
 
 pub(super) struct Local {
     pub name: String,
@@ -33,11 +37,71 @@ pub(super) struct FnScope {
     pub in_constructor: bool,
     /// Types of the enclosing `with` objects, innermost last.
     pub withs: Vec<Ty>,
+    /// What the code generator is told about the function (see `finish`).
+    pub facts: Facts,
 }
 
 impl FnScope {
     pub fn new(in_static: bool, in_lambda: bool, in_constructor: bool) -> FnScope {
-        FnScope { locals: Vec::new(), depth: 0, returns: Ty::Dyn, in_static, in_lambda, in_constructor, withs: Vec::new() }
+        FnScope {
+            locals: Vec::new(),
+            depth: 0,
+            returns: Ty::Dyn,
+            in_static,
+            in_lambda,
+            in_constructor,
+            withs: Vec::new(),
+            facts: Facts::default(),
+        }
+    }
+}
+
+/// What typing a function found out for its code: gathered as names are resolved, made
+/// into the [`FunctionScope`] the code generator reads when the function is done.
+#[derive(Default)]
+pub(super) struct Facts {
+    /// Every local declared, once, in order.
+    pub declared: Vec<String>,
+    /// Names that must be looked up by name at run time: written inside a nested
+    /// function, or found through a `with` object.
+    pub by_name: FxHashSet<String>,
+    pub this: bool,
+    pub super_: bool,
+    pub arguments: bool,
+    pub hoisted: Vec<Function>,
+    /// Class and static references with a package, and the package's first name.
+    pub package_refs: Vec<(NodeId, String)>,
+}
+
+impl Facts {
+    pub fn declare(&mut self, name: &str) {
+        if !self.declared.iter().any(|d| d == name) {
+            self.declared.push(name.to_string());
+        }
+    }
+
+    /// The function's scope, as MTASC's `generate_function` and `generate_local_var`
+    /// decide: a local in a variable where a nested function writes its name or a `with`
+    /// may find it (and at SWF 6, which has no registers, always), else in a register;
+    /// `this`, `super` and `arguments` preloaded only when used; a constructor with a
+    /// superclass calls `super()` itself unless it names `super`; a setter uses `this`
+    /// to return the getter's value. Also the package references a variable local
+    /// catches (added to `hidden`).
+    pub fn finish(self, registers: bool, constructor_of_subclass: bool, setter: bool, hidden: &mut FxHashSet<NodeId>) -> FunctionScope {
+        let storage = |name: &str| if registers && !self.by_name.contains(name) { Storage::Register } else { Storage::Variable };
+        let locals: Vec<ScopeLocal> = self.declared.iter().map(|name| ScopeLocal { name: name.clone(), storage: storage(name) }).collect();
+        let in_variable = |root: &str| locals.iter().any(|l| l.name == root && l.storage == Storage::Variable);
+        hidden.extend(self.package_refs.iter().filter(|(_, root)| in_variable(root)).map(|(id, _)| *id));
+        let implicit_super_call = constructor_of_subclass && !self.super_;
+        let arguments = self.arguments && !self.declared.iter().any(|d| d == "arguments");
+        FunctionScope {
+            this: self.this || setter,
+            super_: self.super_ || implicit_super_call,
+            arguments,
+            implicit_super_call,
+            hoisted: self.hoisted,
+            locals,
+        }
     }
 }
 
@@ -71,6 +135,7 @@ impl<'a> Typer<'a> {
     /// A `var` (or parameter, or catch variable) of the innermost function; whether it
     /// replaces an ended local of the same name (a new local, not the old one again).
     pub(super) fn define_local(&mut self, name: &str, ty: Ty, pos: Pos) -> R<bool> {
+        self.scope_mut().facts.declare(name);
         let depth = self.scope().depth;
         let message = format!("Local variable redefinition : {name}");
         let (outer, current) = self.scopes.split_at(self.scopes.len() - 1);

@@ -8,7 +8,7 @@ use crate::error::Pos;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(super) enum FunctionKind {
-    Method { is_static: bool, is_constructor: bool },
+    Method { is_static: bool, is_constructor: bool, is_setter: bool },
     Lambda,
 }
 
@@ -52,7 +52,8 @@ impl<'a> Typer<'a> {
         }
         let saved = std::mem::replace(&mut self.current, class);
         let is_constructor = !f.is_static && f.name == module.class.path.name;
-        let kind = FunctionKind::Method { is_static: f.is_static, is_constructor };
+        let is_setter = f.kind == crate::ast::AccessorKind::Setter;
+        let kind = FunctionKind::Method { is_static: f.is_static, is_constructor, is_setter };
         let result = self.type_function(&f.func, f.pos, kind);
         self.current = saved;
         result.map(|_| ())
@@ -80,15 +81,25 @@ impl<'a> Typer<'a> {
         self.unify(&t, &declared, pos)
     }
 
-    /// Types a function (method, local function or function expression); its type.
+    /// Types a function (method, local function or function expression); its type. Its
+    /// scope is recorded for the code generator.
     pub(super) fn type_function(&mut self, f: &Function, pos: Pos, kind: FunctionKind) -> R<Ty> {
-        let scope = match kind {
-            FunctionKind::Method { is_static, is_constructor } => FnScope::new(is_static, false, is_constructor),
-            FunctionKind::Lambda => FnScope::new(true, true, false),
+        let (scope, is_constructor, is_setter) = match kind {
+            FunctionKind::Method { is_static, is_constructor, is_setter } => {
+                (FnScope::new(is_static, false, is_constructor), is_constructor, is_setter)
+            }
+            FunctionKind::Lambda => (FnScope::new(true, true, false), false, false),
         };
         self.scopes.push(scope);
         let result = self.type_function_in_scope(f, pos);
-        self.scopes.pop();
+        let scope = self.scopes.pop().expect("pushed above");
+        if f.body.is_some() {
+            let subclass = is_constructor && self.classes.get(self.current).superclass.is_some();
+            let registers = self.registers();
+            let class = self.classes.get_mut(self.current);
+            let function_scope = scope.facts.finish(registers, subclass, is_setter, &mut class.package_hidden);
+            class.functions.insert(f.pos, function_scope);
+        }
         result
     }
 
@@ -240,6 +251,7 @@ impl<'a> Typer<'a> {
         if let Some(name) = &f.name {
             self.define_local(name, signature, pos)?;
         }
+        self.scope_mut().facts.hoisted.push(f.clone());
         self.type_function(f, f.pos, FunctionKind::Lambda).map(|_| ())
     }
 

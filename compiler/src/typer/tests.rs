@@ -6,15 +6,15 @@ use std::borrow::Cow;
 use super::*;
 use crate::ast::{Expr, ExprKind, Module, NodeId, Stmt, StmtKind};
 use crate::error::PosStyle;
-use crate::tast::Type;
+use crate::tast::Builtin;
 
 /// The result of typing `files` (`(path, text)`) with `roots` named on the command line.
-struct Run {
+pub(super) struct Run {
     result: Result<Typed, Failure>,
     sources: SourceMap,
 }
 
-fn run_with(files: &[(&str, &str)], roots: &[&str], opts: &TyperOptions) -> Run {
+pub(super) fn run_with(files: &[(&str, &str)], roots: &[&str], opts: &TyperOptions) -> Run {
     let mut cp = ClassPath::empty();
     cp.add_files("", files.iter().map(|(p, t)| (p.to_string(), Cow::Owned(t.to_string()))));
     cp.add_embedded_std(opts.version);
@@ -24,31 +24,31 @@ fn run_with(files: &[(&str, &str)], roots: &[&str], opts: &TyperOptions) -> Run 
     Run { result, sources }
 }
 
-fn opts() -> TyperOptions {
+pub(super) fn opts() -> TyperOptions {
     TyperOptions { version: 8, ..TyperOptions::default() }
 }
 
-fn run(files: &[(&str, &str)]) -> Run {
+pub(super) fn run(files: &[(&str, &str)]) -> Run {
     let roots: Vec<&str> = files.iter().take(1).map(|(p, _)| *p).collect();
     run_with(files, &roots, &opts())
 }
 
 impl Run {
-    fn error(&self) -> String {
+    pub(super) fn error(&self) -> String {
         match &self.result {
             Ok(_) => panic!("expected an error, typing succeeded"),
             Err(f) => self.sources.render(&f.error, PosStyle::Java),
         }
     }
 
-    fn ok(&self) -> &Typed {
+    pub(super) fn ok(&self) -> &Typed {
         match &self.result {
             Ok(t) => t,
             Err(f) => panic!("unexpected error: {}", self.sources.render(&f.error, PosStyle::Java)),
         }
     }
 
-    fn warnings(&self) -> Vec<String> {
+    pub(super) fn warnings(&self) -> Vec<String> {
         let list = match &self.result {
             Ok(t) => &t.warnings,
             Err(f) => &f.warnings,
@@ -56,7 +56,7 @@ impl Run {
         list.iter().map(|w| self.sources.render(w, PosStyle::Java)).collect()
     }
 
-    fn class(&self, name: &str) -> &TypedClass {
+    pub(super) fn class(&self, name: &str) -> &TypedClass {
         self.ok().program.classes.iter().find(|c| c.path.dotted() == name).expect("class generated")
     }
 }
@@ -191,7 +191,7 @@ fn ident_bindings(class: &TypedClass) -> Vec<(String, Binding)> {
         .collect()
 }
 
-fn binding_of(class: &TypedClass, name: &str) -> Binding {
+pub(super) fn binding_of(class: &TypedClass, name: &str) -> Binding {
     ident_bindings(class).into_iter().find(|(n, _)| n == name).map(|(_, b)| b).expect("identifier present")
 }
 
@@ -378,7 +378,7 @@ fn sequential_loops_may_declare_the_same_variable_silently() {
 // ---- names: MTASC's block scoping, Flash 8's function-wide `var` only where MTASC fails ----
 
 /// Bindings of the identifiers named `name`, in source order.
-fn bindings_named(class: &TypedClass, name: &str) -> Vec<Binding> {
+pub(super) fn bindings_named(class: &TypedClass, name: &str) -> Vec<Binding> {
     ident_bindings(class).into_iter().filter(|(n, _)| n == name).map(|(_, b)| b).collect()
 }
 
@@ -421,7 +421,7 @@ fn an_ended_block_local_does_not_hide_a_static() {
 fn an_ended_block_local_does_not_hide_a_global() {
     let a = "class A {\n    function f():Void {\n        if (true) {\n            var getTimer = 1;\n        }\n        trace(getTimer());\n    }\n}\n";
     let r = run(&[("A.as", a)]);
-    assert_eq!(bindings_named(r.class("A"), "getTimer"), vec![Binding::Global("getTimer".into())]);
+    assert_eq!(bindings_named(r.class("A"), "getTimer"), vec![Binding::Builtin(Builtin::GetTimer)]);
     assert_eq!(r.warnings(), Vec::<String>::new());
 }
 
@@ -689,7 +689,6 @@ fn casts_are_typed_and_recorded() {
     let r = run(&[("A.as", ok)]);
     let c = r.class("A");
     assert_eq!(binding_of(c, "MovieClip"), Binding::Class(tp("MovieClip")));
-    assert!(c.types.values().any(|t| *t == Type::Class(tp("MovieClip"))));
 }
 
 // ---- bindings ----
@@ -700,8 +699,8 @@ fn statics_globals_and_class_paths_are_bound() {
     let a = "import flash.geom.Point;\nclass A extends Base {\n    static var LIMIT:Number = 3;\n    function f():Void {\n        trace(LIMIT + count);\n        var p:Point = new Point(1, 2);\n        var q = new flash.geom.Rectangle(0, 0, 1, 1);\n        var t:Number = getTimer();\n        _root._x = A.count;\n        var g = _global;\n    }\n}\n";
     let r = run(&[("A.as", a), ("Base.as", base)]);
     let c = r.class("A");
-    assert_eq!(binding_of(c, "trace"), Binding::Global("trace".to_string()));
-    assert_eq!(binding_of(c, "getTimer"), Binding::Global("getTimer".to_string()));
+    assert_eq!(binding_of(c, "trace"), Binding::Builtin(Builtin::Trace));
+    assert_eq!(binding_of(c, "getTimer"), Binding::Builtin(Builtin::GetTimer));
     assert_eq!(binding_of(c, "_root"), Binding::Global("_root".to_string()));
     assert_eq!(binding_of(c, "_global"), Binding::Global("_global".to_string()));
     assert_eq!(binding_of(c, "LIMIT"), Binding::Static { class: tp("A"), name: "LIMIT".to_string() });
@@ -885,8 +884,9 @@ fn globals_of_mtasc_are_known_and_public_ones_are_global_properties() {
     for name in ["newline", "_quality", "_focusrect", "_soundbuftime", "setTimeout", "NaN", "clearTimeout", "MMExecute"] {
         assert_eq!(binding_of(c, name), Binding::GlobalProperty(name.to_string()), "{name}");
     }
-    for name in ["FSCommand2", "print", "string", "_root"] {
-        assert_eq!(binding_of(c, name), Binding::Global(name.to_string()), "{name}");
+    assert_eq!(binding_of(c, "_root"), Binding::Global("_root".to_string()));
+    for (name, builtin) in [("FSCommand2", Builtin::FsCommand2), ("print", Builtin::Print), ("string", Builtin::String)] {
+        assert_eq!(binding_of(c, name), Binding::Builtin(builtin), "{name}");
     }
 }
 
@@ -905,3 +905,5 @@ fn timeline_functions_are_unknown_outside_a_movieclip_as_in_mtasc() {
     let r = run(&[("A.as", clip)]);
     assert_eq!(binding_of(r.class("A"), "stop"), Binding::Member("stop".to_string()));
 }
+
+mod function_scopes;

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use crate::ast::{Module, NodeId, TypePath};
 use crate::error::{FileId, Pos};
-use crate::tast::{Binding, Type};
+use crate::tast::{Binding, FunctionScope};
 
 /// Index of a loaded class in the typer's class table.
 pub type ClassId = usize;
@@ -82,7 +82,8 @@ pub struct ClassInfo {
     pub package_hidden: FxHashSet<NodeId>,
     /// See `TypedClass::renewed_locals`.
     pub renewed_locals: FxHashSet<Pos>,
-    pub types: FxHashMap<NodeId, Type>,
+    /// See `TypedClass::functions`.
+    pub functions: FxHashMap<Pos, FunctionScope>,
 }
 
 /// The class table and the rules that only need it.
@@ -279,20 +280,5 @@ impl Classes {
             }
         }
         info.superclass.and_then(|s| self.parent_walk(a, s, seen))
-    }
-
-    /// The type as the code generator sees it (`None` for class values and packages,
-    /// which bindings describe instead).
-    pub fn to_tast(&self, t: &Ty) -> Option<Type> {
-        Some(match t {
-            Ty::Void => Type::Void,
-            Ty::Dyn => Type::Dynamic,
-            Ty::Class(c) => Type::Class(self.path(*c).clone()),
-            Ty::Function(args, ret) => Type::Function {
-                params: args.iter().map(|a| self.to_tast(a).unwrap_or(Type::Dynamic)).collect(),
-                ret: Box::new(self.to_tast(ret).unwrap_or(Type::Dynamic)),
-            },
-            Ty::Static(_) | Ty::Package(_) => return None,
-        })
     }
 }

@@ -2,14 +2,14 @@
 
 use crate::ast::Expr;
 
-/// `e` and every expression inside it (not inside function expressions).
-pub(super) fn all(e: &Expr) -> Vec<&Expr> {
-    let mut out = vec![e];
-    let mut i = 0;
-    while i < out.len() {
-        let next = out[i].children();
-        out.extend(next);
-        i += 1;
+/// `e` and every expression inside it (not inside function expressions), in the order
+/// they are evaluated: each expression before its parts, the parts left to right.
+pub(super) fn in_evaluation_order(e: &Expr) -> Vec<&Expr> {
+    let mut out = Vec::new();
+    let mut pending = vec![e];
+    while let Some(next) = pending.pop() {
+        out.push(next);
+        pending.extend(next.children().into_iter().rev());
     }
     out
 }

@@ -8,7 +8,7 @@ use crate::ast::{Expr, ExprKind, TypePath};
 use crate::codegen::asm::PushValue;
 use crate::error::{Diagnostic, Pos};
 use crate::options::TraceMode;
-use crate::tast::Binding;
+use crate::tast::{Binding, Builtin};
 
 /// Flash Lite's FSCommand2 action, which the `swf` crate does not name.
 const FS_COMMAND2: u8 = 0x2D;
@@ -194,48 +194,44 @@ impl<'c, 'p> FnGen<'c, 'p> {
         Ok(())
     }
 
-    /// The top-level functions MTASC compiles to dedicated actions. `Some(())` when handled.
+    /// The top-level functions MTASC compiles to dedicated actions, where the typer bound
+    /// the callee to one. `Some(())` when handled.
     fn special_call(&mut self, callee: &Expr, args: &[Expr], pos: Pos, want: bool) -> Result<Option<()>, Diagnostic> {
-        let ExprKind::Ident(name) = &callee.kind else { return Ok(None) };
-        // As MTASC, by the name as written: unless the typer resolved it to something else
-        // (a member, a static, a `with` lookup), even a local of that name is the built-in.
-        if !matches!(self.binding(callee.id), None | Some(Binding::Global(_) | Binding::Local(_))) {
-            return Ok(None);
-        }
+        let Some(&Binding::Builtin(builtin)) = self.binding(callee.id) else { return Ok(None) };
         let one = |g: &mut Self, action: Action<'static>| -> R {
             g.expr(&args[0], true)?;
             g.op(action);
             Ok(())
         };
-        let leaves_value = match (name.as_str(), args.len()) {
-            ("trace", _) => return self.trace(args, pos, want).map(Some),
-            ("typeof", 1) => one(self, Action::TypeOf).map(|_| true)?,
-            ("chr", 1) => one(self, Action::AsciiToChar).map(|_| true)?,
-            ("ord", 1) => one(self, Action::CharToAscii).map(|_| true)?,
-            ("int", 1) => one(self, Action::ToInteger).map(|_| true)?,
-            ("string", 1) => one(self, Action::ToString).map(|_| true)?,
-            ("random", 1) => one(self, Action::RandomNumber).map(|_| true)?,
-            ("eval", 1) => one(self, Action::GetVariable).map(|_| true)?,
-            ("targetPath", 1) => one(self, Action::TargetPath).map(|_| true)?,
-            ("getTimer", 0) => {
+        let leaves_value = match builtin {
+            Builtin::Trace => return self.trace(args, pos, want).map(Some),
+            Builtin::TypeOf => one(self, Action::TypeOf).map(|_| true)?,
+            Builtin::Chr => one(self, Action::AsciiToChar).map(|_| true)?,
+            Builtin::Ord => one(self, Action::CharToAscii).map(|_| true)?,
+            Builtin::Int => one(self, Action::ToInteger).map(|_| true)?,
+            Builtin::String => one(self, Action::ToString).map(|_| true)?,
+            Builtin::Random => one(self, Action::RandomNumber).map(|_| true)?,
+            Builtin::Eval => one(self, Action::GetVariable).map(|_| true)?,
+            Builtin::TargetPath => one(self, Action::TargetPath).map(|_| true)?,
+            Builtin::GetTimer => {
                 self.op(Action::GetTime);
                 true
             }
-            ("getVersion", 0) => {
+            Builtin::GetVersion => {
                 self.get_variable("/:$version");
                 true
             }
-            ("stopAllSounds", 0) => {
+            Builtin::StopAllSounds => {
                 self.op(Action::StopSounds);
                 false
             }
-            ("instanceof", 2) => {
+            Builtin::InstanceOf => {
                 self.expr(&args[0], true)?;
                 self.expr(&args[1], true)?;
                 self.op(Action::InstanceOf);
                 true
             }
-            ("fscommand", 1 | 2) => {
+            Builtin::FsCommand => {
                 self.push_str("FSCommand:");
                 self.expr(&args[0], true)?;
                 self.op(Action::StringAdd);
@@ -246,7 +242,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 self.op(Action::GetUrl2(GetUrl2::for_get_url(SendVarsMethod::None)));
                 false
             }
-            ("print", 2) => {
+            Builtin::Print => {
                 let target = match &strip_parens(&args[1]).kind {
                     ExprKind::String(b) if b == "bmovie" => "print:",
                     ExprKind::String(b) if b == "bframe" => "print:#bframe",
@@ -258,7 +254,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 self.op(Action::GetUrl2(GetUrl2::for_get_url(SendVarsMethod::None)));
                 false
             }
-            ("FSCommand2", _) => {
+            Builtin::FsCommand2 => {
                 self.push_args(args)?;
                 self.asm.raw(FS_COMMAND2, Vec::new());
                 if !want {
@@ -271,11 +267,10 @@ impl<'c, 'p> FnGen<'c, 'p> {
                 }
                 true
             }
-            ("getURL" | "loadMovie" | "loadVariables", _) => {
-                self.get_url(name, args, pos)?;
+            Builtin::GetUrl | Builtin::LoadMovie | Builtin::LoadVariables => {
+                self.get_url(builtin, args, pos)?;
                 false
             }
-            _ => return Ok(None),
         };
         match (leaves_value, want) {
             (true, false) => self.op(Action::Pop),
@@ -285,9 +280,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
         Ok(Some(()))
     }
 
-    fn get_url(&mut self, name: &str, args: &[Expr], pos: Pos) -> R {
+    fn get_url(&mut self, builtin: Builtin, args: &[Expr], pos: Pos) -> R {
         match args {
-            [url] if name == "getURL" => {
+            [url] if builtin == Builtin::GetUrl => {
                 self.expr(url, true)?;
                 self.push_str("_self");
             }
@@ -303,11 +298,11 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Some(ExprKind::String(m)) if m.eq_ignore_ascii_case("POST") => SendVarsMethod::Post,
             Some(_) => return Err(self.error(pos, "Malformed expression")),
         };
-        match name {
-            "loadMovie" => self.op(Action::GetUrl2(GetUrl2::for_load_movie(method))),
+        match builtin {
+            Builtin::LoadMovie => self.op(Action::GetUrl2(GetUrl2::for_load_movie(method))),
             // As MTASC, into a clip target: the load-movie flags with the load-variables bit
             // (0x80), a combination the `swf` crate has no constructor for.
-            "loadVariables" => {
+            Builtin::LoadVariables => {
                 let mut bytes = Vec::new();
                 swf::avm1::write::Writer::new(&mut bytes, 8)
                     .write_action(&Action::GetUrl2(GetUrl2::for_load_movie(method)))
@@ -347,7 +342,8 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     self.op(Action::CallFunction);
                 } else {
                     let name = parts.pop().unwrap_or_default();
-                    self.push_class(&TypePath { package: parts, name }, false);
+                    let hidden = parts.first().is_some_and(|root| self.is_variable_local(root));
+                    self.push_class(&TypePath { package: parts, name }, hidden);
                     self.push_str(&last);
                     self.op(Action::CallMethod);
                 }

@@ -3,7 +3,7 @@
 
 use swf::avm1::types::Action;
 
-use super::{strip_parens, FnGen, Storage, R, ASSIGNED_VALUE, SCRATCH};
+use super::{strip_parens, FnGen, R, ASSIGNED_VALUE, SCRATCH};
 use crate::ast::{Expr, ExprKind, NodeId, TypePath};
 use crate::error::{Diagnostic, Pos};
 use crate::tast::Binding;
@@ -41,14 +41,12 @@ pub(super) enum Target<'e> {
 
 impl<'c, 'p> FnGen<'c, 'p> {
     /// Reaches a class object through its dotted path: `a` GetVariable, `b` GetMember, ...
-    /// A package name hidden by a local goes through `_global` instead: where the typer
-    /// saw the local in reach (`hidden`, as MTASC), and wherever a local of this function
-    /// kept in a variable would catch the lookup.
+    /// A package name hidden by a local (`hidden`: see `TypedClass::package_hidden`) goes
+    /// through `_global` instead.
     pub fn push_class(&mut self, path: &TypePath, hidden: bool) {
         let mut segments = path.package.iter().chain(std::iter::once(&path.name));
         let first = segments.next().map(String::as_str).unwrap_or_default();
-        let caught = self.locals.get(first) == Some(&Storage::Variable);
-        if (hidden || caught) && !path.package.is_empty() {
+        if hidden && !path.package.is_empty() {
             self.get_variable("_global");
             self.push_str(first);
             self.op(Action::GetMember);
@@ -104,11 +102,13 @@ impl<'c, 'p> FnGen<'c, 'p> {
             }
             Some(Binding::Class(path)) => class_target(path, self.package_hidden(e.id)),
             Some(Binding::GlobalProperty(name)) => Target::Property(Obj::Global, Key::Name(name.clone())),
-            Some(Binding::Global(_)) if name == "arguments" && self.arguments_register.is_some() => {
-                Target::Register(self.arguments_register.unwrap_or_default())
-            }
-            // `with` lookups and globals go through the scope chain by name.
-            Some(Binding::With(_) | Binding::Global(_)) | None => Target::Variable(name.to_string()),
+            Some(Binding::Arguments) => match self.arguments_register {
+                Some(r) => Target::Register(r),
+                None => Target::Variable(name.to_string()),
+            },
+            // `with` lookups and globals go through the scope chain by name (a built-in
+            // is only ever called, see `special_call`).
+            Some(Binding::With(_) | Binding::Global(_) | Binding::Builtin(_)) | None => Target::Variable(name.to_string()),
         }
     }
 

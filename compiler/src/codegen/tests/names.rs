@@ -204,3 +204,16 @@ fn a_postfix_update_gives_the_old_value_as_read() {
         &["51", "6"],
     );
 }
+
+#[test]
+fn a_local_named_like_a_built_in_is_called_not_compiled_to_its_action() {
+    // `int(x)` is the ToInteger action only where `int` is the player's function.
+    assert_traces(
+        r#"static function main(mc:MovieClip):Void {
+            trace(int(2.5));
+            var int = function(v) { return "called with " + v; };
+            trace(int(2.5));
+        }"#,
+        &["2", "called with 2.5"],
+    );
+}

@@ -26,7 +26,7 @@ pub(super) fn compile_sources(files: &[(&str, &str)], version: u8) -> Generated 
     let typer_options = crate::typer::TyperOptions { version, main: true, ..Default::default() };
     let typed = crate::typer::type_program(&cp, &[path("Main")], &typer_options, &mut sources)
         .unwrap_or_else(|f| panic!("{}", sources.render(&f.error, crate::error::PosStyle::Java)));
-    let opts = CodegenOptions { version, main: true, ..options() };
+    let opts = CodegenOptions { version, ..options() };
     generate(&typed.program, &sources, &opts).expect("generates")
 }
 

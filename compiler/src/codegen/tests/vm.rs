@@ -425,6 +425,10 @@ impl Vm {
                     let v = to_num(&self.pop());
                     self.stack.push(V::Num(v));
                 }
+                Action::ToInteger => {
+                    let v = to_num(&self.pop());
+                    self.stack.push(V::Num(v.trunc()));
+                }
                 Action::ToString => {
                     let v = to_str(&self.pop());
                     self.stack.push(V::Str(v));
