@@ -178,19 +178,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
         self.in_function && self.named_functions()
     }
 
-    fn temp_variable(register: u8) -> String {
-        format!("#t{register}")
-    }
-
-    /// Pushes temporary `r` (a register, or at SWF 6 in a function its hidden local).
-    fn push_temp(&mut self, r: u8) {
-        if self.temps_are_variables() {
-            self.get_variable(&Self::temp_variable(r));
-        } else {
-            self.push_register(r);
-        }
-    }
-
     /// SWF 6: the compiled class's own object, which `super` is found from.
     fn push_own_class_member(&mut self, member: &str) {
         let class: &'p crate::tast::TypedClass = self.ctx.class;

@@ -340,8 +340,9 @@ fn logical_operators_short_circuit_with_values() {
 }
 
 #[test]
-fn compound_assignment_evaluates_its_object_once() {
-    // o = {n: 1}; get().n += 5 where get() traces and returns o; trace(o.n)
+fn compound_assignment_evaluates_its_object_again_to_read_as_mtasc() {
+    // o = {n: 1}; get().n += 5 where get() traces and returns o; trace(o.n): MTASC's
+    // OpAssignOp evaluates the target for the store, then again for the old value.
     let mut b = Build::default();
     let one = b.int(1);
     let obj = b.e(ExprKind::Object(vec![("n".into(), one)]));
@@ -363,7 +364,7 @@ fn compound_assignment_evaluates_its_object_once() {
     });
     machine.run_block(&generated.classes[0].actions).unwrap();
     machine.call_static("T", "run", vec![]).unwrap();
-    assert_eq!(machine.traces, ["get", "6"]);
+    assert_eq!(machine.traces, ["get", "get", "6"]);
 }
 
 #[test]
@@ -762,23 +763,24 @@ fn swf6_class_casts_pass_the_value() {
     assert_eq!(&method_listing(&generated, "g")[1..], ["push 'y'", "GetVariable", "Return"]);
 }
 
-/// `a[i++] += 10` and `a[i++]++`: the index is evaluated once at every version, at SWF 6
-/// through a hidden local (no register survives a call there).
+/// `a[i++] += 10` and `a[i++]++`: the index is evaluated twice at every version, as in
+/// MTASC's SWF.
 #[test]
-fn swf6_element_updates_evaluate_the_index_once() {
+fn element_updates_evaluate_the_index_again_to_read_as_mtasc() {
+    // MTASC's OpAssignOp and EUnop: the key for the store, then again for the old value.
     let main = r#"
 class Main {
     static function main(mc:MovieClip):Void {
-        var a:Array = [1, 2, 3];
+        var a:Array = [1, 2, 3, 4];
         var i:Number = 0;
         a[i++] += 10;
         trace(a[0]); trace(i);
         a[i++]++;
-        trace(a[1]); trace(i);
+        trace(a[2]); trace(i);
     }
 }"#;
     for version in [6, 7, 8] {
-        assert_eq!(run_program_at(version, &[("Main.as", main)]), ["11", "1", "3", "2"], "SWF {version}");
+        assert_eq!(run_program_at(version, &[("Main.as", main)]), ["12", "2", "5", "4"], "SWF {version}");
     }
 }
 

@@ -1,5 +1,6 @@
 // An assignment's value when the store runs a setter that itself assigns in a chain; compound
-// assignment and ++ on an element whose index has a side effect (evaluated once); recursion
+// assignment and ++ on an element whose index has a side effect (evaluated for the store and
+// again for the old value, as MTASC's genSwf.ml writes them: OpAssignOp, EUnop); recursion
 // with locals; arguments; a closure over a copy of this; a key computed by a closure call.
 class Main
 {
@@ -50,7 +51,7 @@ class Main
 		var m:Main = new Main();
 		trace(m.prop = 3);
 		trace(m.prop);
-		var arr:Array = [1, 2, 3];
+		var arr:Array = [1, 2, 3, 4];
 		var i:Number = 0;
 		arr[i++] += 10;
 		trace(arr + " " + i);

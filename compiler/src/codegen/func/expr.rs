@@ -101,22 +101,20 @@ impl<'c, 'p> FnGen<'c, 'p> {
         let place = self.target(target)?;
         match op {
             None => self.assign(&place, want, |g| g.expr(value, true)),
-            Some(op) => {
-                let (place, temps) = self.settle(place)?;
-                let result = self.assign(&place, want, |g| {
-                    g.get(&place)?;
-                    g.expr(value, true)?;
-                    g.binary_action(op, target.pos)
-                });
-                temps.into_iter().rev().for_each(|t| self.free_temp(t));
-                result
-            }
+            // As MTASC (`OpAssignOp`): the target's object and key are evaluated again to
+            // read the old value, so their side effects happen twice.
+            Some(op) => self.assign(&place, want, |g| {
+                g.get(&place)?;
+                g.expr(value, true)?;
+                g.binary_action(op, target.pos)
+            }),
         }
     }
 
+    /// As MTASC (`EUnop`): the target's object and key are evaluated for the store, again
+    /// to read the old value, and once more first for the value of a postfix update.
     fn update(&mut self, op: UpdateOp, prefix: bool, target: &Expr, want: bool) -> R {
         let place = self.target(target)?;
-        let (place, temps) = self.settle(place)?;
         let step = if op == UpdateOp::Increment { Action::Increment } else { Action::Decrement };
         // As MTASC: `super.x++` as a value is what the superclass's setter returns (the
         // value read back through `this`), the old value left under it, never used.
@@ -130,9 +128,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             g.get(&place)?;
             g.op(step);
             Ok(())
-        })?;
-        temps.into_iter().rev().for_each(|t| self.free_temp(t));
-        Ok(())
+        })
     }
 
     // ----- operators -----

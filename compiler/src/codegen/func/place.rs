@@ -3,7 +3,7 @@
 
 use swf::avm1::types::Action;
 
-use super::{strip_parens, FnGen, R, ASSIGNED_VALUE, SCRATCH};
+use super::{FnGen, R, ASSIGNED_VALUE, SCRATCH};
 use crate::ast::{Expr, ExprKind, NodeId, TypePath};
 use crate::error::{Diagnostic, Pos};
 use crate::tast::Binding;
@@ -15,7 +15,6 @@ pub(super) enum Obj<'e> {
     Super,
     /// A class, and whether a local hides its package (see `push_class`).
     Class(TypePath, bool),
-    Register(u8),
     Expr(&'e Expr),
     /// `_global`, holder of the player's public globals.
     Global,
@@ -24,7 +23,6 @@ pub(super) enum Obj<'e> {
 #[derive(Clone)]
 pub(super) enum Key<'e> {
     Name(String),
-    Register(u8),
     Expr(&'e Expr),
 }
 
@@ -117,7 +115,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
             Obj::This => self.push_this(),
             Obj::Super => self.push_super(pos)?,
             Obj::Class(path, hidden) => self.push_class(path, *hidden),
-            Obj::Register(r) => self.push_temp(*r),
             Obj::Expr(e) => self.expr(e, true)?,
             Obj::Global => self.get_variable("_global"),
         }
@@ -127,7 +124,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
     pub(super) fn push_key(&mut self, key: &Key) -> R {
         match key {
             Key::Name(name) => self.push_str(name),
-            Key::Register(r) => self.push_temp(*r),
             Key::Expr(e) => self.expr(e, true)?,
         }
         Ok(())
@@ -216,54 +212,6 @@ impl<'c, 'p> FnGen<'c, 'p> {
         }
         Ok(())
     }
-
-    /// Makes a target cheap to evaluate twice: object and key expressions with possible
-    /// side effects go to temporary registers first. Returns the registers to free.
-    pub(super) fn settle<'e>(&mut self, target: Target<'e>) -> Result<(Target<'e>, Vec<u8>), Diagnostic> {
-        let Target::Property(object, key) = target else { return Ok((target, Vec::new())) };
-        let mut temps = Vec::new();
-        let object = match object {
-            Obj::Expr(e) => match self.spill(e, &mut temps)? {
-                Some(r) => Obj::Register(r),
-                None => Obj::Expr(e),
-            },
-            other => other,
-        };
-        let key = match key {
-            Key::Expr(e) => match self.spill(e, &mut temps)? {
-                Some(r) => Key::Register(r),
-                None => Key::Expr(e),
-            },
-            other => other,
-        };
-        Ok((Target::Property(object, key), temps))
-    }
-
-    /// Evaluates `e` into a free temporary register (added to `temps`) when it may
-    /// have side effects; None when it is pure or no register is free, so that it
-    /// stays an expression.
-    fn spill(&mut self, e: &Expr, temps: &mut Vec<u8>) -> Result<Option<u8>, Diagnostic> {
-        if is_pure(e) {
-            return Ok(None);
-        }
-        let Some(r) = self.alloc_temp() else { return Ok(None) };
-        if self.temps_are_variables() {
-            self.push_str(&Self::temp_variable(r));
-            self.expr(e, true)?;
-            self.op(Action::DefineLocal);
-        } else {
-            self.expr(e, true)?;
-            self.asm.store_register(r);
-            self.op(Action::Pop);
-        }
-        temps.push(r);
-        Ok(Some(r))
-    }
-}
-
-/// Expressions that may be evaluated twice without changing anything.
-fn is_pure(e: &Expr) -> bool {
-    strip_parens(e).kind.is_leaf()
 }
 
 /// A class by name: `C` as a variable, `a.b.C` as member `C` of `a.b`.
