@@ -3,7 +3,7 @@
 use super::scope::FnScope;
 use super::types::{ClassId, Ty};
 use super::{Typer, R};
-use crate::ast::{Block, ForInTarget, ForInit, Function, Member, Stmt, StmtKind, VarDecl};
+use crate::ast::{walk_stmt, Block, ForInTarget, ForInit, Function, Member, Step, Stmt, StmtKind, VarDecl, Visitor};
 use crate::error::Pos;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -15,31 +15,27 @@ pub(super) enum FunctionKind {
 /// MTASC's `has_return`: whether a statement returns a value somewhere (not counting
 /// nested functions). `any`: a bare `return;` counts too.
 pub(super) fn has_return(s: &Stmt, any: bool) -> bool {
-    let block = |b: &Block| b.stmts.iter().any(|s| has_return(s, any));
-    match &s.kind {
-        StmtKind::Empty
-        | StmtKind::Var(_)
-        | StmtKind::Expr(_)
-        | StmtKind::Function(_)
-        | StmtKind::Break
-        | StmtKind::Continue
-        | StmtKind::Throw(_) => false,
-        StmtKind::Return(None) => any,
-        StmtKind::Return(Some(_)) => true,
-        StmtKind::Block(b) => block(b),
-        StmtKind::If { then, otherwise, .. } => {
-            has_return(then, any) || otherwise.as_ref().is_some_and(|o| has_return(o, any))
+    /// Ends the walk at the first return that counts.
+    struct FindReturn {
+        any: bool,
+    }
+    impl<'a> Visitor<'a, ()> for FindReturn {
+        fn stmt(&mut self, s: &'a Stmt) -> Result<Step, ()> {
+            match &s.kind {
+                StmtKind::Return(Some(_)) => Err(()),
+                StmtKind::Return(None) if self.any => Err(()),
+                _ => Ok(Step::Into),
+            }
         }
-        StmtKind::While { body, .. }
-        | StmtKind::DoWhile { body, .. }
-        | StmtKind::For { body, .. }
-        | StmtKind::ForIn { body, .. }
-        | StmtKind::With { body, .. } => has_return(body, any),
-        StmtKind::Switch { cases, .. } => cases.iter().any(|c| c.body.iter().any(|s| has_return(s, any))),
-        StmtKind::Try { body, catches, finally } => {
-            block(body) || catches.iter().any(|c| block(&c.body)) || finally.as_ref().is_some_and(block)
+        // Statements are not inside expressions: no need to look there.
+        fn expr(&mut self, _: &'a crate::ast::Expr) -> Result<Step, ()> {
+            Ok(Step::Over)
+        }
+        fn function(&mut self, _: &'a Function) -> Result<Step, ()> {
+            Ok(Step::Over)
         }
     }
+    walk_stmt(&mut FindReturn { any }, s).is_err()
 }
 
 impl<'a> Typer<'a> {

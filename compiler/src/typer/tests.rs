@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 
 use super::*;
-use crate::ast::{Expr, ExprKind, Module, NodeId, Stmt, StmtKind};
+use crate::ast::{walk_expr, walk_stmts, Expr, ExprKind, Module, NodeId, Step, StmtKind, Visitor};
 use crate::error::PosStyle;
 use crate::tast::Builtin;
 
@@ -61,123 +61,26 @@ impl Run {
     }
 }
 
-/// Every identifier node of a module with its name, in source order.
+/// Every identifier node of a module with its name, in source order (function
+/// expressions included).
 fn idents(module: &Module) -> Vec<(NodeId, String)> {
-    let mut out = Vec::new();
+    struct Idents(Vec<(NodeId, String)>);
+    impl<'a> Visitor<'a> for Idents {
+        fn expr(&mut self, e: &'a Expr) -> Result<Step, std::convert::Infallible> {
+            if let ExprKind::Ident(name) = &e.kind {
+                self.0.push((e.id, name.clone()));
+            }
+            Ok(Step::Into)
+        }
+    }
+    let mut found = Idents(Vec::new());
     for m in &module.class.members {
-        match m {
-            crate::ast::Member::Var(v) => {
-                if let Some(e) = &v.init {
-                    expr_idents(e, &mut out);
-                }
-            }
-            crate::ast::Member::Function(f) => {
-                if let Some(b) = &f.func.body {
-                    b.stmts.iter().for_each(|s| stmt_idents(s, &mut out));
-                }
-            }
-        }
+        let Ok(()) = match m {
+            crate::ast::Member::Var(v) => v.init.as_ref().map_or(Ok(()), |e| walk_expr(&mut found, e)),
+            crate::ast::Member::Function(f) => f.func.body.as_ref().map_or(Ok(()), |b| walk_stmts(&mut found, &b.stmts)),
+        };
     }
-    out
-}
-
-fn stmt_idents(s: &Stmt, out: &mut Vec<(NodeId, String)>) {
-    let e = |x: &Expr, out: &mut Vec<(NodeId, String)>| expr_idents(x, out);
-    match &s.kind {
-        StmtKind::Var(decls) => decls.iter().filter_map(|d| d.init.as_ref()).for_each(|x| e(x, out)),
-        StmtKind::Expr(x) | StmtKind::Throw(x) | StmtKind::Return(Some(x)) => e(x, out),
-        StmtKind::Block(b) => b.stmts.iter().for_each(|s| stmt_idents(s, out)),
-        StmtKind::If { cond, then, otherwise } => {
-            e(cond, out);
-            stmt_idents(then, out);
-            if let Some(o) = otherwise {
-                stmt_idents(o, out);
-            }
-        }
-        StmtKind::While { cond, body } | StmtKind::DoWhile { body, cond } => {
-            e(cond, out);
-            stmt_idents(body, out);
-        }
-        StmtKind::For { init, cond, update, body } => {
-            match init {
-                Some(crate::ast::ForInit::Var(decls)) => {
-                    decls.iter().filter_map(|d| d.init.as_ref()).for_each(|x| e(x, out))
-                }
-                Some(crate::ast::ForInit::Exprs(xs)) => xs.iter().for_each(|x| e(x, out)),
-                None => {}
-            }
-            if let Some(c) = cond {
-                e(c, out);
-            }
-            update.iter().for_each(|x| e(x, out));
-            stmt_idents(body, out);
-        }
-        StmtKind::ForIn { target, object, body } => {
-            if let crate::ast::ForInTarget::Expr(x) = target {
-                e(x, out);
-            }
-            e(object, out);
-            stmt_idents(body, out);
-        }
-        StmtKind::Switch { subject, cases } => {
-            e(subject, out);
-            for c in cases {
-                if let Some(t) = &c.test {
-                    e(t, out);
-                }
-                c.body.iter().for_each(|s| stmt_idents(s, out));
-            }
-        }
-        StmtKind::Try { body, catches, finally } => {
-            body.stmts.iter().for_each(|s| stmt_idents(s, out));
-            catches.iter().for_each(|c| c.body.stmts.iter().for_each(|s| stmt_idents(s, out)));
-            if let Some(f) = finally {
-                f.stmts.iter().for_each(|s| stmt_idents(s, out));
-            }
-        }
-        StmtKind::With { object, body } => {
-            e(object, out);
-            stmt_idents(body, out);
-        }
-        StmtKind::Function(f) => function_idents(f, out),
-        StmtKind::Empty | StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
-    }
-}
-
-fn function_idents(f: &crate::ast::Function, out: &mut Vec<(NodeId, String)>) {
-    if let Some(b) = &f.body {
-        b.stmts.iter().for_each(|s| stmt_idents(s, out));
-    }
-}
-
-fn expr_idents(e: &Expr, out: &mut Vec<(NodeId, String)>) {
-    match &e.kind {
-        ExprKind::Ident(n) => out.push((e.id, n.clone())),
-        ExprKind::Field(o, _) => expr_idents(o, out),
-        ExprKind::Index(a, b) | ExprKind::Binary(_, a, b) => {
-            expr_idents(a, out);
-            expr_idents(b, out);
-        }
-        ExprKind::Assign { target, value, .. } => {
-            expr_idents(target, out);
-            expr_idents(value, out);
-        }
-        ExprKind::Call(c, args) | ExprKind::New(c, args) => {
-            expr_idents(c, out);
-            args.iter().for_each(|a| expr_idents(a, out));
-        }
-        ExprKind::Unary(_, x) | ExprKind::Paren(x) => expr_idents(x, out),
-        ExprKind::Update { target, .. } => expr_idents(target, out),
-        ExprKind::Conditional(a, b, c) => {
-            expr_idents(a, out);
-            expr_idents(b, out);
-            expr_idents(c, out);
-        }
-        ExprKind::Array(xs) | ExprKind::Sequence(xs) => xs.iter().for_each(|x| expr_idents(x, out)),
-        ExprKind::Object(fields) => fields.iter().for_each(|(_, x)| expr_idents(x, out)),
-        ExprKind::Function(f) => function_idents(f, out),
-        _ => {}
-    }
+    found.0
 }
 
 /// `name → binding` for every identifier of the class, checking each has one.

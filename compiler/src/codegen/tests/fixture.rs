@@ -6,6 +6,7 @@
 //! `arguments` preloaded where used.
 
 use std::cell::Cell;
+use std::convert::Infallible;
 
 use rustc_hash::{FxHashMap, FxHashSet};
 use swf::avm1::read::Reader;
@@ -174,7 +175,7 @@ fn scope_of(f: &Function, bindings: &FxHashMap<NodeId, Binding>, constructor_of_
     for param in &f.params {
         facts.declare(&param.name);
     }
-    f.body.iter().flat_map(|b| &b.stmts).for_each(|s| facts.stmt(s));
+    let Ok(()) = walk_stmts(&mut facts, f.body.as_ref().map_or(&[], |b| &b.stmts));
     let Facts { locals, written_inside, mut scope, .. } = facts;
     scope.locals = locals
         .into_iter()
@@ -189,11 +190,10 @@ fn scope_of(f: &Function, bindings: &FxHashMap<NodeId, Binding>, constructor_of_
     out.insert(f.pos, scope);
 }
 
+/// The function expressions of a variable initialiser, each with its scope.
 fn nested_in_expr(e: &Expr, bindings: &FxHashMap<NodeId, Binding>, out: &mut FxHashMap<Pos, FunctionScope>) {
-    if let ExprKind::Function(f) = &e.kind {
-        return scope_of(f, bindings, false, false, out);
-    }
-    e.children().into_iter().for_each(|c| nested_in_expr(c, bindings, out));
+    let mut facts = Facts { bindings, out, locals: Vec::new(), written_inside: FxHashSet::default(), scope: FunctionScope::default() };
+    let Ok(()) = walk_expr(&mut facts, e);
 }
 
 struct Facts<'b, 'o> {
@@ -210,70 +210,24 @@ impl Facts<'_, '_> {
             self.locals.push(name.to_string());
         }
     }
+}
 
-    fn stmt(&mut self, s: &Stmt) {
+impl<'a> Visitor<'a> for Facts<'_, '_> {
+    fn stmt(&mut self, s: &'a Stmt) -> Result<Step, Infallible> {
         match &s.kind {
-            StmtKind::Var(decls) => decls.iter().for_each(|d| {
-                self.declare(&d.name);
-                d.init.iter().for_each(|e| self.expr(e));
-            }),
-            StmtKind::Expr(e) | StmtKind::Throw(e) | StmtKind::Return(Some(e)) => self.expr(e),
-            StmtKind::Block(b) => b.stmts.iter().for_each(|s| self.stmt(s)),
+            StmtKind::Var(decls) | StmtKind::For { init: Some(ForInit::Var(decls)), .. } => decls.iter().for_each(|d| self.declare(&d.name)),
+            StmtKind::ForIn { target: ForInTarget::Var(d), .. } => self.declare(&d.name),
+            StmtKind::Try { catches, .. } => catches.iter().for_each(|c| self.declare(&c.name)),
             StmtKind::Function(f) => {
                 f.name.iter().for_each(|n| self.declare(n));
                 self.scope.hoisted.push(f.clone());
-                self.nested(f);
             }
-            StmtKind::If { cond, then, otherwise } => {
-                self.expr(cond);
-                self.stmt(then);
-                otherwise.iter().for_each(|o| self.stmt(o));
-            }
-            StmtKind::While { cond, body } | StmtKind::DoWhile { body, cond } => {
-                self.expr(cond);
-                self.stmt(body);
-            }
-            StmtKind::For { init, cond, update, body } => {
-                match init {
-                    Some(ForInit::Var(decls)) => self.stmt(&stmt(StmtKind::Var(decls.clone()))),
-                    Some(ForInit::Exprs(exprs)) => exprs.iter().for_each(|e| self.expr(e)),
-                    None => {}
-                }
-                cond.iter().chain(update).for_each(|e| self.expr(e));
-                self.stmt(body);
-            }
-            StmtKind::ForIn { target, object, body } => {
-                match target {
-                    ForInTarget::Var(d) => self.declare(&d.name),
-                    ForInTarget::Expr(e) => self.expr(e),
-                }
-                self.expr(object);
-                self.stmt(body);
-            }
-            StmtKind::Switch { subject, cases } => {
-                self.expr(subject);
-                for case in cases {
-                    case.test.iter().for_each(|t| self.expr(t));
-                    case.body.iter().for_each(|s| self.stmt(s));
-                }
-            }
-            StmtKind::Try { body, catches, finally } => {
-                body.stmts.iter().for_each(|s| self.stmt(s));
-                for c in catches {
-                    self.declare(&c.name);
-                    c.body.stmts.iter().for_each(|s| self.stmt(s));
-                }
-                finally.iter().flat_map(|f| &f.stmts).for_each(|s| self.stmt(s));
-            }
-            StmtKind::With { object, body } => {
-                self.expr(object);
-                self.stmt(body);
-            }
-            StmtKind::Empty | StmtKind::Break | StmtKind::Continue | StmtKind::Return(None) => {}
+            _ => {}
         }
+        Ok(Step::Into)
     }
 
-    fn expr(&mut self, e: &Expr) {
+    fn expr(&mut self, e: &'a Expr) -> Result<Step, Infallible> {
         match (&e.kind, self.bindings.get(&e.id)) {
             (ExprKind::This, _) | (_, Some(Binding::Member(_))) => self.scope.this = true,
             (ExprKind::Super, _) => self.scope.super_ = true,
@@ -281,52 +235,30 @@ impl Facts<'_, '_> {
             (ExprKind::Ident(name), Some(Binding::With(_))) => {
                 self.written_inside.insert(name.clone());
             }
-            (ExprKind::Function(f), _) => return self.nested(f),
             _ => {}
         }
-        e.children().into_iter().for_each(|c| self.expr(c));
+        Ok(Step::Into)
     }
 
-    /// A nested function: its own scope, and its names kept in variables here.
-    fn nested(&mut self, f: &Function) {
+    /// A nested function: its own scope, and every name written in it kept in a variable here.
+    fn function(&mut self, f: &'a Function) -> Result<Step, Infallible> {
         scope_of(f, self.bindings, false, false, self.out);
-        f.body.iter().flat_map(|b| &b.stmts).for_each(|s| collect_names(s, &mut self.written_inside));
+        let mut names = Names(&mut self.written_inside);
+        let Ok(()) = walk_stmts(&mut names, f.body.as_ref().map_or(&[], |b| &b.stmts));
+        Ok(Step::Over)
     }
 }
 
-/// Every identifier written in a statement, nested functions included.
-fn collect_names(s: &Stmt, names: &mut FxHashSet<String>) {
-    fn in_expr(e: &Expr, names: &mut FxHashSet<String>) {
-        match &e.kind {
-            ExprKind::Ident(name) => {
-                names.insert(name.clone());
-            }
-            ExprKind::Function(f) => f.body.iter().flat_map(|b| &b.stmts).for_each(|s| collect_names(s, names)),
-            _ => {}
+/// Every identifier written, nested functions included.
+struct Names<'n>(&'n mut FxHashSet<String>);
+
+impl<'a> Visitor<'a> for Names<'_> {
+    fn expr(&mut self, e: &'a Expr) -> Result<Step, Infallible> {
+        if let ExprKind::Ident(name) = &e.kind {
+            self.0.insert(name.clone());
         }
-        e.children().into_iter().for_each(|c| in_expr(c, names));
+        Ok(Step::Into)
     }
-    let mut exprs = Vec::new();
-    match &s.kind {
-        StmtKind::Var(decls) => exprs.extend(decls.iter().filter_map(|d| d.init.as_ref())),
-        StmtKind::Expr(e) | StmtKind::Throw(e) | StmtKind::Return(Some(e)) => exprs.push(e),
-        StmtKind::Block(b) => b.stmts.iter().for_each(|s| collect_names(s, names)),
-        StmtKind::If { cond, then, otherwise } => {
-            exprs.push(cond);
-            collect_names(then, names);
-            otherwise.iter().for_each(|o| collect_names(o, names));
-        }
-        StmtKind::While { cond, body } | StmtKind::DoWhile { body, cond } => {
-            exprs.push(cond);
-            collect_names(body, names);
-        }
-        StmtKind::For { cond, update, body, .. } => {
-            exprs.extend(cond.iter().chain(update));
-            collect_names(body, names);
-        }
-        _ => {}
-    }
-    exprs.into_iter().for_each(|e| in_expr(e, names));
 }
 
 pub(super) fn options() -> CodegenOptions {
