@@ -13,6 +13,14 @@
 //!   `super` and `arguments`, and its local function statements.
 //! - The program: the classes in the order they are written (and their static
 //!   initialisers run), and the `-main` class.
+//!
+//! Each decision has one home in the typer: names in `typer/expr.rs` (`type_ident`,
+//! `bind_builtin`), function scopes in `typer/scope.rs` (`Facts::finish`), the class
+//! order and the main class in `typer.rs` (`generation_order`, `find_main`). Code of
+//! another kind (a timeline's frame code, say) extends this contract the same way: the
+//! typer records what it decides here, and the code generator reads it. Function
+//! statements, which MTASC's grammar has not but frame code has, are already provided
+//! for ([`FunctionScope::hoisted`]).
 
 use rustc_hash::{FxHashMap, FxHashSet};
 use std::sync::Arc;
@@ -101,7 +109,8 @@ pub struct FunctionScope {
     /// called first (MTASC's rule).
     pub implicit_super_call: bool,
     /// The local function statements, in order: defined before the body runs, as the
-    /// player's own compiler does. Copies of the statements' functions, which stay in the tree.
+    /// player's own compiler does. Copies of the statements' functions, which stay in the
+    /// tree (class code has none: MTASC's parser refuses them).
     pub hoisted: Vec<Function>,
 }
 
