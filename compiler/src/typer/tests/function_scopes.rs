@@ -5,14 +5,18 @@
 use super::*;
 use crate::tast::{FunctionScope, Storage};
 
-/// The scope of method `name` of `class`.
-fn scope<'c>(class: &'c TypedClass, name: &str) -> &'c FunctionScope {
+/// Method `name` of `class`.
+fn method<'c>(class: &'c TypedClass, name: &str) -> &'c crate::ast::FunctionMember {
     let method = class.module.class.members.iter().find_map(|m| match m {
         crate::ast::Member::Function(f) if f.name == name => Some(f),
         _ => None,
     });
-    let method = method.unwrap_or_else(|| panic!("no method {name}"));
-    class.functions.get(&method.func.pos).unwrap_or_else(|| panic!("no scope for {name}"))
+    method.unwrap_or_else(|| panic!("no method {name}"))
+}
+
+/// The scope of method `name` of `class`.
+fn scope<'c>(class: &'c TypedClass, name: &str) -> &'c FunctionScope {
+    class.functions.get(&method(class, name).func.pos).unwrap_or_else(|| panic!("no scope for {name}"))
 }
 
 fn locals(scope: &FunctionScope) -> Vec<(&str, Storage)> {
@@ -121,12 +125,8 @@ fn a_package_is_hidden_by_a_local_in_reach_or_by_a_variable_local_of_the_functio
     let a = "class A {\n    function f() {\n        var x = pkg.Thing.n;\n        var pkg = 2;\n        var g = function() { return pkg; };\n    }\n    function h() {\n        var y = pkg.Thing.n;\n        var pkg = 2;\n    }\n}\n";
     let r = run(&[("A.as", a), ("pkg/Thing.as", thing)]);
     let c = r.class("A");
-    let hidden = |method: &str| {
-        let f = c.module.class.members.iter().find_map(|m| match m {
-            crate::ast::Member::Function(f) if f.name == method => Some(f),
-            _ => None,
-        });
-        let body = &f.unwrap().func.body.as_ref().unwrap().stmts;
+    let hidden = |name: &str| {
+        let body = &method(c, name).func.body.as_ref().expect("a body").stmts;
         let StmtKind::Var(decls) = &body[0].kind else { panic!("var first") };
         let init = decls[0].init.as_ref().unwrap();
         c.package_hidden.contains(&init.id)
