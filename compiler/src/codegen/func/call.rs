@@ -48,28 +48,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     _ => self.target(callee)?,
                 };
                 self.push_args(args)?;
-                match target {
-                    Target::Register(r) => {
-                        self.push_register(r);
-                        self.asm.push_one(PushValue::Undefined);
-                        self.op(Action::CallMethod);
-                    }
-                    Target::Variable(name) => {
-                        self.push_str(&name);
-                        self.op(Action::CallFunction);
-                    }
-                    Target::Property(object, key) => {
-                        self.push_object(&object, pos)?;
-                        self.push_key(&key)?;
-                        self.op(Action::CallMethod);
-                    }
-                    // Not reached (`super.name(...)` is a super method call), kept total.
-                    accessor @ Target::SuperAccessor(_) => {
-                        self.get(&accessor)?;
-                        self.asm.push_one(PushValue::Undefined);
-                        self.op(Action::CallMethod);
-                    }
-                }
+                self.act_on(&target, pos, Action::CallFunction, Action::CallMethod)?;
             }
             _ => {
                 self.push_args(args)?;
@@ -165,30 +144,34 @@ impl<'c, 'p> FnGen<'c, 'p> {
         };
         self.push_args(args)?;
         match target {
-            Some(Target::Variable(name)) => {
-                self.push_str(&name);
-                self.op(Action::NewObject);
-            }
-            Some(Target::Register(r)) => {
-                self.push_register(r);
-                self.asm.push_one(PushValue::Undefined);
-                self.op(Action::NewMethod);
-            }
-            Some(Target::Property(object, key)) => {
-                self.push_object(&object, callee.pos)?;
-                self.push_key(&key)?;
-                self.op(Action::NewMethod);
-            }
-            // `new super.name()`: the getter's value is constructed.
-            Some(accessor @ Target::SuperAccessor(_)) => {
-                self.get(&accessor)?;
-                self.asm.push_one(PushValue::Undefined);
-                self.op(Action::NewMethod);
-            }
+            Some(target) => self.act_on(&target, callee.pos, Action::NewObject, Action::NewMethod),
             None => {
                 self.expr(callee, true)?;
                 self.asm.push_one(PushValue::Undefined);
                 self.op(Action::NewMethod);
+                Ok(())
+            }
+        }
+    }
+
+    /// Calls, constructs or deletes what `target` designates: by name (`by_name`), or as
+    /// a member of its object (`as_member`); a register's or `super.name`'s value (`new
+    /// super.name()` constructs the getter's value) as a member of no object.
+    pub(super) fn act_on(&mut self, target: &Target, pos: Pos, by_name: Action<'static>, as_member: Action<'static>) -> R {
+        match target {
+            Target::Variable(name) => {
+                self.push_str(name);
+                self.op(by_name);
+            }
+            Target::Property(object, key) => {
+                self.push_object(object, pos)?;
+                self.push_key(key)?;
+                self.op(as_member);
+            }
+            Target::Register(_) | Target::SuperAccessor(_) => {
+                self.get(target)?;
+                self.asm.push_one(PushValue::Undefined);
+                self.op(as_member);
             }
         }
         Ok(())

@@ -145,22 +145,18 @@ impl<'c, 'p> FnGen<'c, 'p> {
                     self.op(Action::Subtract);
                 }
             },
-            UnaryOp::Plus => {
+            UnaryOp::Plus | UnaryOp::Not | UnaryOp::TypeOf => {
                 self.expr(operand, true)?;
-                self.op(Action::ToNumber);
-            }
-            UnaryOp::Not => {
-                self.expr(operand, true)?;
-                self.op(Action::Not);
+                self.op(match op {
+                    UnaryOp::Plus => Action::ToNumber,
+                    UnaryOp::Not => Action::Not,
+                    _ => Action::TypeOf,
+                });
             }
             UnaryOp::BitNot => {
                 self.expr(operand, true)?;
                 self.push_int(-1);
                 self.op(Action::BitXor);
-            }
-            UnaryOp::TypeOf => {
-                self.expr(operand, true)?;
-                self.op(Action::TypeOf);
             }
             UnaryOp::Void => {
                 self.expr(operand, false)?;
@@ -177,15 +173,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
             ExprKind::Ident(_) | ExprKind::Field(..) | ExprKind::Index(..) => match self.target(inner)? {
                 // A register is no property: nothing is deleted.
                 Target::Register(_) => self.asm.push_one(PushValue::Bool(false)),
-                Target::Variable(name) => {
-                    self.push_str(&name);
-                    self.op(Action::Delete2);
-                }
-                Target::Property(object, key) => {
-                    self.push_object(&object, pos)?;
-                    self.push_key(&key)?;
-                    self.op(Action::Delete);
-                }
+                target @ (Target::Variable(_) | Target::Property(..)) => self.act_on(&target, pos, Action::Delete2, Action::Delete)?,
                 Target::SuperAccessor(name) => {
                     self.push_super(pos)?;
                     self.push_str(&name);
