@@ -49,7 +49,8 @@ pub enum Binding {
     /// `_global`, `_level0`, a built-in called with another number of arguments: `int()`).
     Global(String),
     /// The callee of a call MTASC compiles to its own action (`trace(x)`, `int(x)`, ...):
-    /// only the top-level function itself, never a local, member or static of that name.
+    /// the top-level function, or a local of that name (MTASC goes by the written name),
+    /// never a member, static or `with` lookup of it.
     Builtin(Builtin),
     /// The function's `arguments` object (the player's, not a local of that name).
     Arguments,

@@ -375,14 +375,18 @@ impl<'a> Typer<'a> {
         }
     }
 
-    /// A call of one of the player's top-level functions MTASC compiles to an action
-    /// (`int(x)`: ToInteger) is bound to that built-in; not a local, member, static or
-    /// `with` lookup of the same name, which is called as a function.
+    /// A call MTASC compiles to an action (`int(x)`: ToInteger) is bound to that built-in.
+    /// MTASC's genSwf.ml decides by the name as written, so a local of that name is the
+    /// built-in too (`var int = ...; int(x)` is ToInteger in MTASC 1.14's SWF); a member,
+    /// static or `with` lookup of the name, which its typer resolved first, is called.
     fn bind_builtin(&mut self, callee: &Expr, args: usize) {
         let callee = strip_parens(callee);
         let ExprKind::Ident(name) = &callee.kind else { return };
-        let is_global = matches!(self.classes.get(self.current).bindings.get(&callee.id), Some(Binding::Global(_)));
-        if let Some(builtin) = Builtin::of(name, args).filter(|_| is_global) {
+        let by_name = matches!(
+            self.classes.get(self.current).bindings.get(&callee.id),
+            Some(Binding::Global(_) | Binding::Local(_))
+        );
+        if let Some(builtin) = Builtin::of(name, args).filter(|_| by_name) {
             self.bind(callee.id, Binding::Builtin(builtin));
         }
     }

@@ -206,14 +206,15 @@ fn a_postfix_update_gives_the_old_value_as_read() {
 }
 
 #[test]
-fn a_local_named_like_a_built_in_is_called_not_compiled_to_its_action() {
-    // `int(x)` is the ToInteger action only where `int` is the player's function.
+fn a_local_named_like_a_built_in_is_still_compiled_to_its_action() {
+    // MTASC goes by the written name: MTASC 1.14 compiles `int(3.7)` on a local `int` to
+    // ToInteger (0x18 in its SWF), so the local is never called.
     assert_traces(
         r#"static function main(mc:MovieClip):Void {
             trace(int(2.5));
             var int = function(v) { return "called with " + v; };
             trace(int(2.5));
         }"#,
-        &["2", "called with 2.5"],
+        &["2", "2"],
     );
 }

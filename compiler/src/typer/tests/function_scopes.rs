@@ -99,12 +99,13 @@ fn a_class_without_constructor_has_the_default_one_under_its_position() {
 }
 
 #[test]
-fn only_the_players_own_functions_are_built_ins() {
+fn built_ins_go_by_the_written_name_but_a_static_or_with_holds_its_own() {
+    // Checked on MTASC 1.14's SWFs: a local `int` called is ToInteger, a static `int` a call.
     let a = "class A {\n    static function int(v):Number { return 0; }\n    function f(o) {\n        var n = int(1.5);\n        var chr = function(c) { return c; };\n        var s = chr(65);\n        var t = ord();\n        with (o) { trace(1); }\n    }\n}\n";
     let r = run(&[("A.as", a)]);
     let c = r.class("A");
     assert_eq!(bindings_named(c, "int"), [Binding::Static { class: tp("A"), name: "int".into() }]);
-    assert_eq!(bindings_named(c, "chr"), [Binding::Local("chr".into())]);
+    assert_eq!(bindings_named(c, "chr"), [Binding::Builtin(Builtin::Chr)]);
     // ord takes one argument to be CharToAscii; without, a call of the global by name.
     assert_eq!(bindings_named(c, "ord"), [Binding::Global("ord".into())]);
     assert_eq!(bindings_named(c, "trace"), [Binding::With("trace".into())]);
