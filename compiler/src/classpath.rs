@@ -96,8 +96,9 @@ impl ClassPath {
         names.join(";")
     }
 
-    /// Finds `a/b/C.as` for `a.b.C` in each entry in order: (path to print, text).
-    pub fn find(&self, path: &TypePath) -> Option<(String, String)> {
+    /// Finds `a/b/C.as` for `a.b.C` in each entry in order: (path to print, text; the
+    /// embedded std's borrowed, not copied).
+    pub fn find(&self, path: &TypePath) -> Option<(String, Cow<'static, str>)> {
         let relative = relative_file(path);
         self.entries.iter().find_map(|entry| entry_lookup(entry, &relative))
     }
@@ -185,16 +186,16 @@ fn relative_file(path: &TypePath) -> String {
     s
 }
 
-fn entry_lookup(entry: &Entry, relative: &str) -> Option<(String, String)> {
+fn entry_lookup(entry: &Entry, relative: &str) -> Option<(String, Cow<'static, str>)> {
     match entry {
         Entry::Dir(dir) => {
             let full = format!("{dir}{relative}");
             if !Path::new(&full).is_file() {
                 return None;
             }
-            fs::read(&full).ok().map(|bytes| (full, decode_source(bytes)))
+            fs::read(&full).ok().map(|bytes| (full, Cow::Owned(decode_source(bytes))))
         }
-        Entry::Files { label, files } => files.get(relative).map(|t| (format!("{label}{relative}"), t.to_string())),
+        Entry::Files { label, files } => files.get(relative).map(|t| (format!("{label}{relative}"), t.clone())),
     }
 }
 
@@ -305,8 +306,8 @@ mod tests {
             ("a/B.as".to_string(), Cow::Borrowed("shadowed")),
             ("C.as".to_string(), Cow::Borrowed("class C {}")),
         ]);
-        assert_eq!(cp.find(&path(&["a"], "B")), Some(("first/a/B.as".to_string(), "class a.B {}".to_string())));
-        assert_eq!(cp.find(&path(&[], "C")), Some(("second/C.as".to_string(), "class C {}".to_string())));
+        assert_eq!(cp.find(&path(&["a"], "B")), Some(("first/a/B.as".to_string(), Cow::Borrowed("class a.B {}"))));
+        assert_eq!(cp.find(&path(&[], "C")), Some(("second/C.as".to_string(), Cow::Borrowed("class C {}"))));
         assert_eq!(cp.find(&path(&[], "D")), None);
     }
 

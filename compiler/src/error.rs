@@ -1,7 +1,9 @@
 //! Source positions and diagnostics, printed the way MTASC prints them:
 //! `<file>:<line>: characters <a>-<b> : <kind> <message>`.
 
+use std::borrow::Cow;
 use std::fmt;
+use std::sync::OnceLock;
 
 /// Index of a file in a [`SourceMap`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -93,32 +95,40 @@ pub enum PosStyle {
 pub struct SourceFile {
     /// The path as MTASC would print it (as found on the class path or given on the command line).
     pub path: String,
-    pub text: String,
-    /// Byte offset of the start of each line.
-    line_starts: Vec<usize>,
+    /// Borrowed for a file embedded in the compiler (the std), which is not copied.
+    pub text: Cow<'static, str>,
+    /// Byte offset of the start of each line, counted when a position in the file is
+    /// first printed: most files read (the std's) never have one printed.
+    line_starts: OnceLock<Vec<usize>>,
 }
 
 impl SourceFile {
-    pub fn new(path: impl Into<String>, text: impl Into<String>) -> SourceFile {
-        let text = text.into();
-        // As MTASC's lexer: `\r\n`, `\n` and a lone `\r` (old Mac files) each end a line.
-        let bytes = text.as_bytes();
-        let mut line_starts = vec![0];
-        for (i, &b) in bytes.iter().enumerate() {
-            if b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n')) {
-                line_starts.push(i + 1);
+    pub fn new(path: impl Into<String>, text: impl Into<Cow<'static, str>>) -> SourceFile {
+        SourceFile { path: path.into(), text: text.into(), line_starts: OnceLock::new() }
+    }
+
+    fn line_starts(&self) -> &[usize] {
+        self.line_starts.get_or_init(|| {
+            // As MTASC's lexer: `\r\n`, `\n` and a lone `\r` (old Mac files) each end a line.
+            let bytes = self.text.as_bytes();
+            let mut line_starts = vec![0];
+            for (i, &b) in bytes.iter().enumerate() {
+                if b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n')) {
+                    line_starts.push(i + 1);
+                }
             }
-        }
-        SourceFile { path: path.into(), text, line_starts }
+            line_starts
+        })
     }
 
     /// 1-based line and 0-based byte column of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
-        let line = match self.line_starts.binary_search(&offset) {
+        let line_starts = self.line_starts();
+        let line = match line_starts.binary_search(&offset) {
             Ok(i) => i,
             Err(i) => i - 1,
         };
-        (line + 1, offset - self.line_starts[line])
+        (line + 1, offset - line_starts[line])
     }
 }
 

@@ -606,7 +606,7 @@ mod tests {
 
     fn error_line(text: &str) -> String {
         let mut map = SourceMap::default();
-        let id = map.add(SourceFile::new("A.as", text));
+        let id = map.add(SourceFile::new("A.as", text.to_string()));
         let d = tokenize(id, text).unwrap_err();
         map.render(&d, PosStyle::Java)
     }

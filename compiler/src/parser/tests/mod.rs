@@ -18,7 +18,7 @@ fn parse(text: &str) -> Module {
 
 fn render_error(text: &str, d: &Diagnostic) -> String {
     let mut map = SourceMap::default();
-    map.add(SourceFile::new("A.as", text));
+    map.add(SourceFile::new("A.as", text.to_string()));
     map.render(d, PosStyle::Java)
 }
 
