@@ -77,6 +77,9 @@ echo "Compile times, median of $runs runs (hyperfine), $(nproc) cores ($(grep -m
 echo "as2c: $AS2C${BEFORE:+, before: $BEFORE}${MTASC:+, MTASC: $MTASC}"
 echo "$header"
 
+# Our own cases name the output with -swf: with -header, MTASC 1.14 writes a SWF only for
+# -swf (-out alone type-checks and writes nothing); as2c writes it for either.
+
 # One small class.
 mkdir -p "$work/small"
 cat >"$work/small/Main.as" <<'AS'
@@ -89,7 +92,7 @@ class Main {
     static function main(mc:MovieClip):Void { var m:Main = new Main(); trace(m.step(10)); }
 }
 AS
-case_row "one small class" "$work/small" -header 100:100:24 -main -version 8 -cp . -out "{out}" Main.as
+case_row "one small class" "$work/small" -header 100:100:24 -main -version 8 -cp . -swf "{out}" Main.as
 
 # Each example of the book (a stand-in for the test probe when it is not there).
 if compgen -G "$root/as2/*.as" >/dev/null; then
@@ -100,7 +103,7 @@ if compgen -G "$root/as2/*.as" >/dev/null; then
     for file in "$root"/as2/*.as; do
         name="$(basename "$file" .as)"
         [ "$name" = IkProbe ] && continue
-        case_row "as2/$name" "$root/as2" -header 550:400:24 -main -version 8 -cp . -cp "$work/probe" -out "{out}" "$name.as"
+        case_row "as2/$name" "$root/as2" -header 550:400:24 -main -version 8 -cp . -cp "$work/probe" -swf "{out}" "$name.as"
     done
 fi
 
@@ -141,7 +144,7 @@ for ((i = 0; i < 300; i++)); do
     } >"$dir/C$i.as"
     files+=("gen/p$((i % 10))/C$i.as")
 done
-case_row "generated corpus, 300 classes" "$corpus" -header 100:100:24 -version 8 -cp . -out "{out}" "${files[@]}"
+case_row "generated corpus, 300 classes" "$corpus" -header 100:100:24 -version 8 -cp . -swf "{out}" "${files[@]}"
 
 # Real libraries, with their own command lines.
 while IFS='|' read -r name dir args; do
