@@ -42,7 +42,7 @@ fn as2c_prints_the_first_line_mtasc_1_14_printed() {
         let mut args = vec!["-header", "10:10:10", "-main", "-version", "8"];
         args.extend(flags.iter());
         args.extend(["-cp", ".", "-out", "a.swf", "Main.as"]);
-        let run = Command::new(env!("CARGO_BIN_EXE_as2c")).args(&args).current_dir(&dir).output().unwrap();
+        let run = Command::new(env!("CARGO_BIN_EXE_as2c")).args(&args).current_dir(dir).output().unwrap();
         let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
         let first = stderr.lines().find(|l| !l.contains(" : Warning ")).unwrap_or("").to_string();
         if run.status.code() != Some(1) || first != *mtasc {
