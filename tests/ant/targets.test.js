@@ -88,7 +88,15 @@ before(() => {
   const metadata = JSON.parse(spawnSync("cargo", ["metadata", "--format-version", "1", "--no-deps"], { cwd: ROOT, encoding: "utf8" }).stdout);
   seed = path.join(work, "cargo-target");
   fs.mkdirSync(seed);
-  fs.cpSync(path.join(metadata.target_directory, "release"), path.join(seed, "release"), { recursive: true, preserveTimestamps: true, verbatimSymlinks: true });
+  // The suite's cargo part may be compiling into the same directory meanwhile: the files rustc
+  // writes and deletes while it works (codegen units, temporary folders) are not copied.
+  const transient = (file) => /\.rcgu\.o$|^(rmeta|rustc)[0-9A-Za-z]{6}$/.test(path.basename(file));
+  fs.cpSync(path.join(metadata.target_directory, "release"), path.join(seed, "release"), {
+    recursive: true,
+    preserveTimestamps: true,
+    verbatimSymlinks: true,
+    filter: (source) => !transient(source),
+  });
 });
 
 after(() => {
