@@ -105,17 +105,27 @@ export async function stageBox(page, index = 0) {
   return page.locator(".stage").nth(index).boundingBox();
 }
 
+// The movie's stage, 550 x 400 (the book's), whatever size the page shows it at.
+export const MOVIE = { width: 550, height: 400 };
+
+// Where movie point (x, y) of the index-th stage is on the page: the stage may be shown smaller
+// than the movie (a phone's column).
+export async function pagePoint(page, x, y, index = 0) {
+  const box = await stageBox(page, index);
+  return { x: box.x + (x * box.width) / MOVIE.width, y: box.y + (y * box.height) / MOVIE.height };
+}
+
 // Moves the real pointer to movie coordinates (x, y) of the index-th stage.
 export async function pointAt(page, x, y, index = 0) {
-  const box = await stageBox(page, index);
-  await page.mouse.move(box.x + x, box.y + y, { steps: 4 });
+  const point = await pagePoint(page, x, y, index);
+  await page.mouse.move(point.x, point.y, { steps: 4 });
 }
 
 // The largest overlay alpha within radius r of movie point (x, y) of the index-th stage.
 export function overlayAlphaNear(page, x, y, r = 2, index = 0) {
-  return page.evaluate(({ x, y, r, index }) => {
+  return page.evaluate(({ x, y, r, index, movieWidth }) => {
     const canvas = document.querySelectorAll(".stage .overlay")[index];
-    const ratio = canvas.width / canvas.clientWidth;
+    const ratio = canvas.width / movieWidth;
     const context = canvas.getContext("2d");
     const size = Math.ceil((2 * r + 1) * ratio);
     const left = Math.round((x - r) * ratio);
@@ -124,7 +134,7 @@ export function overlayAlphaNear(page, x, y, r = 2, index = 0) {
     let max = 0;
     for (let i = 3; i < data.length; i += 4) max = Math.max(max, data[i]);
     return max;
-  }, { x, y, r, index });
+  }, { x, y, r, index, movieWidth: MOVIE.width });
 }
 
 export const RAD = Math.PI / 180;

@@ -76,8 +76,10 @@ export function createEditor(parent, { doc, original, onChange = () => {}, onTes
     view.dispatch({ effects: diff.reconfigure(shown ? unifiedMergeView({ original, mergeControls: false, gutter: true }) : []) });
   }
 
+  // Scrolls the editor alone: where the code panel is below the movie (a phone), the page stays
+  // where it is.
   function scrollToLine(number) {
-    view.dispatch({ effects: EditorView.scrollIntoView(view.state.doc.line(number).from, { y: "start" }) });
+    view.scrollDOM.scrollTop = view.lineBlockAt(view.state.doc.line(number).from).top;
   }
 
   return { view, text, setText, showDiagnostics, showChanges, scrollToLine, focus: () => view.focus() };

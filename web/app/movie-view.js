@@ -1,5 +1,6 @@
-// One example's live view: the movie at 1:1 in its stage box, the overlay canvas above it, the
-// segment table, and the reading of the probe that feeds them. Used by the example and compare pages.
+// One example's live view: the movie in its stage box (as wide as its column, up to the movie's
+// 550 px: style.css), the overlay canvas above it, the segment table, and the reading of the probe
+// that feeds them. Used by the example and compare pages.
 
 import { el, showFailure } from "./dom.js";
 import { STAGE } from "/web/examples.js";
@@ -21,8 +22,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   const message = el("div", { class: "stage-message", hidden: true });
   const layer = capturePointer ? el("div", { class: "pointer-layer", title: "Pointer drives both movies" }) : null;
   const stage = el("div", {
-    class: "stage", "data-example": example.name,
-    style: `width:${STAGE.width}px;height:${STAGE.height}px`,
+    class: "stage", "data-example": example.name, style: `aspect-ratio:${STAGE.width} / ${STAGE.height}`,
   }, host, canvas, layer, message);
   const overlay = createOverlay(canvas, STAGE);
   const table = tableContainer ? createSegmentTable(tableContainer) : null;

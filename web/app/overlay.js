@@ -1,4 +1,4 @@
-// The overlay layer: a canvas exactly over the movie, in movie pixels, that never takes the pointer.
+// The overlay layer: a canvas exactly over the movie, drawing in movie pixels, that never takes the pointer.
 // It draws what geometry.js computes from the probe; each layer can be switched on and off.
 
 import { overlayModel } from "./geometry.js";
@@ -12,16 +12,27 @@ export const STYLE = {
   pointer: "rgba(0, 0, 0, 0.6)",
 };
 
+// The canvas fills its stage box, whatever size the page gives it; it draws in movie pixels
+// through a transform of the shown size over the movie's, so every mark stays on the movie's point
+// at any scale, and its bitmap has a device pixel for each of the screen's.
 export function createOverlay(canvas, { width, height }) {
-  const ratio = window.devicePixelRatio || 1;
-  canvas.width = Math.round(width * ratio);
-  canvas.height = Math.round(height * ratio);
-  canvas.style.width = `${width}px`;
-  canvas.style.height = `${height}px`;
   const context = canvas.getContext("2d");
-  context.setTransform(ratio, 0, 0, ratio, 0, 0);
   const layers = { joints: true, targets: true, circle: true, pointer: false };
   let last = null;
+
+  function fit() {
+    const shown = canvas.getBoundingClientRect().width || width;
+    const ratio = (window.devicePixelRatio || 1) * (shown / width);
+    canvas.width = Math.round(width * ratio);
+    canvas.height = Math.round(height * ratio);
+    context.setTransform(canvas.width / width, 0, 0, canvas.height / height, 0, 0);
+  }
+  fit();
+  // A new size clears the bitmap: draw the last frame again.
+  new ResizeObserver(() => {
+    fit();
+    if (last) draw(last.kind, last.probe, last.length, last.targetSource);
+  }).observe(canvas);
 
   function draw(kind, probe, length, targetSource) {
     last = { kind, probe, length, targetSource };

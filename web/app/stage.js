@@ -3,7 +3,7 @@
 // naming the file and what went wrong, after at most timeoutMs (per stage: fetch, then start).
 
 import { checkSwf, startMovie, SwfFileError } from "/web/lib/movie.js";
-import { STAGE } from "/web/examples.js";
+import { letTabLeave } from "./movie-focus.js";
 
 export const DEFAULT_TIMEOUT_MS = 20000;
 
@@ -48,12 +48,13 @@ export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAUL
     throw error instanceof SwfFileError ? new MovieLoadError(url, error.detail) : error;
   });
   const loading = Promise.resolve()
-    .then(() => startMovie(host, url, { width: STAGE.width, height: STAGE.height, flashvars, renderer: "canvas", timeoutMs, onTrace }))
+    .then(() => startMovie(host, url, { width: "100%", height: "100%", flashvars, renderer: "canvas", timeoutMs, onTrace }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
   // startMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,
     () => new MovieLoadError(url, `the player or its probe (IkProbe) did not start within ${timeoutMs / 1000} s`));
   if (!(await readProbeSafely(movie))) throw new MovieLoadError(url, "the movie's probe (IkProbe) gives no reading");
+  letTabLeave(movie.player);
   return movie;
 }
 

@@ -7,7 +7,8 @@
 //   (loadMovie is checkSwf(url), then startMovie(container, url, options): a page that reports
 //   the two steps apart calls them itself; either way the file is looked at once before Ruffle.)
 //   const movie = await loadMovie(container, "/swf/ch14_01.swf", {
-//     width: 550, height: 400,        // player size in CSS pixels
+//     width: 550, height: 400,        // player size: CSS pixels, or a CSS length ("100%": the
+//                                     // container's; Ruffle scales the movie to it)
 //     flashvars: { numSegments: 5 },  // object or "a=1&b=2"; values reach _root as strings
 //     renderer: "canvas",             // Ruffle's preferredRenderer ("canvas" unless told)
 //     waitForProbe: true,             // false for SWFs without IkProbe
@@ -117,6 +118,8 @@ function startRuffle(load) {
   return ruffleStarted;
 }
 
+const cssLength = (size) => (typeof size === "number" ? `${size}px` : size);
+
 function flashvarsToObject(flashvars) {
   if (!flashvars) return {};
   if (typeof flashvars === "string") {
@@ -207,8 +210,8 @@ export async function startMovie(container, url, options = {}) {
     timeoutMs = LOAD_TIMEOUT_MS } = options;
   const RufflePlayer = await loadRuffleScript();
   const player = RufflePlayer.newest().createPlayer();
-  player.style.width = `${width}px`;
-  player.style.height = `${height}px`;
+  player.style.width = cssLength(width);
+  player.style.height = cssLength(height);
   player.style.display = "block";
   container.appendChild(player);
 
