@@ -13,8 +13,8 @@ import { createTransport, pageClock } from "./transport.js";
 
 const DEFAULT_PAIR = { a: "ch14_07", b: "ch14_09" };
 
-function picker(id, selected, onChange) {
-  const select = el("select", { id }, EXAMPLES.map((example) =>
+function picker(id, label, selected, onChange) {
+  const select = el("select", { id, "aria-label": label }, EXAMPLES.map((example) =>
     el("option", { value: example.name, selected: example.name === selected }, `${example.name} — ${exampleTitle(example)}`)));
   select.addEventListener("change", () => onChange(select.value));
   return select;
@@ -30,9 +30,10 @@ function tipReadout(probe, length) {
 }
 
 function column(example, side) {
-  const tableSlot = el("div", { class: "table-scroll" });
+  const tableSlot = el("div", { class: "table-scroll", tabindex: "0", role: "region", "aria-label": `Segments of ${example.name}` });
   const view = createMovieView(example, { tableContainer: tableSlot, capturePointer: true, segLength: bookSegLength(example) });
-  const frame = el("output", { class: "frame", id: `frame-${side}`, text: "frame –" });
+  // Not live: it changes every frame (the table is announced on a pause or a step instead).
+  const frame = el("output", { class: "frame", id: `frame-${side}`, "aria-live": "off", text: "frame –" });
   const tip = el("p", { class: "tip muted", id: `tip-${side}` });
   const node = el("section", { class: "compare-column", id: `column-${side}` },
     el("h2", {}, el("a", { href: exampleUrl(example.name) }, exampleTitle(example))),
@@ -88,9 +89,9 @@ async function main() {
   pageClock();
   document.title = `${names.a} ↔ ${names.b} · Chapter 14`;
   document.getElementById("pickers").replaceChildren(
-    picker("pick-a", names.a, (a) => { location.href = compareUrl(a, names.b); }),
-    el("span", { text: "↔" }),
-    picker("pick-b", names.b, (b) => { location.href = compareUrl(names.a, b); }));
+    picker("pick-a", "First movie", names.a, (a) => { location.href = compareUrl(a, names.b); }),
+    el("span", { text: "↔", "aria-hidden": "true" }),
+    picker("pick-b", "Second movie", names.b, (b) => { location.href = compareUrl(names.a, b); }));
   const columns = [column(examples[0], "a"), column(examples[1], "b")];
   const views = columns.map(({ view }) => view);
   document.getElementById("columns").replaceChildren(...columns.map(({ node }) => node));
@@ -99,8 +100,13 @@ async function main() {
 
   const transport = createTransport(views);
   const controls = createControls(document.getElementById("controls"), {
-    onToggle: async () => controls.setPlaying(await transport.toggle()),
-    onStep: async () => { await transport.step(); controls.setPlaying(false); },
+    // A screen reader hears the table's reading where the reader stopped: on a pause and each step.
+    onToggle: async () => {
+      const playing = await transport.toggle();
+      controls.setPlaying(playing);
+      if (!playing) views.forEach((shown) => shown.announce());
+    },
+    onStep: async () => { await transport.step(); controls.setPlaying(false); views.forEach((shown) => shown.announce()); },
     onRestart: () => start(),
   });
   const frameCounter = document.getElementById("frame-counter");

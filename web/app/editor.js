@@ -5,11 +5,12 @@
 import { Compartment, EditorState, Prec, RangeSetBuilder, StateField } from "@codemirror/state";
 import { Decoration, EditorView, drawSelection, highlightActiveLine, highlightActiveLineGutter, keymap, lineNumbers } from "@codemirror/view";
 import { defaultKeymap, history, historyKeymap } from "@codemirror/commands";
-import { bracketMatching, defaultHighlightStyle, indentOnInput, syntaxHighlighting } from "@codemirror/language";
+import { bracketMatching, indentOnInput, syntaxHighlighting } from "@codemirror/language";
 import { lintGutter, setDiagnostics } from "@codemirror/lint";
 import { unifiedMergeView } from "@codemirror/merge";
 import { actionscript2 } from "./as2-language.js";
 import { classifyLines } from "./book-lines.js";
+import { readableHighlightStyle } from "./code-colours.js";
 
 const LINE_CLASS = { book: "line-book", from: "line-from", marker: "line-marker" };
 
@@ -43,13 +44,15 @@ export function createEditor(parent, { doc, original, onChange = () => {}, onTes
         indentOnInput(),
         bracketMatching(),
         highlightActiveLine(),
-        syntaxHighlighting(defaultHighlightStyle),
+        syntaxHighlighting(readableHighlightStyle),
         actionscript2,
         bookLines,
         lintGutter(),
         Prec.highest(keymap.of([{ key: "Mod-Enter", preventDefault: true, run: () => { onTestMovie(); return true; } }])),
         keymap.of([...defaultKeymap, ...historyKeymap]),
-        EditorView.contentAttributes.of({ "aria-label": "ActionScript source" }),
+        // tabindex as an attribute: the text is already reached by Tab (it is editable), and so
+        // checkers see that the scrolling box around it has something to focus.
+        EditorView.contentAttributes.of({ "aria-label": "ActionScript source", tabindex: "0" }),
         EditorView.updateListener.of((update) => { if (update.docChanged) onChange(update.state.doc.toString()); }),
         diff.of([]),
       ],

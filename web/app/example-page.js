@@ -108,8 +108,13 @@ async function main() {
     onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
   });
   const controls = createControls(document.getElementById("controls"), {
-    onToggle: async () => controls.setPlaying(await transport.toggle()),
-    onStep: async () => { await transport.step(); controls.setPlaying(false); },
+    // A screen reader hears the table's reading where the reader stopped: on a pause and each step.
+    onToggle: async () => {
+      const playing = await transport.toggle();
+      controls.setPlaying(playing);
+      if (!playing) [view].forEach((shown) => shown.announce());
+    },
+    onStep: async () => { await transport.step(); controls.setPlaying(false); [view].forEach((shown) => shown.announce()); },
     onRestart: () => start(),
   });
 

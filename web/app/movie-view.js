@@ -3,10 +3,16 @@
 // that feeds them. Used by the example and compare pages.
 
 import { el, showFailure } from "./dom.js";
-import { STAGE } from "/web/examples.js";
+import { STAGE, exampleTitle } from "/web/examples.js";
 import { createOverlay } from "./overlay.js";
 import { createSegmentTable } from "./segment-table.js";
 import { movieLabel, openMovie, readFrameSafely, readProbeSafely, swfUrl } from "./stage.js";
+
+// What a reader who cannot see the movie is told it answers to.
+const HOW_TO_DRIVE = {
+  mouse: "It follows the pointer over the movie: move the mouse, or drag a finger, on it.",
+  ball: "It plays by itself; the pointer does not steer it.",
+};
 
 function sameReading(a, b) {
   if (!a || !b || a.frame !== b.frame || a.mouseX !== b.mouseX || a.mouseY !== b.mouseY) return false;
@@ -21,9 +27,12 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   const canvas = el("canvas", { class: "overlay", "aria-hidden": "true" });
   const message = el("div", { class: "stage-message", hidden: true });
   const layer = capturePointer ? el("div", { class: "pointer-layer", title: "Pointer drives both movies" }) : null;
+  const described = `stage-about-${example.name}`;
   const stage = el("div", {
     class: "stage", "data-example": example.name, style: `aspect-ratio:${STAGE.width} / ${STAGE.height}`,
-  }, host, canvas, layer, message);
+    role: "group", "aria-label": `Movie ${example.name}: ${exampleTitle(example)}`, "aria-describedby": described,
+  }, el("p", { class: "visually-hidden", id: described, text: `${example.description} ${HOW_TO_DRIVE[example.target ?? "mouse"]}` }),
+  host, canvas, layer, message);
   const overlay = createOverlay(canvas, STAGE);
   const table = tableContainer ? createSegmentTable(tableContainer) : null;
   const listeners = new Set();
@@ -93,6 +102,8 @@ export function createMovieView(example, { tableContainer = null, capturePointer
 
   return {
     example, stage, host, canvas, overlay, load, refresh, unload, say,
+    // Tells a screen reader the table's reading (after a pause or a step, not while playing).
+    announce: () => table?.announce(),
     get movie() { return movie; },
     get probe() { return probe; },
     get pointerLayer() { return layer; },

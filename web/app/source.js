@@ -19,7 +19,8 @@ function escapeHtml(text) {
   return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
 }
 
-function renderLines(htmlLines, classes) {
+// The listing scrolls sideways in its own box: reachable by keyboard, named for a screen reader.
+function renderLines(htmlLines, classes, name) {
   const rows = htmlLines.map((html, index) => {
     const kind = classes[index];
     const code = el("code");
@@ -29,7 +30,7 @@ function renderLines(htmlLines, classes) {
       "data-line": index + 1,
     }, el("span", { class: "ln", "aria-hidden": "true", text: index + 1 }), code);
   });
-  return el("pre", { class: "hljs source-lines" }, rows);
+  return el("pre", { class: "hljs source-lines", tabindex: "0", role: "region", "aria-label": name }, rows);
 }
 
 // Opens the panel on the book's lines rather than on the file's header comment.
@@ -59,7 +60,7 @@ export async function showSource(container, className) {
         el("span", { class: "legend" },
           el("span", { class: "swatch book" }), note,
           carried > 0 ? [el("span", { class: "swatch from" }), "carried over from an earlier file"] : null)),
-      renderLines(splitHighlightedLines(value), classes),
+      renderLines(splitHighlightedLines(value), classes, `${className}.as`),
     );
     container.dataset.bookLines = String(bookLines);
     scrollToFirstMarked(container);
