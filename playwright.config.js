@@ -6,9 +6,14 @@
 // the test server's port, for two suites running side by side; WORKERS (default
 // 2, one per core) is how many browsers run tests at once, WORKERS=1 one test
 // at a time on a loaded machine.
+//
+// Projects: "chromium" runs every spec but devices.spec.js in a desktop window; "phone" (Pixel 7)
+// and "tablet" (iPad Mini) run devices.spec.js alone, with the device's screen, touch, pixel ratio
+// and user agent. Both in Chromium: it is the only browser here, and the iPad's own browser type
+// in Playwright's list is WebKit.
 import fs from "node:fs";
 import path from "node:path";
-import { defineConfig } from "@playwright/test";
+import { defineConfig, devices } from "@playwright/test";
 import { wholeNumber } from "./server/command-line.js";
 
 const SYSTEM_CHROMIUM = "/usr/bin/chromium";
@@ -38,6 +43,13 @@ const CHROMIUM_ARGS = [
   "--disable-sync",
 ];
 
+// A device of Playwright's list, emulated in Chromium.
+function inChromium(name) {
+  const { defaultBrowserType, ...device } = devices[name];
+  return { ...device, browserName: "chromium" };
+}
+const DEVICE_SPEC = /devices\.spec\.js$/;
+
 const launchOptions = { args: CHROMIUM_ARGS };
 if (fs.existsSync(SYSTEM_CHROMIUM)) launchOptions.executablePath = SYSTEM_CHROMIUM;
 
@@ -59,7 +71,14 @@ export default defineConfig({
     deviceScaleFactor: 1,
     launchOptions,
   },
-  projects: [{ name: "chromium", use: { browserName: "chromium" } }],
+  projects: [
+    { name: "chromium", use: { browserName: "chromium" }, testIgnore: DEVICE_SPEC },
+    { name: "phone", use: inChromium("Pixel 7"), testMatch: DEVICE_SPEC },
+    // The tablet at one device pixel a CSS pixel, not its 2: Chromium draws the movies here without a
+    // GPU, and the side-by-side page's two players at 1100 x 800 device pixels each did not start
+    // within the page's 20 s on a loaded machine (at 1, in 15 s). The phone keeps its 2.625.
+    { name: "tablet", use: { ...inChromium("iPad Mini"), deviceScaleFactor: 1 }, testMatch: DEVICE_SPEC },
+  ],
   webServer: {
     command: `node server/server.js --port ${PORT} --swf-dir ${JSON.stringify(swfDir)}`,
     url: `http://127.0.0.1:${PORT}/web/test-harness.html`,

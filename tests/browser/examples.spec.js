@@ -45,6 +45,9 @@ const BASKETS_AT_LEAST = 3;
 const PASSES_AT_LEAST = 8;
 const BALL_MOTIONS = ["ball", "basketball", "catch"];
 
+// A player of 275 x 200: each page pixel is two stage pixels, exactly.
+const HALF_SIZE = 0.5;
+
 // What the tests run: each example with the book's values, and some with
 // FlashVars that IkProbe turns into the example's variables.
 const RUNS = [
@@ -57,6 +60,8 @@ const RUNS = [
   { name: "bend_either_way", flashvars: { segLength: 70 } },
   { name: "basketball", flashvars: { grav: 0.4, throwSpeed: 6, hoopX: 400, hoopY: 120, segLength: 65 } },
   { name: "two_arms_play_catch", flashvars: { grav: 0.6, throwSpeed: 6, segLength: 55 } },
+  // The movie shown smaller than its stage, as a phone's page shows it: the player at half size.
+  ...["ch14_07", "ch14_09"].map((name) => ({ name, scale: HALF_SIZE })),
 ];
 
 function paramsOf(example, flashvars = {}) {
@@ -81,8 +86,18 @@ function pathFrame(example, params, first) {
   return { base: { x: STAGE.width / 2, y: STAGE.height / 2 }, reach: Math.min(length * n, 150) };
 }
 
-function runTitle({ name, flashvars }) {
-  return flashvars ? `${name} with ${new URLSearchParams(flashvars)}` : name;
+function runTitle({ name, flashvars, scale }) {
+  const size = scale ? ` at ${STAGE.width * scale} x ${STAGE.height * scale}` : "";
+  return (flashvars ? `${name} with ${new URLSearchParams(flashvars)}` : name) + size;
+}
+
+// A scaled run's path, moved onto the points the player shows on whole page pixels (at 1/2, even
+// stage pixels), where the movie reads the stage point itself. Between them Ruffle reads the pointer
+// through its own rounding of the scaled position (measured: neither the twip truncation of 1:1
+// nor a plain division), which the model does not claim to know.
+function onPagePixels(path, scale) {
+  const snap = (value) => Math.round(value * scale) / scale;
+  return path.map((point) => ({ ...point, x: snap(point.x), y: snap(point.y) }));
 }
 
 // The base of a reaching arm stays where the stage put it.
@@ -268,7 +283,9 @@ test.describe("every segment, every frame, against the model", () => {
         `${run.name}'s stage exports no "segment" symbol, so IkProbe can't attach segments: ` +
           `fla_equivalents/${run.name}.toml needs linkage = "segment" on its segment symbol`,
       );
-      const first = await openInHarness(harness, `/swf/${run.name}.swf`, { flashvars: run.flashvars });
+      const scale = run.scale ?? 1;
+      const first = await openInHarness(harness, `/swf/${run.name}.swf`,
+        { flashvars: run.flashvars, width: STAGE.width * scale, height: STAGE.height * scale });
       const counterAtStart = COUNTERS[run.name] && await pixelsOf(harness.page, counterField(run.name, COUNTERS[run.name]));
 
       expect(first.frame, `${run.name}: the first reading comes before any enterFrame`).toBe(0);
@@ -281,11 +298,11 @@ test.describe("every segment, every frame, against the model", () => {
       }
 
       const checker = new FrameChecker(run.name, params);
-      const path = pathFor(example, params, first);
+      const path = run.scale ? onPagePixels(pathFor(example, params, first), scale) : pathFor(example, params, first);
       const tracker = trackerFor(run.name, params);
       tracker?.frame(first, { x: first.mouseX, y: first.mouseY });
       const extraChecks = extraChecksFor(example, checker, params, first, tracker);
-      const last = await runPath(harness.page, checker, first, path, extraChecks);
+      const last = await runPath(harness.page, checker, first, path, extraChecks, { scale });
       if (COUNTERS[run.name]) await expectCounterOnStage(harness, run, checker, last, extraChecks, counterAtStart, testInfo);
 
       const s = checker.stats;

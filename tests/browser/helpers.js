@@ -75,10 +75,11 @@ const SITE_DATA = "cookies,local_storage,indexeddb,cache_storage,service_workers
 export const test = base.extend({
   profile: [
     async ({ playwright, browserName }, use, workerInfo) => {
-      const { baseURL, viewport, deviceScaleFactor, launchOptions } = workerInfo.project.use;
+      // The device's, for the phone and tablet projects (playwright.config.js).
+      const { baseURL, viewport, deviceScaleFactor, launchOptions, isMobile, hasTouch, userAgent, screen } = workerInfo.project.use;
       const directory = mkdtempSync(join(tmpdir(), "ch14-profile-"));
       const context = await playwright[browserName].launchPersistentContext(directory,
-        { ...launchOptions, baseURL, viewport, deviceScaleFactor });
+        { ...launchOptions, baseURL, viewport, deviceScaleFactor, isMobile, hasTouch, userAgent, screen });
       await use(context);
       await context.close();
       rmSync(directory, { recursive: true, force: true });
@@ -183,15 +184,17 @@ export async function openInHarness(harness, swfUrl, options = {}) {
 // the movie holds now. The snapshots come back as one JSON text: Playwright hands a value over
 // number by number, each checked on its way, which for a path of 720 frames cost more than the
 // stepping (examples.spec.js took 71 s of CPU that way, 53 s this way). JSON has no -0, NaN or
-// Infinity: those travel as {"$number": "-0"} and come back as the numbers they were.
-export async function stepAlong(page, from, points) {
+// Infinity: those travel as {"$number": "-0"} and come back as the numbers they were. scale: the
+// player's size over the movie's (a player of 275 x 200 shows the 550 x 400 stage at 1/2), each
+// stage point sent to the page point the player shows it at.
+export async function stepAlong(page, from, points, scale = 1) {
   const numbers = (key, value) => (value?.$number === undefined ? value : Number(value.$number));
-  return JSON.parse(await page.evaluate(({ from, points, origin }) => {
+  return JSON.parse(await page.evaluate(({ from, points, origin, scale }) => {
     const { movie, pointer } = window.harness;
     const snapshots = [];
     let frame = from;
     for (const point of points) {
-      pointer.move(origin.x + point.x, origin.y + point.y);
+      pointer.move(origin.x + point.x * scale, origin.y + point.y * scale);
       const snapshot = movie.stepFrame(frame);
       frame = snapshot.frame;
       snapshots.push(snapshot);
@@ -199,7 +202,7 @@ export async function stepAlong(page, from, points) {
     const exact = (key, value) => (typeof value === "number" && (!Number.isFinite(value) || Object.is(value, -0))
       ? { $number: Object.is(value, -0) ? "-0" : String(value) } : value);
     return JSON.stringify(snapshots, exact);
-  }, { from, points: points.map(({ x, y }) => ({ x, y })), origin: PLAYER_ORIGIN }), numbers);
+  }, { from, points: points.map(({ x, y }) => ({ x, y })), origin: PLAYER_ORIGIN, scale }), numbers);
 }
 
 export function readProbe(page) {

@@ -2,6 +2,7 @@
 // its movie through the page's own probe connection, watch for errors and requests that leave the
 // local server.
 import { expect } from "@playwright/test";
+import AxeBuilder from "@axe-core/playwright";
 import { readFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -199,4 +200,23 @@ export async function shownLines(page) {
     const count = (name) => [...seen.values()].filter((classes) => classes.includes(name)).length;
     return { numbers, book: count("line-book"), from: count("line-from") };
   });
+}
+
+// axe-core's serious and critical findings on the page as it stands, one line each: the rule, how
+// many nodes, the first node and the rule's own summary. The page's movies are paused first: a scan
+// of a playing page took half as long again (4 to 8 s against 3 to 4 on a loaded machine), and
+// what it checks does not change from frame to frame.
+export async function seriousAxeFindings(page) {
+  await page.evaluate(() => window.teachAlong?.transport.pause());
+  const { violations } = await new AxeBuilder({ page }).analyze();
+  return violations.filter((violation) => violation.impact === "serious" || violation.impact === "critical")
+    .map((violation) => `${violation.id} (${violation.nodes.length} nodes, first ${violation.nodes[0].target.join(" ")}): ${violation.help}`);
+}
+
+// The side-by-side page with both sources open, as a reader has it when reading both listings.
+export async function openCompareWithSources(page) {
+  await page.goto("/web/compare.html");
+  await stagesReady(page, 2);
+  for (const summary of await page.locator(".compare-column details:has(.compare-source) > summary").all()) await summary.click();
+  await expect(page.locator(".compare-source pre.source-lines")).toHaveCount(2);
 }

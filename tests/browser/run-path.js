@@ -9,11 +9,13 @@ import { PLAYER_ORIGIN, stepAlong } from "./helpers.js";
 
 // Runs `path` on the open movie; every frame is checked. extraChecks(observed,
 // mouse, frameContext, expected) may add checks of its own through checker.fail
-// (expected: the model's prediction for the frame, with its events).
-export async function runPath(page, checker, first, path, extraChecks = () => {}) {
+// (expected: the model's prediction for the frame, with its events). scale: the player's size
+// over the movie's (stepAlong); the model's mouse is the stage point's whatever the scale, so a
+// scaled run sends only points the player shows on whole page pixels (examples.spec.js).
+export async function runPath(page, checker, first, path, extraChecks = () => {}, { scale = 1 } = {}) {
   let previous = first;
   let mouse = { x: first.mouseX, y: first.mouseY };
-  const frames = await stepAlong(page, first.frame, path);
+  const frames = await stepAlong(page, first.frame, path, scale);
   for (const [i, point] of path.entries()) {
     mouse = mousePixel(mouse, point.x, point.y, { origin: PLAYER_ORIGIN });
     const observed = frames[i];

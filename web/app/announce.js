@@ -18,7 +18,7 @@ export function createAnnouncer(region, { intervalMs = 2000 } = {}) {
 
   function write() {
     timer = null;
-    last = performance.now();
+    last = Date.now();
     const text = typeof waiting === "function" ? waiting() : waiting;
     waiting = null;
     region.textContent = text;
@@ -27,7 +27,7 @@ export function createAnnouncer(region, { intervalMs = 2000 } = {}) {
   function say(text) {
     waiting = text;
     if (timer !== null) return;
-    const wait = last + intervalMs - performance.now();
+    const wait = last + intervalMs - Date.now();
     if (wait <= 0) write();
     else timer = setTimeout(write, wait);
   }

@@ -12,6 +12,9 @@ export function createControls(container, { onToggle, onStep, onRestart }) {
   document.addEventListener("keydown", (event) => {
     // Keys typed into a field or the code editor are the reader's text, not commands.
     if (event.target.closest?.("input, textarea, select, [contenteditable]")) return;
+    // Space on a focused button or summary is that control's own (WCAG 2.1.1: Step by keyboard is
+    // Tab to it and Space or Enter), not play/pause.
+    if (event.key === " " && event.target.closest?.("button, summary")) return;
     if (event.key === " ") { event.preventDefault(); onToggle(); }
     else if (event.key === "ArrowRight") { event.preventDefault(); onStep(); }
     else if (event.key === "r" || event.key === "R") onRestart();
