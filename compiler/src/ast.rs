@@ -22,6 +22,19 @@ pub struct Module {
     pub warnings: Vec<crate::error::Diagnostic>,
 }
 
+/// The actions of one frame of a timeline (`-timeline`): imports and statements, as the
+/// Flash 8 IDE took a frame's script. A function statement is [`StmtKind::Function`].
+#[derive(Clone, Debug)]
+pub struct FrameCode {
+    pub imports: Vec<Import>,
+    pub stmts: Vec<Stmt>,
+    /// The end of the file, empty: where no function starts, so the frame's own scope is
+    /// known by it as a function's is by its position.
+    pub pos: Pos,
+    /// As [`Module::bad_escapes`].
+    pub bad_escapes: Vec<(Pos, u8)>,
+}
+
 /// `import a.b.C;` or `import a.b.*;`
 #[derive(Clone, Debug)]
 pub struct Import {

@@ -24,6 +24,7 @@
 //! MTASC writes them (a Flash Player 6 cannot run them; later players run the SWF).
 
 pub mod asm;
+pub mod frame;
 pub mod func;
 pub mod pool;
 

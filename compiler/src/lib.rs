@@ -20,6 +20,7 @@ pub mod swfgen;
 pub mod options;
 pub mod stack;
 pub mod parallel;
+pub mod timeline;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -75,18 +76,20 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     let input = read_input_swf(opts)?;
     let version = swfgen::effective_version(opts.version, input.as_deref()).map_err(|e| CompileError::plain(e.to_string()))?;
 
+    let frames = timeline::read_sources(&opts.timelines).map_err(CompileError::plain)?;
+
     let mut sources = SourceMap::default();
     let excluded = Excludes::read(&opts.excludes);
-    let checked = typecheck(opts, version, &excluded, &mut sources);
+    let checked = typecheck(opts, version, &excluded, &mut sources, &frames);
     let render = |d: &error::Diagnostic| sources.render(d, style);
     let mut verbose = Vec::new();
     if opts.verbose {
         verbose.push(format!("Classpath : {}", ClassPath::new(&opts.class_paths, version).describe()));
     }
-    let (program, warnings) = match checked {
+    let (program, typed_frames, warnings) = match checked {
         Ok(typed) => {
             verbose.extend(typed.verbose);
-            (typed.program, typed.warnings.iter().map(render).collect::<Vec<_>>())
+            (typed.program, typed.frames, typed.warnings.iter().map(render).collect::<Vec<_>>())
         }
         Err(failure) => {
             verbose.extend(failure.verbose);
@@ -100,6 +103,8 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
         let codegen_options = codegen::CodegenOptions::from_options(opts, version);
         let generated = codegen::generate(&program, &sources, &codegen_options)
             .map_err(|e| output.failed(render(&e)))?;
+        let scripts = codegen::frame::generate_frames(&typed_frames, &sources, &codegen_options)
+            .map_err(|e| output.failed(render(&e)))?;
         let plan = swfgen::SwfPlan {
             classes: &generated.classes,
             main: generated.main.as_deref(),
@@ -108,6 +113,7 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
             version: Some(version),
             frame: opts.frame,
             keep: opts.keep,
+            scripts: &scripts,
         };
         let bytes = swfgen::build(&plan).map_err(|e| output.failed(e.to_string()))?;
         swfgen::write_atomically(&path, &bytes).map_err(|e| output.failed(format!("Cannot write {}: {e}", path.display())))?;
@@ -141,9 +147,10 @@ fn read_input_swf(opts: &Options) -> Result<Option<Vec<u8>>, CompileError> {
     }
 }
 
-/// The front half of the pipeline: class path and typer (which parses).
-fn typecheck(opts: &Options, version: u8, excluded: &Excludes, sources: &mut SourceMap) -> Result<Typed, Failure> {
-    let line = CommandLine { class_paths: &opts.class_paths, files: &opts.files, packs: &opts.packs, exclude_files: &[] };
+/// The front half of the pipeline: class path and typer (which parses the classes and the
+/// frame scripts).
+fn typecheck(opts: &Options, version: u8, excluded: &Excludes, sources: &mut SourceMap, frames: &[timeline::FrameSource]) -> Result<Typed, Failure> {
+    let line = CommandLine { class_paths: &opts.class_paths, files: &opts.files, packs: &opts.packs, exclude_files: &[], frames };
     let typer_options = TyperOptions {
         strict: opts.strict,
         infer: opts.infer,

@@ -23,7 +23,7 @@ fn main() -> ExitCode {
         print!("{}", usage());
         return ExitCode::SUCCESS;
     }
-    if options.files.is_empty() && options.packs.is_empty() && options.output_path().is_none() {
+    if options.files.is_empty() && options.packs.is_empty() && options.timelines.is_empty() && options.output_path().is_none() {
         eprint!("{}", usage());
         return ExitCode::from(2);
     }

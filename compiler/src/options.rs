@@ -25,6 +25,8 @@ pub struct Options {
     pub files: Vec<String>,
     /// `-pack` package paths (`a/b`).
     pub packs: Vec<String>,
+    /// `-timeline [N:]FILE.as`: frame scripts of the main timeline, in order.
+    pub timelines: Vec<crate::timeline::TimelineArg>,
     pub swf: Option<PathBuf>,
     pub out: Option<PathBuf>,
     pub header: Option<HeaderSpec>,
@@ -71,6 +73,7 @@ const OPTION_HELP: &[(&str, &str, &str)] = &[
     ("-keep", "", "does not remove AS2 classes from input SWF"),
     ("-frame", "<frame>", "export into target frame (must exist in the swf)"),
     ("-main", "", "enable main entry point"),
+    ("-timeline", "[<frame>:]<file>", "compile a file's statements as the actions of a frame (default 1) of the main timeline"),
     ("-header", "<header>", "specify header format 'width:height:fps[:RRGGBB]'"),
     ("-group", "", "group classes into a single clip"),
     ("-exclude", "<file>", "exclude classes listed in file"),
@@ -100,6 +103,7 @@ impl Options {
             match arg.as_str() {
                 "-cp" => options.class_paths.push(value(arg)?),
                 "-pack" => options.packs.push(value(arg)?),
+                "-timeline" => options.timelines.push(crate::timeline::TimelineArg::parse(&value(arg)?)),
                 "-swf" => options.swf = Some(PathBuf::from(value(arg)?)),
                 "-out" => options.out = Some(PathBuf::from(value(arg)?)),
                 "-header" => {

@@ -90,6 +90,15 @@ pub struct ClassBlock {
     pub actions: Vec<u8>,
 }
 
+/// The actions of one frame of the main timeline (`-timeline`), replacing the frame's own.
+#[derive(Clone, Debug)]
+pub struct FrameScript {
+    /// Counted from 1.
+    pub frame: u16,
+    /// Action bytes, ending with the `End` action.
+    pub actions: Vec<u8>,
+}
+
 /// Everything needed to produce the output SWF.
 pub struct SwfPlan<'a> {
     pub classes: &'a [ClassBlock],
@@ -102,6 +111,8 @@ pub struct SwfPlan<'a> {
     pub version: Option<u8>,
     pub frame: u16,
     pub keep: bool,
+    /// `-timeline`: frame scripts, each after the classes and main call of its frame.
+    pub scripts: &'a [FrameScript],
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -223,12 +234,16 @@ fn write_new_timeline(out: &mut Vec<u8>, plan: &SwfPlan, version: u8) -> Result<
     let color = plan.header.and_then(|h| h.background).unwrap_or(0xFFFFFF);
     write_tag(out, &Tag::SetBackgroundColor(rgb(color)), version);
     let used = Vec::new();
-    for frame in 1..=plan.frame {
+    let last = plan.scripts.iter().map(|s| s.frame).chain(std::iter::once(plan.frame)).max().unwrap_or(plan.frame);
+    for frame in 1..=last {
         if frame == plan.frame {
             write_class_tags(out, plan.classes, &class_sprite_ids(plan.classes.len(), &used), version);
             if let Some(main) = plan.main {
                 write_tag(out, &Tag::DoAction(main), version);
             }
+        }
+        if let Some(script) = script_of(plan, frame) {
+            write_tag(out, &Tag::DoAction(&script.actions), version);
         }
         write_tag(out, &Tag::ShowFrame, version);
     }
@@ -257,6 +272,8 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
         }
         match tag.code {
             Some(TagCode::DoAction) if is_main_call(tag.body) => {}
+            // `-timeline` replaces the frame's own actions.
+            Some(TagCode::DoAction) if script_of(plan, frame).is_some() => {}
             Some(TagCode::DoInitAction) if !inserted && registers_class(tag.body) => registrations.push(tag.bytes),
             Some(TagCode::SetBackgroundColor) if plan.header.and_then(|h| h.background).is_some() => {
                 let color = plan.header.and_then(|h| h.background).unwrap_or(0xFFFFFF);
@@ -280,11 +297,13 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
                 }
                 kept_tags.push(inserted_bytes);
                 kept_tags.extend(frame_script);
+                kept_tags.extend(script_of(plan, frame).map(|s| tag_bytes(&Tag::DoAction(&s.actions), version)));
                 kept_tags.push(tag.bytes.to_vec());
                 inserted = true;
                 frame += 1;
             }
             Some(TagCode::ShowFrame) => {
+                kept_tags.extend(script_of(plan, frame).map(|s| tag_bytes(&Tag::DoAction(&s.actions), version)));
                 kept_tags.push(tag.bytes.to_vec());
                 frame = frame.saturating_add(1);
             }
@@ -295,10 +314,18 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
     if !inserted {
         return Err(SwfError::FrameNotFound(plan.frame));
     }
+    if let Some(script) = plan.scripts.iter().find(|s| s.frame >= frame) {
+        return Err(SwfError::FrameNotFound(script.frame));
+    }
     for bytes in kept_tags {
         out.extend_from_slice(&bytes);
     }
     Ok(())
+}
+
+/// The `-timeline` script of `frame`, if any.
+fn script_of<'p>(plan: &SwfPlan<'p>, frame: u16) -> Option<&'p FrameScript> {
+    plan.scripts.iter().find(|s| s.frame == frame)
 }
 
 /// A class sprite from an earlier run: dropped, kept (`-keep`), or given the new code in place.
@@ -483,7 +510,7 @@ mod tests {
     }
 
     fn plan<'a>(classes: &'a [ClassBlock], header: Option<&'a HeaderSpec>, input: Option<&'a [u8]>) -> SwfPlan<'a> {
-        SwfPlan { classes, main: None, header, input, version: None, frame: 1, keep: false }
+        SwfPlan { classes, main: None, header, input, version: None, frame: 1, keep: false, scripts: &[] }
     }
 
     #[test]

@@ -193,6 +193,18 @@ impl Builtin {
     }
 }
 
+/// The actions of one frame of the main timeline (`-timeline`), ready for code generation.
+#[derive(Clone, Debug)]
+pub struct TypedFrame {
+    /// Counted from 1.
+    pub frame: u16,
+    pub code: Arc<crate::ast::FrameCode>,
+    /// What the frame's names refer to, kept as a class's are: `path` is the frame's own
+    /// name, `module` an empty class standing for the timeline; the frame's own scope is
+    /// in `functions` under the frame's position (`FrameCode::pos`).
+    pub names: TypedClass,
+}
+
 /// Everything to be compiled. Intrinsic and `-exclude`d classes are not in `classes`:
 /// they generate no code.
 #[derive(Clone, Debug, Default)]

@@ -13,6 +13,7 @@
 //! loading further classes as bodies name them; interfaces are checked last.
 
 mod expr;
+mod frame;
 mod loader;
 mod scope;
 mod stmt;
@@ -22,7 +23,8 @@ mod walk;
 use crate::ast::{AccessorKind, Member, TypePath};
 use crate::classpath::{ClassPath, Excludes};
 use crate::error::{Diagnostic, Phase, Pos, SourceMap};
-use crate::tast::{Binding, TypedClass, TypedProgram};
+use crate::tast::{Binding, TypedClass, TypedFrame, TypedProgram};
+use crate::timeline::FrameSource;
 
 use scope::FnScope;
 use types::{ClassId, Classes, Ty};
@@ -53,6 +55,8 @@ pub struct TyperOptions {
 #[derive(Debug)]
 pub struct Typed {
     pub program: TypedProgram,
+    /// The `-timeline` frames, in command-line order.
+    pub frames: Vec<TypedFrame>,
     pub warnings: Vec<Diagnostic>,
     /// `-v`: MTASC's `Parsed <file>` and `Typing <class>.<method>` lines, in order.
     pub verbose: Vec<String>,
@@ -77,9 +81,20 @@ pub fn type_program(
     opts: &TyperOptions,
     sources: &mut SourceMap,
 ) -> Result<Typed, Failure> {
+    type_program_and_frames(cp, roots, &[], opts, sources)
+}
+
+/// [`type_program`] with the frame scripts of `-timeline`, typed after the roots are loaded.
+pub fn type_program_and_frames(
+    cp: &ClassPath,
+    roots: &[TypePath],
+    frames: &[FrameSource],
+    opts: &TyperOptions,
+    sources: &mut SourceMap,
+) -> Result<Typed, Failure> {
     let mut typer = Typer::new(cp, opts, sources);
-    match typer.run(roots) {
-        Ok(program) => Ok(Typed { program, warnings: typer.warnings, verbose: typer.verbose }),
+    match typer.run(roots, frames) {
+        Ok((program, frames)) => Ok(Typed { program, frames, warnings: typer.warnings, verbose: typer.verbose }),
         Err(error) => Err(Failure { error, warnings: typer.warnings, verbose: typer.verbose }),
     }
 }
@@ -95,6 +110,8 @@ pub struct CommandLine<'a> {
     pub packs: &'a [String],
     /// `-exclude` arguments (files listing classes not to generate).
     pub exclude_files: &'a [String],
+    /// `-timeline` scripts, read.
+    pub frames: &'a [FrameSource],
 }
 
 /// The front half of the compiler for a command line: the class path for
@@ -111,10 +128,10 @@ pub fn type_command_line(line: &CommandLine, opts: &TyperOptions, sources: &mut 
         roots.extend(classes);
         warnings.extend(warning);
     }
-    if roots.is_empty() {
-        return Ok(Typed { program: TypedProgram::default(), warnings, verbose: Vec::new() });
+    if roots.is_empty() && line.frames.is_empty() {
+        return Ok(Typed { program: TypedProgram::default(), frames: Vec::new(), warnings, verbose: Vec::new() });
     }
-    match type_program(&cp, &roots, &opts, sources) {
+    match type_program_and_frames(&cp, &roots, line.frames, &opts, sources) {
         Ok(mut typed) => {
             warnings.append(&mut typed.warnings);
             Ok(Typed { warnings, ..typed })
@@ -177,14 +194,16 @@ impl<'a> Typer<'a> {
         }
     }
 
-    fn run(&mut self, roots: &[TypePath]) -> R<TypedProgram> {
+    fn run(&mut self, roots: &[TypePath], frames: &[FrameSource]) -> R<(TypedProgram, Vec<TypedFrame>)> {
         self.load_well_known()?;
         for root in roots {
             self.load_root(root)?;
         }
+        let frame_ids = frames.iter().map(|f| self.type_frame(f)).collect::<R<Vec<_>>>()?;
         self.run_pending()?;
         self.check_interfaces()?;
-        self.build_program()
+        let program = self.build_program()?;
+        Ok((program, self.typed_frames(frame_ids)))
     }
 
     /// MTASC needs these before anything else; without them there is no std at all.
@@ -294,22 +313,7 @@ impl<'a> Typer<'a> {
             self.scope_default_constructor(id);
         }
         for id in order {
-            let superclass = self.classes.get(id).superclass.map(|s| self.classes.path(s).clone());
-            let interfaces = self.classes.get(id).interfaces.iter().map(|&i| self.classes.path(i).clone()).collect();
-            let super_accessors = self.classes.get(id).superclass.map_or_else(Vec::new, |s| self.accessor_names(s));
-            let c = self.classes.get_mut(id);
-            classes.push(TypedClass {
-                file: c.file,
-                module: std::sync::Arc::clone(&c.module),
-                path: c.path.clone(),
-                superclass,
-                interfaces,
-                super_accessors,
-                bindings: std::mem::take(&mut c.bindings),
-                package_hidden: std::mem::take(&mut c.package_hidden),
-                renewed_locals: std::mem::take(&mut c.renewed_locals),
-                functions: std::mem::take(&mut c.functions),
-            });
+            classes.push(self.typed_class(id));
         }
         Ok(TypedProgram { classes, main_class })
     }
@@ -334,6 +338,26 @@ impl<'a> Typer<'a> {
     /// Whether locals may live in registers: SWF 6's DefineFunction has none.
     fn registers(&self) -> bool {
         self.opts.version > 6
+    }
+
+    /// What the code generator needs of class `id`, its bindings moved out.
+    fn typed_class(&mut self, id: ClassId) -> TypedClass {
+        let superclass = self.classes.get(id).superclass.map(|s| self.classes.path(s).clone());
+        let interfaces = self.classes.get(id).interfaces.iter().map(|&i| self.classes.path(i).clone()).collect();
+        let super_accessors = self.classes.get(id).superclass.map_or_else(Vec::new, |s| self.accessor_names(s));
+        let c = self.classes.get_mut(id);
+        TypedClass {
+            file: c.file,
+            module: std::sync::Arc::clone(&c.module),
+            path: c.path.clone(),
+            superclass,
+            interfaces,
+            super_accessors,
+            bindings: std::mem::take(&mut c.bindings),
+            package_hidden: std::mem::take(&mut c.package_hidden),
+            renewed_locals: std::mem::take(&mut c.renewed_locals),
+            functions: std::mem::take(&mut c.functions),
+        }
     }
 
     /// The names a class declares getters or setters for, each once, in declaration order.

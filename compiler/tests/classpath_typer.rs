@@ -109,7 +109,7 @@ fn command_line_with_files_packs_and_excludes() {
     let files = [format!("{}/src/Main.as", dir.path())];
     let packs = ["shapes".to_string(), "nothing".to_string()];
     let excludes = [format!("{}/exclude.txt", dir.path())];
-    let line = CommandLine { class_paths: &cps, files: &files, packs: &packs, exclude_files: &excludes };
+    let line = CommandLine { class_paths: &cps, files: &files, packs: &packs, exclude_files: &excludes, frames: &[] };
     let mut sources = SourceMap::default();
     let typed = type_command_line(&line, &opts(), &mut sources).unwrap();
     let names: Vec<String> = typed.program.classes.iter().map(|c| c.path.dotted()).collect();

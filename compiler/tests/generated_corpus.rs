@@ -838,7 +838,7 @@ fn the_generated_corpus_gives_the_same_bytes_with_one_thread_or_several_twice_in
     let swf_with = |threads: usize| {
         let generated = generate(&cp, &classes, threads);
         let header = as2c::swfgen::HeaderSpec { width: 100, height: 100, fps: 24.0, background: None };
-        let plan = as2c::swfgen::SwfPlan { classes: &generated.classes, main: generated.main.as_deref(), header: Some(&header), input: None, version: Some(8), frame: 1, keep: false };
+        let plan = as2c::swfgen::SwfPlan { classes: &generated.classes, main: generated.main.as_deref(), header: Some(&header), input: None, version: Some(8), frame: 1, keep: false, scripts: &[] };
         as2c::swfgen::build(&plan).unwrap()
     };
     let one = swf_with(1);

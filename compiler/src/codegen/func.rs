@@ -254,6 +254,24 @@ impl<'c, 'p> FnGen<'c, 'p> {
         Ok(FunctionCode { style, params, register_count, flags, body })
     }
 
+    /// A frame's actions (frame code, `-timeline`), as the Flash 8 IDE wrote them: its
+    /// function statements defined first, every `var` and function of the frame a variable
+    /// of the timeline (DefineLocal), no register kept between statements.
+    pub fn frame_actions(&mut self, frame: &Function) -> R {
+        let class: &'p crate::tast::TypedClass = self.ctx.class;
+        let Some(scope) = class.functions.get(&frame.pos) else {
+            return Err(Diagnostic::error(Phase::Type, frame.pos, "internal error: a frame the typer did not see"));
+        };
+        for local in &scope.locals {
+            self.locals.insert(local.name.clone(), Storage::Variable);
+        }
+        self.hoisted_functions(scope)?;
+        match &frame.body {
+            Some(body) => self.block(body),
+            None => Ok(()),
+        }
+    }
+
     /// Preloads, parameters and locals into registers (or variables, where the typer says).
     fn allocate(&mut self, function: &Function, scope: &FunctionScope) -> (Vec<(String, Option<NonZeroU8>)>, FunctionFlags) {
         if self.named_functions() {

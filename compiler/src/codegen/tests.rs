@@ -10,6 +10,7 @@ use crate::ast::*;
 
 mod block_exits;
 mod fixture;
+mod frames;
 mod names;
 mod super_accessors;
 mod vm;

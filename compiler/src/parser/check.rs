@@ -20,6 +20,11 @@ pub(super) fn check_module(module: &Module) -> PResult<()> {
     Ok(())
 }
 
+/// The same check of a frame's statements (`-timeline`).
+pub(super) fn check_frame(code: &FrameCode) -> PResult<()> {
+    walk_stmts(&mut StatementCheck, &code.stmts)
+}
+
 /// MTASC's `check_expr`: every statement, local function statements' included;
 /// expressions are not walked into, so neither are function expressions.
 struct StatementCheck;

@@ -36,6 +36,32 @@ impl Parser<'_> {
         })
     }
 
+    /// A frame's script: imports and statements in any order, to the end of the file.
+    pub(super) fn frame_code(&mut self, len: usize) -> PResult<FrameCode> {
+        let mut imports = Vec::new();
+        let mut stmts = Vec::new();
+        loop {
+            match self.peek() {
+                TokenKind::Eof => break,
+                TokenKind::Semicolon => {
+                    self.bump();
+                }
+                TokenKind::Sharp => self.skip_include()?,
+                TokenKind::Keyword(Keyword::Import) => imports.push(self.import()?),
+                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic) => {
+                    return Err(Diagnostic::error(
+                        Phase::Parse,
+                        self.pos(),
+                        "Classes may only be defined in external ActionScript 2.0 class scripts",
+                    ));
+                }
+                _ if self.starts_statement() => stmts.push(self.statement()?),
+                _ => return Err(self.unexpected()),
+            }
+        }
+        Ok(FrameCode { imports, stmts, pos: Pos::new(self.file, len, len), bad_escapes: std::mem::take(&mut self.bad_escapes) })
+    }
+
     /// `[Inspectable(...)]`-style metadata: MTASC skips every token up to the first `]`.
     fn skip_metadata(&mut self) -> PResult<()> {
         self.bump();

@@ -391,15 +391,20 @@ impl Parser<'_> {
         self.node(kind, pos)
     }
 
-    /// `function (a:T, b):R body` — MTASC has no named function expressions.
-    fn function_expr(&mut self) -> PResult<Expr> {
+    /// `function (a:T, b):R body` — MTASC has no named function expressions. In frame
+    /// code `function name(...)` starting a statement is a function statement (`stmt.rs`).
+    pub(super) fn function_expr(&mut self) -> PResult<Expr> {
         let start = self.bump();
+        let name = match self.peek() {
+            TokenKind::Ident(_) if self.frame => Some(self.expect_ident()?.0),
+            _ => None,
+        };
         self.expect(&TokenKind::ParenOpen)?;
         let (params, _) = self.params()?;
         let ret = self.type_option()?;
         let body = self.body_block()?;
         let pos = start.union(body.pos);
-        let func = Function { name: None, params, ret, body: Some(body), pos };
+        let func = Function { name, params, ret, body: Some(body), pos };
         Ok(self.node(ExprKind::Function(Box::new(func)), pos))
     }
 

@@ -53,6 +53,22 @@ pub fn parse_module_warning(file: FileId, text: &str) -> (Result<Module, Diagnos
     })
 }
 
+/// Parses a frame's script (`-timeline`, see `timeline.rs`): imports and statements, then
+/// MTASC's check of the statements. A class there is refused as the Flash 8 IDE refused it.
+pub fn parse_frame(file: FileId, text: &str) -> (Result<FrameCode, Diagnostic>, Vec<Diagnostic>) {
+    crate::stack::deep(move || {
+        let mut parser = Parser::new(file, text);
+        parser.frame = true;
+        let parsed = parser.frame_code(text.len());
+        let warnings = std::mem::take(&mut parser.warnings);
+        if let Some(error) = parser.lex_error.take() {
+            return (Err(error), warnings);
+        }
+        let checked = parsed.and_then(|code| check::check_frame(&code).map(|()| code));
+        (checked, warnings)
+    })
+}
+
 /// Nesting deeper than this is refused with a diagnostic rather than risking the stack
 /// (`stack::deep` holds this many levels of the largest frames).
 const MAX_DEPTH: u32 = 256;
@@ -69,6 +85,8 @@ struct Parser<'a> {
     depth: u32,
     bad_escapes: Vec<(Pos, u8)>,
     warnings: Vec<Diagnostic>,
+    /// Parsing frame code, where `function name(...) {...}` is a function statement.
+    frame: bool,
 }
 
 type PResult<T> = Result<T, Diagnostic>;
@@ -85,6 +103,7 @@ impl<'a> Parser<'a> {
             depth: 0,
             bad_escapes: Vec::new(),
             warnings: Vec::new(),
+            frame: false,
         };
         parser.advance();
         parser

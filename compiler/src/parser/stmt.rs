@@ -3,7 +3,7 @@
 use super::*;
 
 impl Parser<'_> {
-    fn starts_statement(&self) -> bool {
+    pub(super) fn starts_statement(&self) -> bool {
         use Keyword::*;
         match self.peek() {
             TokenKind::BraceOpen => true,
@@ -16,7 +16,7 @@ impl Parser<'_> {
         Stmt { kind, pos }
     }
 
-    fn statement(&mut self) -> PResult<Stmt> {
+    pub(super) fn statement(&mut self) -> PResult<Stmt> {
         self.enter()?;
         let stmt = self.statement_inner();
         self.leave();
@@ -76,6 +76,14 @@ impl Parser<'_> {
                 let body = self.statement()?;
                 let pos = start.union(body.pos);
                 Ok(self.stmt(StmtKind::With { object, body: Box::new(body) }, pos))
+            }
+            // Frame code: `function name(...) {...}` declares `name` (timeline.rs).
+            TokenKind::Keyword(Function) if self.frame => {
+                let Expr { id, kind, pos } = self.function_expr()?;
+                match kind {
+                    ExprKind::Function(f) if f.name.is_some() => Ok(self.stmt(StmtKind::Function(*f), pos)),
+                    kind => Ok(expression_statement(Expr { id, kind, pos }, pos)),
+                }
             }
             _ if self.starts_expr() => {
                 let e = self.expr()?;

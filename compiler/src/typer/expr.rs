@@ -118,7 +118,8 @@ impl<'a> Typer<'a> {
     /// MTASC's identifier lookup order: `with` objects, live locals, the class's own name,
     /// instance members, statics (inherited ones too), top-level functions, `_levelN`,
     /// then class names (imports included). Flash 8's leniency, a local whose block has
-    /// ended, comes only where MTASC would find nothing: before class names.
+    /// ended, comes only where MTASC would find nothing: before class names. Frame code
+    /// has no class around it, and a name found nowhere is looked up when the code runs.
     fn type_ident(&mut self, e: &Expr, name: &str, in_field: bool) -> R<Ty> {
         if let Some(t) = self.special_global(name)? {
             self.bind(e.id, Binding::Global(name.to_string()));
@@ -132,24 +133,10 @@ impl<'a> Typer<'a> {
             self.bind(e.id, Binding::Local(name.to_string()));
             return Ok(t);
         }
-        let scope_class = self.name_scope_class();
-        if name == self.classes.path(scope_class).name {
-            self.bind(e.id, Binding::Class(self.classes.path(scope_class).clone()));
-            return Ok(Ty::Static(scope_class));
-        }
-        if let Some(f) = self.classes.find_field(scope_class, name) {
-            let t = f.ty.clone();
-            if self.scope().in_static {
-                return Err(self.error(e.pos, format!("Cannot access member variable {name} in static function")));
+        if !self.in_frame_code() {
+            if let Some(t) = self.class_scope_ident(e, name)? {
+                return Ok(t);
             }
-            self.bind(e.id, Binding::Member(name.to_string()));
-            return Ok(t);
-        }
-        if let Some((owner, f)) = self.classes.find_static(scope_class, name) {
-            let t = f.ty.clone();
-            let class = self.classes.path(owner).clone();
-            self.bind(e.id, Binding::Static { class, name: name.to_string() });
-            return Ok(t);
         }
         if let Some((t, is_private)) = self.toplevel_lookup(name)? {
             let binding = match (name, is_private) {
@@ -172,6 +159,31 @@ impl<'a> Typer<'a> {
             return Ok(Ty::Package(vec![name.to_string()]));
         }
         self.resolve_package(e)
+    }
+
+    /// In class code: the class's own name, its instance members, its statics (inherited
+    /// ones too). Frame code has none of these (see `frame.rs`).
+    fn class_scope_ident(&mut self, e: &Expr, name: &str) -> R<Option<Ty>> {
+        let scope_class = self.name_scope_class();
+        if name == self.classes.path(scope_class).name {
+            self.bind(e.id, Binding::Class(self.classes.path(scope_class).clone()));
+            return Ok(Some(Ty::Static(scope_class)));
+        }
+        if let Some(f) = self.classes.find_field(scope_class, name) {
+            let t = f.ty.clone();
+            if self.scope().in_static {
+                return Err(self.error(e.pos, format!("Cannot access member variable {name} in static function")));
+            }
+            self.bind(e.id, Binding::Member(name.to_string()));
+            return Ok(Some(t));
+        }
+        if let Some((owner, f)) = self.classes.find_static(scope_class, name) {
+            let t = f.ty.clone();
+            let class = self.classes.path(owner).clone();
+            self.bind(e.id, Binding::Static { class, name: name.to_string() });
+            return Ok(Some(t));
+        }
+        Ok(None)
     }
 
     /// The class whose own name, members and statics an unqualified name may mean: the
@@ -234,6 +246,10 @@ impl<'a> Typer<'a> {
                     return self.finish_class_chain(&chain, k - candidate.offset, class);
                 }
             }
+        }
+        if self.in_frame_code() {
+            // Looked up by name when the frame runs, as the Flash 8 IDE wrote it.
+            return Ok(Ty::Dyn);
         }
         let last = names.last().map(String::as_str).unwrap_or("");
         if last.starts_with(|c: char| c.is_ascii_uppercase()) {

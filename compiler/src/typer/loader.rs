@@ -81,7 +81,7 @@ impl<'a> Typer<'a> {
         Ok(Some(id))
     }
 
-    fn define_class(&mut self, file: crate::error::FileId, module: Module) -> R<ClassId> {
+    pub(super) fn define_class(&mut self, file: crate::error::FileId, module: Module) -> R<ClassId> {
         let decl = &module.class;
         let mut imports = imports_of(&module);
         imports.paths.push(ImportPath {

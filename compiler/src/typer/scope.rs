@@ -39,6 +39,8 @@ pub(super) struct FnScope {
     pub withs: Vec<Ty>,
     /// What the code generator is told about the function (see `finish`).
     pub facts: Facts,
+    /// The frame itself in frame code (see `frame.rs`): its `var`s are the timeline's.
+    pub in_frame: bool,
 }
 
 impl FnScope {
@@ -52,6 +54,7 @@ impl FnScope {
             in_constructor,
             withs: Vec::new(),
             facts: Facts::default(),
+            in_frame: false,
         }
     }
 }
@@ -136,6 +139,9 @@ impl<'a> Typer<'a> {
     /// replaces an ended local of the same name (a new local, not the old one again).
     pub(super) fn define_local(&mut self, name: &str, ty: Ty, pos: Pos) -> R<bool> {
         self.scope_mut().facts.declare(name);
+        if self.in_frame_code() {
+            return self.define_function_wide(name, ty, pos).map(|()| false);
+        }
         let depth = self.scope().depth;
         let message = format!("Local variable redefinition : {name}");
         let (outer, current) = self.scopes.split_at(self.scopes.len() - 1);
@@ -161,6 +167,29 @@ impl<'a> Typer<'a> {
             self.scope_mut().locals[index].ty = fresh.ty;
         }
         Ok(false)
+    }
+
+    /// Frame code, as the Flash 8 IDE scoped it: a `var` (of the frame, a timeline
+    /// variable, or of a function) is one variable for the whole frame or function, however
+    /// often declared, and a function's own hides one of the same name around it. Two
+    /// declared types that differ are still MTASC's error.
+    fn define_function_wide(&mut self, name: &str, ty: Ty, pos: Pos) -> R<()> {
+        let Some(index) = self.scope().locals.iter().position(|l| l.name == name) else {
+            self.scope_mut().locals.push(Local { name: name.to_string(), ty, depth: 0, live: true });
+            return Ok(());
+        };
+        if types_conflict(&self.scope().locals[index].ty, &ty) {
+            return Err(self.error(pos, format!("Local variable redefinition : {name}")));
+        }
+        if ty != Ty::Dyn {
+            self.scope_mut().locals[index].ty = ty;
+        }
+        Ok(())
+    }
+
+    /// Typing frame code (`-timeline`), or a function in it.
+    pub(super) fn in_frame_code(&self) -> bool {
+        self.scopes.first().is_some_and(|s| s.in_frame)
     }
 
     /// The type of a live local of this or an enclosing function.

@@ -109,6 +109,7 @@ impl<'a> Typer<'a> {
             params.push(t);
         }
         if let Some(body) = &f.body {
+            self.hoist_functions(&body.stmts)?;
             self.type_block(body)?;
         }
         Ok(Ty::Function(params, Box::new(returns)))
@@ -121,7 +122,7 @@ impl<'a> Typer<'a> {
         result
     }
 
-    fn type_stmts(&mut self, stmts: &[Stmt]) -> R<()> {
+    pub(super) fn type_stmts(&mut self, stmts: &[Stmt]) -> R<()> {
         for s in stmts {
             self.type_stmt(s)?;
         }
@@ -134,7 +135,7 @@ impl<'a> Typer<'a> {
             StmtKind::Var(decls) => self.type_var_decls(decls, s.pos),
             StmtKind::Expr(e) | StmtKind::Throw(e) => self.type_val(e).map(|_| ()),
             StmtKind::Block(b) => self.type_block(b),
-            StmtKind::Function(f) => self.type_local_function(f, s.pos),
+            StmtKind::Function(f) => self.type_local_function(f),
             StmtKind::If { cond, then, otherwise } => {
                 self.type_condition(cond)?;
                 self.type_stmt(then)?;
@@ -241,14 +242,24 @@ impl<'a> Typer<'a> {
         Ok(())
     }
 
-    /// `function name(...) {...}` in a body: a local holding a function expression.
-    fn type_local_function(&mut self, f: &Function, pos: Pos) -> R<()> {
-        let signature = self.signature(f, f.pos)?;
-        if let Some(name) = &f.name {
-            self.define_local(name, signature, pos)?;
-        }
-        self.scope_mut().facts.hoisted.push(f.clone());
+    /// `function name(...) {...}` in a body (frame code's, see `timeline.rs`): a local
+    /// holding a function expression, declared where the body starts (`hoist_functions`).
+    fn type_local_function(&mut self, f: &Function) -> R<()> {
         self.type_function(f, f.pos, FunctionKind::Lambda).map(|_| ())
+    }
+
+    /// Declares the function statements of a body (not those of functions in it) before
+    /// its first statement, as the player defines them before the body runs, and records
+    /// them to be defined first.
+    pub(super) fn hoist_functions(&mut self, stmts: &[Stmt]) -> R<()> {
+        for f in crate::timeline::function_statements(stmts) {
+            let signature = self.signature(f, f.pos)?;
+            if let Some(name) = &f.name {
+                self.define_local(name, signature, f.pos)?;
+            }
+            self.scope_mut().facts.hoisted.push(f.clone());
+        }
+        Ok(())
     }
 
     fn type_for(

@@ -125,6 +125,19 @@ impl Vm {
         self.exec(code, &mut Vec::new(), &mut frame).map(|_| ())
     }
 
+    /// Runs a frame's actions as the player runs them, the timeline (returned) on the
+    /// scope chain: a `var` there, and a function statement, are its properties.
+    pub fn run_frame(&mut self, code: &[u8]) -> Result<usize, String> {
+        let timeline = self.alloc(Object::default());
+        let mut frame = Frame { registers: vec![V::Undefined; 4], scope: vec![timeline], this: V::Obj(timeline) };
+        self.exec(code, &mut Vec::new(), &mut frame).map(|_| timeline)
+    }
+
+    /// A property of an object, its own (not its prototypes').
+    pub fn own_property(&self, object: usize, name: &str) -> Option<V> {
+        self.heap[object].props.iter().find(|(k, _)| k == name).map(|(_, v)| v.clone())
+    }
+
     /// Calls `_global.<class>.<method>(args)`, leaving its result on the stack.
     pub fn call_static(&mut self, class: &str, method: &str, args: Vec<V>) -> Result<(), String> {
         let V::Obj(c) = self.get_prop(GLOBAL, class) else { return Err(format!("no class {class}")) };
