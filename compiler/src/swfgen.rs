@@ -648,6 +648,73 @@ mod tests {
         );
     }
 
+    /// The raw tags of a SWF, each as its bytes.
+    fn raw_tags(bytes: &[u8]) -> Vec<Vec<u8>> {
+        let buf = parse(bytes);
+        split_tags(&buf.data, buf.header.version()).unwrap().iter().map(|t| t.bytes.to_vec()).collect()
+    }
+
+    fn script(frame: u16, marker: u8) -> FrameScript {
+        // Push marker; Pop; End
+        FrameScript { frame, actions: vec![0x96, 0x02, 0x00, 0x07, marker, 0x17, 0x00] }
+    }
+
+    #[test]
+    fn timeline_scripts_replace_the_frames_actions_and_keep_every_other_tag_byte_for_byte() {
+        let input = stage_swf();
+        let scripts = [script(1, 0x41), script(2, 0x42)];
+        let classes = [class("__Packages.A", 1)];
+        let mut p = plan(&classes, None, Some(&input));
+        p.main = Some(&[0x00]);
+        p.scripts = &scripts;
+        let out = build(&p).unwrap();
+        assert_eq!(
+            tags_of(&out),
+            ["FileAttributes", "Bg(336699)", "Sprite(1)", "Sprite(20480)", "Export(__Packages.A)", "Init(20480,1)", "DoAction", "DoAction", "ShowFrame", "DoAction", "ShowFrame"]
+        );
+        let (before, after) = (raw_tags(&input), raw_tags(&out));
+        let do_action = |t: &Vec<u8>| tag_code_of(t) == Some(TagCode::DoAction);
+        let kept: Vec<&Vec<u8>> = before.iter().filter(|t| !do_action(t)).collect();
+        let added_by_the_class = |name: &str| name == "Sprite(20480)" || name.starts_with("Export(") || name.starts_with("Init(");
+        let written: Vec<&Vec<u8>> =
+            after.iter().zip(tags_of(&out)).filter(|(t, name)| !do_action(t) && !added_by_the_class(name)).map(|(t, _)| t).collect();
+        assert_eq!(kept, written, "every tag but the frame's actions, byte for byte, in order");
+        let actions: Vec<Vec<u8>> = after.iter().filter(|t| do_action(t)).map(|t| t[2..].to_vec()).collect();
+        assert_eq!(actions, [vec![0x00], scripts[0].actions.clone(), scripts[1].actions.clone()], "main call, then frame 1's script; frame 2's");
+        assert_eq!(parse(&out).header.num_frames(), 2);
+    }
+
+    #[test]
+    fn a_timeline_script_past_the_last_frame_is_refused() {
+        let input = stage_swf();
+        let scripts = [script(3, 0x41)];
+        let mut p = plan(&[], None, Some(&input));
+        p.scripts = &scripts;
+        assert_eq!(build(&p).unwrap_err().to_string(), "Frame 3 not found in SWF");
+    }
+
+    #[test]
+    fn a_new_swf_gets_as_many_frames_as_its_last_script() {
+        let header = HeaderSpec { width: 100, height: 100, fps: 24.0, background: None };
+        let scripts = [script(3, 0x43)];
+        let mut p = plan(&[], Some(&header), None);
+        p.scripts = &scripts;
+        let out = build(&p).unwrap();
+        assert_eq!(tags_of(&out), ["Bg(FFFFFF)", "ShowFrame", "ShowFrame", "DoAction", "ShowFrame"]);
+    }
+
+    #[test]
+    fn an_avm1_movie_of_swf_10_keeps_its_version() {
+        let mut input = stage_swf();
+        input[3] = 10; // the header's version byte; FileAttributes says AVM1
+        assert_eq!(effective_version(None, Some(&input)).unwrap(), 10);
+        let scripts = [script(1, 0x41)];
+        let mut p = plan(&[], None, Some(&input));
+        p.scripts = &scripts;
+        p.version = Some(effective_version(None, Some(&input)).unwrap());
+        assert_eq!(parse(&build(&p).unwrap()).header.version(), 10);
+    }
+
     #[test]
     fn frame_option_targets_a_later_frame_or_fails() {
         let input = stage_swf();

@@ -563,3 +563,74 @@ fn a_class_of_32k_of_actions_is_refused_like_mtasc() {
     assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
     assert!(out.exists());
 }
+
+const ENTRY: &str = "class Entry {\n    static function main(mc:MovieClip):Void {\n        trace(\"probe\");\n    }\n}\n";
+const FRAME: &str = "var segLength:Number = 30;\nfunction grow(n:Number):Number { return n * 2; }\ntrace(grow(segLength));\n";
+
+/// The page's command line: a stage, a class with main, the reader's frame code.
+#[test]
+fn timeline_code_goes_onto_a_stage_after_the_classes_and_the_main_call() {
+    let dir = TempDir::new("timeline");
+    dir.write("Entry.as", ENTRY);
+    let frame = dir.write("frame1.as", FRAME);
+    let stage = dir.join("stage.swf");
+    write_stage(&stage);
+    let out = dir.s("movie.swf");
+    let args = ["-swf", &stage.to_string_lossy(), "-out", &out, "-version", "8", "-cp", &dir.s(""), "-main", "Entry.as", "-timeline", &frame.to_string_lossy()];
+    let run = as2c(&args);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert_eq!(stderr(&run), "", "no warning");
+    let swf = parse(Path::new(&out));
+    assert_eq!(
+        swf.tags,
+        ["FileAttributes", "Background", "Shape", "Place", "Sprite", "Class(__Packages.Entry)", "Init", "DoAction", "DoAction", "ShowFrame", "ShowFrame"],
+        "the stage's own frame script replaced by the frame code, after the main call"
+    );
+    assert!(swf.strings.iter().any(|s| s == "MTASC_MAIN"), "the main call");
+    assert!(swf.strings.iter().any(|s| s == "segLength") && swf.strings.iter().any(|s| s == "grow"), "the frame code");
+    // Without -version the stage's own is kept.
+    let run = as2c(&["-swf", &stage.to_string_lossy(), "-out", &out, "-timeline", &frame.to_string_lossy()]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert_eq!(parse(Path::new(&out)).version, 8);
+}
+
+#[test]
+fn every_timeline_mistake_is_one_line_and_exit_1() {
+    let dir = TempDir::new("timeline-misuse");
+    let frame = dir.write("frame1.as", FRAME);
+    let class_file = dir.write("Entry.as", ENTRY);
+    let stage = dir.join("stage.swf");
+    write_stage(&stage);
+    let (stage, frame, class_file) = (stage.to_string_lossy().into_owned(), frame.to_string_lossy().into_owned(), class_file.to_string_lossy().into_owned());
+    let missing = dir.s("nowhere.as");
+    let cases: [(Vec<String>, String); 5] = [
+        (vec!["-timeline".into(), missing.clone()], format!("File not found {missing}")),
+        (vec!["-timeline".into(), format!("0:{frame}")], format!("Invalid frame 0 for -timeline 0:{frame} (frames count from 1)")),
+        (vec!["-timeline".into(), format!("3:{frame}")], "Frame 3 not found in SWF".into()),
+        (
+            vec!["-timeline".into(), class_file.clone()],
+            format!("{class_file}:1: characters 0-5 : parse error Classes may only be defined in external ActionScript 2.0 class scripts"),
+        ),
+        (vec!["-timeline".into(), frame.clone(), "-timeline".into(), format!("1:{frame}")], format!("Frame 1 is given twice: -timeline {frame} and {frame}")),
+    ];
+    for (extra, message) in cases {
+        let out = dir.s("out.swf");
+        let mut args: Vec<&str> = vec!["-swf", &stage, "-out", &out];
+        args.extend(extra.iter().map(String::as_str));
+        let run = as2c(&args);
+        assert_eq!(run.status.code(), Some(1), "{args:?}: {}", stderr(&run));
+        assert_eq!(stderr(&run), format!("{message}\n"), "{args:?}");
+        assert!(!dir.join("out.swf").exists(), "{args:?}: no SWF written");
+    }
+}
+
+#[test]
+fn timeline_code_errors_are_at_the_frame_files_lines() {
+    let dir = TempDir::new("timeline-error");
+    let frame = dir.write("frame1.as", "var a = 1;\n\nvar n:Number = \"a\";\n");
+    let out = dir.s("out.swf");
+    let run = as2c(&["-header", "100:100:24", "-out", &out, "-timeline", &frame.to_string_lossy()]);
+    assert_eq!(run.status.code(), Some(1));
+    assert_eq!(stderr(&run), format!("{}:3: characters 15-18 : type error String should be Number\n", frame.to_string_lossy()));
+    assert!(!dir.join("out.swf").exists());
+}
