@@ -41,7 +41,9 @@ fn programs() -> Vec<Program> {
         let root = path.file_name().unwrap().to_string_lossy().into_owned();
         out.push(Program { name: format!("as2/{root}"), text: fs::read_to_string(&path).unwrap(), root, others: Vec::new() });
     }
-    let mut dirs: Vec<PathBuf> = fs::read_dir(repo().join("tests/conformance")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
+    // The class programs (frame code alone, frameN.as, is compiled with -timeline: not here).
+    let mut dirs: Vec<PathBuf> =
+        fs::read_dir(repo().join("tests/conformance")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.join("Main.as").is_file()).collect();
     dirs.sort();
     for dir in dirs {
         let mut others = Vec::new();

@@ -1,7 +1,8 @@
 // The compiler's conformance suite, played in Ruffle at every SWF version as2c writes.
-// For each tests/conformance/<name>/ (Main.as + expected.txt) and each version V in 6, 7, 8:
-//   as2c -header 100:100:24 -main -version V \
-//     -cp tests/conformance/<name> -out <tmp>/<name>.swfV.swf Main.as
+// For each tests/conformance/<name>/ (Main.as and/or frame code frameN.as, + expected.txt) and
+// each version V in 6, 7, 8:
+//   as2c -header 100:100:24 -version V -cp tests/conformance/<name> \
+//     -out <tmp>/<name>.swfV.swf [-main Main.as] [-timeline N:tests/conformance/<name>/frameN.as ...]
 // then play it and compare its trace() lines with the expected lines, line for line.
 //
 // Expected lines for version V: expected.swfV.txt when the player behaves differently at
@@ -41,7 +42,7 @@ function listCases() {
   if (!fs.existsSync(SUITE)) return [];
   return fs
     .readdirSync(SUITE, { withFileTypes: true })
-    .filter((d) => d.isDirectory() && fs.existsSync(path.join(SUITE, d.name, "Main.as")))
+    .filter((d) => d.isDirectory() && ["Main.as", "frame1.as"].some((f) => fs.existsSync(path.join(SUITE, d.name, f))))
     .map((d) => d.name)
     .sort();
 }
@@ -71,10 +72,21 @@ function refusalFile(name, version) {
   return caseFile(name, "refused", version, { fallback: false });
 }
 
+// What a case compiles: Main.as with -main; frameN.as (frame code) with -timeline N:frameN.as.
+function sourceArgs(classPath) {
+  const dir = path.join(ROOT, classPath);
+  const args = fs.existsSync(path.join(dir, "Main.as")) ? ["-main", "Main.as"] : [];
+  for (const file of fs.readdirSync(dir).sort()) {
+    const frame = /^frame([1-9][0-9]*)\.as$/.exec(file);
+    if (frame) args.push("-timeline", `${frame[1]}:${path.join(classPath, file)}`);
+  }
+  return args;
+}
+
 // Runs as2c once; never throws, so one bad case doesn't stop the others compiling.
 function compile(name, version, outDir, classPath = path.join("tests/conformance", name)) {
   const out = path.join(outDir, `${name}.swf${version}.swf`);
-  const args = ["-header", "100:100:24", "-main", "-version", String(version), "-cp", classPath, "-out", out, "Main.as"];
+  const args = ["-header", "100:100:24", "-version", String(version), "-cp", classPath, "-out", out, ...sourceArgs(classPath)];
   const run = spawnSync(AS2C, args, { cwd: ROOT, encoding: "utf8", timeout: 60_000 });
   return { out, status: run.status, stderr: (run.stderr || "") + (run.error ? run.error.message : ""), wrote: fs.existsSync(out) };
 }
@@ -121,7 +133,7 @@ async function playCompiled(harness, name, version, compiled, wanted, where) {
 }
 
 async function playAndCompare(harness, name, version, compiled) {
-  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+  const where = `tests/conformance/${name} at -version ${version}`;
   const wanted = expectedLines(name, version);
   const got = await playCompiled(harness, name, version, compiled, wanted.length, where);
   expect(got, `trace output of ${where}`).toEqual(wanted);
@@ -129,7 +141,7 @@ async function playAndCompare(harness, name, version, compiled) {
 }
 
 function expectRefused(name, version, compiled, file) {
-  const where = `tests/conformance/${name}/Main.as at -version ${version}`;
+  const where = `tests/conformance/${name} at -version ${version}`;
   expect(compiled.status, `exit status of as2c on ${where}`).toBe(1);
   expect(splitLines(compiled.stderr), `as2c's message on ${where}`).toEqual(readLines(file));
   expect(compiled.wrote, `as2c wrote no SWF for ${where}`).toBe(false);
