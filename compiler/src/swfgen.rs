@@ -119,6 +119,9 @@ pub struct SwfPlan<'a> {
 pub enum SwfError {
     Corrupt(String),
     FrameNotFound(u16),
+    /// `-timeline` into a movie whose FileAttributes say ActionScript 3: its frames run no
+    /// AVM1 actions.
+    ActionScript3,
 }
 
 impl fmt::Display for SwfError {
@@ -126,6 +129,7 @@ impl fmt::Display for SwfError {
         match self {
             SwfError::Corrupt(why) => write!(f, "Input swf is corrupted ({why})"),
             SwfError::FrameNotFound(n) => write!(f, "Frame {n} not found in SWF"),
+            SwfError::ActionScript3 => write!(f, "Input swf is an ActionScript 3 movie: its frames run no AVM1 actions (-timeline)"),
         }
     }
 }
@@ -260,6 +264,9 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
     let mut frame = 1u16;
     let mut inserted = false;
     let mut i = 0;
+    if !plan.scripts.is_empty() && tags.first().is_some_and(is_actionscript3) {
+        return Err(SwfError::ActionScript3);
+    }
     if version >= 8 && tags.first().and_then(|t| t.code) != Some(TagCode::FileAttributes) {
         kept_tags.push(tag_bytes(&Tag::FileAttributes(FileAttributes::empty()), version));
     }
@@ -321,6 +328,12 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
         out.extend_from_slice(&bytes);
     }
     Ok(())
+}
+
+/// A FileAttributes tag whose ActionScript 3 flag is set.
+fn is_actionscript3(tag: &RawTag) -> bool {
+    tag.code == Some(TagCode::FileAttributes)
+        && tag.body.first().is_some_and(|&flags| FileAttributes::from_bits_truncate(flags.into()).contains(FileAttributes::IS_ACTION_SCRIPT_3))
 }
 
 /// The `-timeline` script of `frame`, if any.
@@ -701,6 +714,21 @@ mod tests {
         p.scripts = &scripts;
         let out = build(&p).unwrap();
         assert_eq!(tags_of(&out), ["Bg(FFFFFF)", "ShowFrame", "ShowFrame", "DoAction", "ShowFrame"]);
+    }
+
+    #[test]
+    fn a_timeline_script_into_an_actionscript_3_movie_is_refused() {
+        let mut input = stage_swf();
+        let mut buf = parse(&input).data;
+        let at = buf.windows(2).position(|w| w == [0x44, 0x11]).unwrap();
+        buf[at + 2] = FileAttributes::IS_ACTION_SCRIPT_3.bits() as u8;
+        let header = parse(&input).header.swf_header().clone();
+        input.clear();
+        swf::write::write_swf_raw_tags(&header, &buf, &mut input).unwrap();
+        let scripts = [script(1, 0x41)];
+        let mut p = plan(&[], None, Some(&input));
+        p.scripts = &scripts;
+        assert_eq!(build(&p).unwrap_err().to_string(), "Input swf is an ActionScript 3 movie: its frames run no AVM1 actions (-timeline)");
     }
 
     #[test]
