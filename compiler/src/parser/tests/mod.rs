@@ -4,6 +4,7 @@
 mod check;
 mod decl;
 mod expr;
+mod frame;
 mod stmt;
 
 use super::*;
