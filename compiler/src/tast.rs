@@ -7,12 +7,14 @@
 //! - Names: for each identifier or dotted name it resolved, a [`Binding`] keyed by the
 //!   node's [`NodeId`]. A `Field` node whose whole dotted path names a class
 //!   (`flash.geom.Point`) is bound to [`Binding::Class`] itself; a call MTASC compiles to
-//!   an action has its callee bound to [`Binding::Builtin`].
+//!   an action has its callee bound to [`Binding::Builtin`]; in frame code a name found
+//!   nowhere, to [`Binding::Runtime`].
 //! - Functions: for each function with a body, a [`FunctionScope`] keyed by the
 //!   function's position: its locals and where each is stored, whether it needs `this`,
 //!   `super` and `arguments`, and its local function statements.
 //! - The program: the classes in the order they are written (and their static
-//!   initialisers run), and the `-main` class.
+//!   initialisers run), and the `-main` class; and the `-timeline` frames ([`TypedFrame`]),
+//!   each frame's own scope a [`FunctionScope`] under the frame's position.
 //!
 //! Each decision has one home in the typer: names in `typer/expr.rs` (`type_ident`,
 //! `bind_builtin`), function scopes in `typer/scope.rs` (`Facts::finish`), the class
@@ -57,6 +59,10 @@ pub enum Binding {
     /// A public static of `TopLevel`, a property of `_global` (`setInterval`, `newline`,
     /// `NaN`, ...): compiled as `_global.name`.
     GlobalProperty(String),
+    /// Frame code (`-timeline`): a name that is no local, class or global, looked up by
+    /// name when the code runs, as the Flash 8 IDE compiled it (`_xmouse`, `seg0`, `stop`);
+    /// a local of the function declared further on, where it is one.
+    Runtime(String),
 }
 
 /// One class, ready for code generation.

@@ -249,6 +249,8 @@ impl<'a> Typer<'a> {
         }
         if self.in_frame_code() {
             // Looked up by name when the frame runs, as the Flash 8 IDE wrote it.
+            let (id, name, _) = &chain[0];
+            self.bind(*id, Binding::Runtime(name.clone()));
             return Ok(Ty::Dyn);
         }
         let last = names.last().map(String::as_str).unwrap_or("");

@@ -106,10 +106,10 @@ impl<'c, 'p> FnGen<'c, 'p> {
             },
             // `with` lookups and globals go through the scope chain by name (a built-in
             // is only ever called, see `special_call`).
-            Some(Binding::With(_) | Binding::Global(_) | Binding::Builtin(_)) => Target::Variable(name.to_string()),
-            // Frame code's names found nowhere: by name, unless a local of the function
-            // declared later (the player's `var` is function-wide).
-            None => self.local_target(name),
+            Some(Binding::With(_) | Binding::Global(_) | Binding::Builtin(_)) | None => Target::Variable(name.to_string()),
+            // By name, or a local of the function declared further on (the player's `var`
+            // is function-wide).
+            Some(Binding::Runtime(_)) => self.local_target(name),
         }
     }
 

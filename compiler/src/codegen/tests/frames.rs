@@ -194,3 +194,19 @@ fn frame_level_code_keeps_nothing_in_registers_and_functions_do_from_swf_7() {
     assert_eq!(lines[2], "function(x) v1", "SWF 6: DefineFunction, locals by name: {lines:#?}");
     assert!(lines.iter().all(|l| !l.contains(" r")), "SWF 6: no register: {lines:#?}");
 }
+
+#[test]
+fn the_typer_binds_names_found_nowhere_to_a_lookup_when_the_frame_runs() {
+    let mut cp = crate::classpath::ClassPath::empty();
+    cp.add_embedded_std(8);
+    let mut sources = SourceMap::default();
+    let frames = [FrameSource { frame: 1, path: "frame1.as".into(), text: "var n = 1;\nseg0._x = _xmouse + n;\ntrace(Math.PI);\n".into() }];
+    let typer_options = crate::typer::TyperOptions { version: 8, ..Default::default() };
+    let typed = crate::typer::type_program_and_frames(&cp, &[], &frames, &typer_options, &mut sources).map_err(|f| f.error.message).expect("types");
+    let mut bound: Vec<String> = typed.frames[0].names.bindings.values().map(|b| format!("{b:?}")).collect();
+    bound.sort();
+    assert_eq!(
+        bound,
+        ["Builtin(Trace)", "Class(TypePath { package: [], name: \"Math\" })", "Local(\"n\")", "Runtime(\"_xmouse\")", "Runtime(\"seg0\")", "Static { class: TypePath { package: [], name: \"Math\" }, name: \"PI\" }"]
+    );
+}
