@@ -13,6 +13,8 @@
 //     renderer: "canvas",             // Ruffle's preferredRenderer ("canvas" unless told)
 //     waitForProbe: true,             // false for SWFs without IkProbe
 //     timeoutMs: 15000,               // how long Ruffle may take to start it, and the probe to register
+//     config: {},                     // more of Ruffle's load options, over the ones below
+//                                     // (e.g. {playerVersion: 9}; the SWF regression runner's)
 //     onTrace: (line) => {},          // optional; set as soon as Ruffle allows, so
 //                                     // frame 1's traces are seen too
 //   });
@@ -207,7 +209,7 @@ export async function loadMovie(container, url, options = {}) {
 // loadMovie after checkSwf: Ruffle fetches the file and starts it.
 export async function startMovie(container, url, options = {}) {
   const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace,
-    timeoutMs = LOAD_TIMEOUT_MS } = options;
+    timeoutMs = LOAD_TIMEOUT_MS, config = {} } = options;
   const RufflePlayer = await loadRuffleScript();
   const player = RufflePlayer.newest().createPlayer();
   player.style.width = cssLength(width);
@@ -221,7 +223,7 @@ export async function startMovie(container, url, options = {}) {
     timeoutMs,
     `loadMovie: Ruffle did not start ${url} within ${timeoutMs} ms`,
   );
-  await startRuffle(() => player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer) }));
+  await startRuffle(() => player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer), ...config }));
   // Ruffle keeps a trace observer only once load() has resolved.
   if (onTrace) player.ruffle().traceObserver = (line) => onTrace(String(line));
   await metadataArrived;
