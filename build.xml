@@ -310,7 +310,7 @@
   <!-- The chapter's text and the model, the compiler's tests and the Ant targets' test each keep
        about a core busy or less, so they run at once; then the browser suite, which keeps both busy. -->
   <target name="test" depends="browser-settings,check-swf,chromium"
-          description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite (WORKERS=1: one browser)">
+          description="Runs every test: chapter text and model, Ant targets, compiler and stage builder, swf/ current, browser suite, SWF regression runner (WORKERS=1: one browser)">
     <delete dir="${test.logs}"/>
     <mkdir dir="${test.logs}"/>
     <echo message="Running side by side: the chapter's text and the model, the compiler's and the stage builder's tests, the Ant targets' test"/>
@@ -326,6 +326,18 @@
     <suite-part-verdict id="cargo"/>
     <suite-part-verdict id="ant"/>
     <suite-part name="The browser suite" executable="npx" args="playwright test"/>
+    <suite-part name="The SWF regression runner on the conformance programs and its own test folders" executable="node" args="--test tests/swf-test/"/>
+  </target>
+
+  <!-- Ruffle's regression-test folders under -Ddir (swftest/README.md); ./ch14 swf-test DIR... takes options too. -->
+  <target name="swf-test" depends="npm,chromium" description="Runs the Ruffle-format test folders under -Ddir=DIR in Chromium (./ch14 swf-test --help)">
+    <fail message="ant swf-test needs the folder to test: ant swf-test -Ddir=DIR" unless="dir"/>
+    <exec executable="node" failonerror="false" resultproperty="swf.test.rc">
+      <arg value="swftest/cli.js"/><arg file="${dir}"/>
+    </exec>
+    <fail message="swf-test: some tests failed or now pass (their lines are above)">
+      <condition><not><equals arg1="${swf.test.rc}" arg2="0"/></not></condition>
+    </fail>
   </target>
 
   <target name="play" depends="build,npm" description="Serves the teach-along page on 127.0.0.1 (port 8014; PORT=... to change)">

@@ -8,7 +8,7 @@ import os from "node:os";
 import path from "node:path";
 import zlib from "node:zlib";
 import { fileURLToPath } from "node:url";
-import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
+import { readCommandLine, wholeNumber } from "../server/command-line.js";
 import { discover } from "./discover.js";
 
 const ROOT = fileURLToPath(new URL("..", import.meta.url));
@@ -33,6 +33,7 @@ test.toml, output.txt, maybe input.json and NAME.expected.png) in Chromium, in R
   -g, --grep TEXT   only the tests whose name matches (Playwright's --grep)
   --shard I/N       the I-th of N parts (Playwright's --shard)
   --retries N       Playwright's retries
+  --results FILE    writes each test's outcome, first message and output as JSON
   WORKERS=N         browsers at once (default 2); PW_PORT=N the harness server's port
   --help            this text`;
 
@@ -55,6 +56,7 @@ function readArguments(argv) {
       grep: { type: "string", short: "g" },
       shard: { type: "string" },
       retries: { type: "string" },
+      results: { type: "string" },
       help: { type: "boolean", short: "h" },
     }, { allowPositionals: true });
   } catch (error) {
@@ -186,6 +188,7 @@ function main2(options) {
   const base = {
     dirs: options.dirs, record: Boolean(options.record), timeoutS: options.timeoutS,
     renderer: options.renderer ?? "canvas", reporter: options.reporter,
+    resultsFile: options.results ? path.resolve(options.results) : undefined,
   };
   const ownRuffle = path.join(ROOT, "node_modules/@ruffle-rs/ruffle");
   const first = options.ruffle ? path.resolve(options.ruffle) : null;

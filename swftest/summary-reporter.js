@@ -26,7 +26,8 @@ export default class SummaryReporter {
       : null;
     const kept = result.attachments.find((a) => a.name === "output")?.path;
     const output = kept && fs.existsSync(kept) ? fs.readFileSync(kept, "utf8") : null;
-    const message = result.errors.map((e) => e.message ?? String(e.value)).join("\n").split("\n")[0] || null;
+    const message = result.errors.map((e) => e.message ?? String(e.value)).join("\n")
+      .replace(/\u001b\[[0-9;]*m/g, "").split("\n")[0].replace(/^Error: /, "") || null;
     this.outcomes.set(test.title, { outcome, reason, output, message });
   }
 
@@ -47,9 +48,13 @@ export default class SummaryReporter {
       }
     }
     const lines = [];
+    // Each failure in one line: the test's name and what is wrong.
+    for (const [title, { outcome, message }] of this.outcomes) {
+      if (outcome.startsWith("failed") || outcome === "now passes") lines.push(`  ${outcome === "now passes" ? "NOW PASSES" : "FAILED"} ${title}: ${message ?? outcome}`);
+    }
     if (kinds.size) lines.push(`  failed: ${[...kinds].map(([k, n]) => `${n} ${k}`).join(", ")}`);
     for (const [reason, n] of [...reasons].sort((a, b) => b[1] - a[1])) lines.push(`  skipped ${n}: ${reason}`);
-    console.log(lines.join("\n"));
+    if (lines.length) console.log(lines.join("\n"));
     console.log(`swf-test: ${counts.passed} passed, ${counts.failed} failed, ${counts["known failure"]} known failures, ` +
       `${counts["now passes"]} now pass, ${counts.skipped} skipped`);
     if (this.settings.resultsFile) {
