@@ -1,6 +1,7 @@
 // The run's last line, `swf-test: N passed, N failed, N known failures, N now pass, N skipped`,
-// with the failures by kind and the skips by reason under it; and, when SWFTEST_SETTINGS names a
-// results file (--compare uses it), each test's outcome and output as JSON.
+// after one line per failure and the failures by kind and the skips by reason; and, when
+// SWFTEST_SETTINGS names a results file (--results, --compare), each test's outcome, first
+// message, duration and output as JSON.
 import fs from "node:fs";
 
 export default class SummaryReporter {
@@ -28,7 +29,7 @@ export default class SummaryReporter {
     const output = kept && fs.existsSync(kept) ? fs.readFileSync(kept, "utf8") : null;
     const message = result.errors.map((e) => e.message ?? String(e.value)).join("\n")
       .replace(/\u001b\[[0-9;]*m/g, "").split("\n")[0].replace(/^Error: /, "") || null;
-    this.outcomes.set(test.title, { outcome, reason, output, message });
+    this.outcomes.set(test.title, { outcome, reason, message, durationMs: result.duration, output });
   }
 
   onEnd() {

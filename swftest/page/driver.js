@@ -8,7 +8,8 @@
 //     -> { state: "capture", captures: [{name | tick, pixels}] }  a picture is due: compare, then run again
 //     -> { state: "running" }                                    budgetMs used up: run again
 //     -> { state: "done", output, ticks, quit, errors }
-import { loadMovie } from "/web/lib/movie.js";
+// startMovie, not loadMovie: the runner has read test.swf already, and a second fetch would only cost.
+import { startMovie } from "/web/lib/movie.js";
 
 const { clock, pointer } = window.harness;
 const stageElement = document.getElementById("stage");
@@ -92,7 +93,7 @@ async function open({ url, width, height, config, timeoutMs }) {
     // Relative URLs from the movie's own folder, as Ruffle's runner resolves them (a browser
     // plugin would resolve them from the page).
     const base = new URL(".", new URL(url, location.href)).href;
-    const movie = await loadMovie(stageElement, url, {
+    const movie = await startMovie(stageElement, url, {
       width: width ?? 550, height: height ?? 400, waitForProbe: false, timeoutMs, config: { base, ...config },
       onTrace: (line) => output.push(line),
     });
