@@ -21,7 +21,7 @@ const HARNESS_FILES = /^\/web\/(test-harness\.html|lib\/[\w-]+\.js|parameters\.j
 const DEFAULT_SCRIPT_TIMEOUT_S = 15;
 // How long the page runs ticks before it answers, so that a test's own deadline is kept from here.
 const RUN_BUDGET_MS = 500;
-const MIME = { ".swf": "application/x-shockwave-flash", ".xml": "text/xml", ".txt": "text/plain", ".png": "image/png", ".jpg": "image/jpeg", ".gif": "image/gif", ".mp3": "audio/mpeg", ".flv": "video/x-flv", ".json": "application/json" };
+const MIME = { ".wasm": "application/wasm", ".js": "text/javascript", ".swf": "application/x-shockwave-flash", ".xml": "text/xml", ".txt": "text/plain", ".png": "image/png", ".jpg": "image/jpeg", ".gif": "image/gif", ".mp3": "audio/mpeg", ".flv": "video/x-flv", ".json": "application/json" };
 
 // A failure that is one line (or a few, for a diff): no stack, nothing of this file.
 class TestFailure extends Error {
@@ -102,10 +102,8 @@ function unsupportedOption(options) {
     return "fonts, font_sorts or default_fonts: device fonts of the test's own are not given to the web player";
   }
   if (player.with_default_font) return "player_options.with_default_font: the web build has no default font (core's default_font feature is off)";
-  if (player.mode === "Debug" || player.mode === undefined) {
-    // Ruffle's runner plays as the debugger player (options/player.rs); the web player as the
-    // release one. Every test meets this, so it is said once in the README, not skipped.
-  }
+  // Ruffle's runner plays as the debugger player (options/player.rs), the web player as the release
+  // one: every test meets that, so it is said once in swftest/README.md, not a reason to skip.
   if (player.viewport_dimensions && player.viewport_dimensions.scale_factor !== 1) {
     return "player_options.viewport_dimensions.scale_factor other than 1: the harness page runs at one device pixel a pixel";
   }
