@@ -60,7 +60,7 @@ function readArguments(argv) {
       help: { type: "boolean", short: "h" },
     }, { allowPositionals: true });
   } catch (error) {
-    usageError(error.message.split("\n")[0]);
+    usageError(error.message.split("\n")[0].split(". To specify")[0]);
   }
   const { values, positionals } = parsed;
   if (values.help) {

@@ -81,3 +81,23 @@ test("bench/suite-cpu.js: a run count that is negative or blank is refused befor
     assert.equal(result.stderr.split("\n")[0], `bench/suite-cpu.js: --runs must be a whole number from 1 to 20, not "${value}"`);
   }
 });
+
+test("swftest/cli.js (./ch14 swf-test): --help prints the usage; each mistake is one line and where the usage is", () => {
+  const help = run("swftest/cli.js", ["--help"]);
+  assert.equal(help.status, 0, help.stderr);
+  assert.match(help.stdout, /^usage: \.\/ch14 swf-test \[options\] DIR\.\.\./);
+  for (const [args, line] of [
+    [[], "swf-test: no folder given: ./ch14 swf-test DIR..."],
+    [["--bogus", "."], "swf-test: Unknown option '--bogus'"],
+    [["/nowhere/at/all"], "swf-test: /nowhere/at/all is not a folder"],
+    [["--timeout", "0", "."], 'swf-test: --timeout must be a whole number of seconds from 1 to 3600, not "0"'],
+    [["--renderer", "opengl", "."], 'swf-test: --renderer must be one of canvas, webgl, wgpu-webgl, webgpu, not "opengl"'],
+    [["--ruffle", "/tmp", "."], "swf-test: --ruffle /tmp: no ruffle.js in that folder (an unpacked @ruffle-rs/ruffle has it in package/)"],
+    [["--record", "--compare", "node_modules/@ruffle-rs/ruffle", "."], "swf-test: --record and --compare do not go together: record with one Ruffle, then compare"],
+  ]) {
+    const result = run("swftest/cli.js", args);
+    assert.equal(result.status, 2, `swf-test ${args.join(" ")}`);
+    assertNoStackTrace(result.stderr, `swf-test ${args.join(" ")}`);
+    assert.equal(result.stderr, `${line}\n(./ch14 swf-test --help for the usage)\n`, `swf-test ${args.join(" ")}`);
+  }
+});
