@@ -29,7 +29,8 @@ test.toml, output.txt, maybe input.json and NAME.expected.png) in Chromium, in R
                     in DIR, and lists the tests whose outcome or output differs
   --timeout S       seconds a test may take (default 60)
   --renderer NAME   canvas (default), webgl, wgpu-webgl or webgpu
-  --reporter NAME   Playwright's reporter: list (default), line, dot, html, junit, json
+  --reporter NAME   Playwright's reporter: list (default), line, dot, html (into playwright-report/),
+                    junit (PLAYWRIGHT_JUNIT_OUTPUT_NAME=FILE to write it to a file), json
   -g, --grep TEXT   only the tests whose name matches (Playwright's --grep)
   --shard I/N       the I-th of N parts (Playwright's --shard)
   --retries N       Playwright's retries
@@ -137,7 +138,8 @@ function makeTestFolders(bareSwfs) {
 function runPlaywright(settings, args) {
   const cli = path.join(ROOT, "node_modules/@playwright/test/cli.js");
   const run = spawnSync(process.execPath, [cli, "test", "--config", path.join(ROOT, "swftest/playwright.config.js"), ...args], {
-    cwd: ROOT, stdio: "inherit", env: { ...process.env, SWFTEST_SETTINGS: JSON.stringify(settings) },
+    // The HTML report is written, not served at the end (which would wait for Ctrl-C).
+    cwd: ROOT, stdio: "inherit", env: { PW_TEST_HTML_REPORT_OPEN: "never", ...process.env, SWFTEST_SETTINGS: JSON.stringify(settings) },
   });
   return run.status ?? 1;
 }
