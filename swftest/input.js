@@ -136,13 +136,17 @@ export function readInput(text) {
           if (type === "KeyDown") {
             // The web player's keydown also types the key's character (or its text control): an
             // event of input.json that does the same right after it is that same keydown.
-            // A TextInput right after a key the web player's keydown types nothing for (Tab,
-            // Escape: a browser types no character for them) is not sent: the page could send it
+            // A TextInput right after a key the web player's keydown types no character for (Tab,
+            // Escape, Enter: a browser types none for them) is not sent: the page could send it
             // only as a keydown of another key.
             const extra = webExtra(web, held.ctrlKey);
             const following = events[i + 1];
             if (extra && following?.type === extra.type && (following.codepoint ?? following.code) === (extra.codepoint ?? extra.code)) i++;
-            else if (!extra && following?.type === "TextInput") i++;
+            else if (extra?.type === "TextInput" && following?.type === "TextInput") {
+              // Another character from the same key (a shifted one): the browser's key is that character.
+              web.key = following.codepoint;
+              i++;
+            } else if (extra?.type !== "TextInput" && following?.type === "TextInput") i++;
           }
           break;
         }

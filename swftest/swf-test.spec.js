@@ -47,6 +47,9 @@ const test = base.extend({
         await profile.route("**/*", (route) => serve(route, state));
         page.on("popup", (popup) => popup.close().catch(() => {}));
         state.running = false;
+        // Nepal's time zone, as Ruffle's runner has it (see page/driver.js).
+        const session = await profile.newCDPSession(page);
+        await session.send("Emulation.setTimezoneOverride", { timezoneId: "Asia/Kathmandu" });
         await page.goto("/web/test-harness.html");
         await page.addScriptTag({ type: "module", content: DRIVER });
         await page.waitForFunction(() => window.swfTest, null, { polling: 20 });
@@ -154,6 +157,13 @@ async function runTest(swfPage, entry, testInfo) {
   if (!fs.existsSync(swfFile)) fail("error", "no test.swf in the folder");
   const signature = fs.readFileSync(swfFile).subarray(0, 3).toString("latin1");
   if (!["FWS", "CWS", "ZWS"].includes(signature)) fail("error", `test.swf is not a SWF (it starts with ${JSON.stringify(signature)})`);
+
+  // Ruffle's runner answers the movie's sockets from socket.json (test.rs); the web player's go
+  // through a WebSocket proxy.
+  if (fs.existsSync(path.join(dir, "socket.json"))) {
+    note("swf-test", "skipped");
+    test.skip(true, "socket.json: the web player's sockets go to a WebSocket proxy, not to the test's socket.json");
+  }
 
   let input = { batches: [], unsupported: [] };
   const inputFile = path.join(dir, "input.json");

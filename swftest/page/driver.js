@@ -21,6 +21,23 @@ const TICK_MARGIN_MS = 1e-6;
 
 let test = null;
 
+// Ruffle's runner is built with core's `deterministic` feature (core/src/locale.rs): the date is
+// always 2001-02-03 04:05:06 in Nepal (UTC+5:45, no summer time). The page's time zone is set to
+// Nepal's by the spec; here the date the movie reads (chrono's Utc::now, which is `new Date()` in the
+// browser) is that moment. The runner's own waits keep the real time.
+const RealDate = Date;
+const realNow = RealDate.now;
+const MOCK_DATE_MS = RealDate.UTC(2001, 1, 2, 22, 20, 6);
+window.Date = class extends RealDate {
+  constructor(...args) {
+    if (args.length) super(...args);
+    else super(MOCK_DATE_MS);
+  }
+  static now() {
+    return MOCK_DATE_MS;
+  }
+};
+
 // Ruffle stops a script that runs longer than maxExecutionDuration by the clock the page gives it,
 // which the manual clock holds still for the whole tick: a script that never ends would never be
 // stopped. Once a tick has taken WATCHDOG_MS of real time, the time it takes goes on the clock (and
@@ -32,7 +49,7 @@ let tickStarted = null;
 let lost = 0;
 performance.now = () => {
   if (tickStarted !== null) {
-    const spent = Date.now() - tickStarted;
+    const spent = realNow() - tickStarted;
     if (spent > WATCHDOG_MS) lost = Math.max(lost, spent);
   }
   return manualNow() + lost;
@@ -64,7 +81,7 @@ async function settleLoads(deadline) {
   // Ruffle starts a load from a future of its own, a few microtasks after the tick.
   for (let i = 0; i < 4; i++) await null;
   if (!fetching) return;
-  while (fetching && Date.now() < deadline) await nextTask();
+  while (fetching && realNow() < deadline) await nextTask();
   // Ruffle takes the answer in futures of its own: a few tasks more.
   for (let i = 0; i < 4; i++) await nextTask();
 }
@@ -257,10 +274,10 @@ function capture() {
 
 async function run({ ticks, tickMs, batches, captureTicks, budgetMs }) {
   // Real time (performance.now is the manual clock's).
-  const began = Date.now();
+  const began = realNow();
   const captures = [];
   while (test.tick < ticks && !test.quit) {
-    tickStarted = Date.now();
+    tickStarted = realNow();
     clock.advance(tickMs + TICK_MARGIN_MS);
     tickStarted = null;
     test.tick += 1;
@@ -281,7 +298,7 @@ async function run({ ticks, tickMs, batches, captureTicks, budgetMs }) {
     // ... then the picture for this tick number.
     if (captureTicks.includes(test.tick)) captures.push({ tick: test.tick, picture: capture() });
     if (captures.length) return { state: "capture", captures, tick: test.tick };
-    if (Date.now() - began > budgetMs) return { state: "running", tick: test.tick };
+    if (realNow() - began > budgetMs) return { state: "running", tick: test.tick };
   }
   return { state: "done", output: test.output.slice(), ticks: test.tick, quit: test.quit, picture: null };
 }
