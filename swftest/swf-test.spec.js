@@ -73,7 +73,12 @@ const test = base.extend({
 
 function serve(route, state) {
   const url = new URL(route.request().url());
-  const pathname = decodeURIComponent(url.pathname);
+  let pathname;
+  try {
+    pathname = decodeURIComponent(url.pathname);
+  } catch {
+    return route.fulfill({ status: 400, contentType: "text/plain", body: "not a path" });
+  }
   if (ruffleDir && pathname.startsWith(RUFFLE_PATH)) return serveFile(route, ruffleDir, pathname.slice(RUFFLE_PATH.length));
   if (pathname.startsWith(RUFFLE_PATH) || (!state.running && HARNESS_FILES.test(pathname))) return route.continue();
   const prefix = `/swf-test/${state.token}/`;

@@ -14,8 +14,9 @@ import { build, OUT } from "./build.js";
 const ROOT = fileURLToPath(new URL("../..", import.meta.url));
 // tests/ant/targets.test.js runs `ant test` in a clone with Playwright stood in for: no browser there.
 const skip = process.env.CH14_INSIDE_ANT_TEST ? "the clone's own ant test, where the browser parts are stood in for" : false;
-// The never-ending fixture takes the whole of it.
-const TIMEOUT_S = 10;
+// The never-ending fixture takes the whole of it; the hanging one (a 3 s watchdog, then the
+// player's 1 s script timeout) must finish within it.
+const TIMEOUT_S = 6;
 
 // What each fixture must come to, and a piece of the first line the runner says of it.
 const FIXTURES = {
