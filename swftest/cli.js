@@ -206,7 +206,9 @@ function main2(options) {
   for (const [i, ruffleDir] of [first, second].entries()) {
     const resultsFile = path.join(tmp, `run${i}.json`);
     console.log(`swf-test: run ${i + 1} of 2, with ${labels[i]}`);
-    runPlaywright({ ...base, ruffleDir, resultsFile }, playwrightArgs(options));
+    // Each run's results in a folder of its own: Playwright empties its output folder as it starts.
+    const outputDir = path.join(ROOT, "build/swf-test-results", `compare-${i + 1}`);
+    runPlaywright({ ...base, ruffleDir, resultsFile, outputDir }, playwrightArgs(options));
     results.push(fs.existsSync(resultsFile) ? JSON.parse(fs.readFileSync(resultsFile, "utf8")) : {});
   }
   fs.rmSync(tmp, { recursive: true, force: true });
