@@ -16,6 +16,8 @@ export default defineConfig({
   // The test's own deadline (--timeout) is kept by the spec; this bounds a page that stops answering.
   timeout: ((settings.timeoutS ?? 60) + 60) * 1000,
   reporter: [[settings.reporter ?? "list"], ["./summary-reporter.js"]],
+  // Chromium at the suite's settings, without the suite's emulated devices.
+  projects: [{ name: "chromium", use: { browserName: "chromium" } }],
   webServer: { ...suite.webServer, cwd: ROOT },
   outputDir: settings.outputDir ?? "../build/swf-test-results",
 });
