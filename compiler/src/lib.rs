@@ -63,13 +63,33 @@ impl CompileError {
     }
 }
 
+/// What a successful compile built and no longer needs (syntax and typed trees, sources,
+/// actions, the SWF's bytes). Dropping it frees them; a process that ends right after its
+/// compile can skip that with `std::mem::forget` (5 % of a one-class compile's
+/// instructions, the std's trees most of it).
+#[derive(Default)]
+pub struct Built(Vec<Box<dyn std::any::Any + Send>>);
+
+impl Built {
+    fn keep(&mut self, part: impl std::any::Any + Send) {
+        self.0.push(Box::new(part));
+    }
+}
+
 /// Runs the whole pipeline: class path, typer (which parses), code generator, SWF writer.
 /// The output file is written only when everything succeeded.
 pub fn compile(opts: &Options) -> Result<CompileOutput, CompileError> {
-    stack::deep(|| compile_here(opts))
+    compile_keeping(opts).0
 }
 
-fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
+/// [`compile`], handing back what it built instead of freeing it.
+pub fn compile_keeping(opts: &Options) -> (Result<CompileOutput, CompileError>, Built) {
+    let mut built = Built::default();
+    let result = stack::deep(|| compile_here(opts, &mut built));
+    (result, built)
+}
+
+fn compile_here(opts: &Options, built: &mut Built) -> Result<CompileOutput, CompileError> {
     let started = Instant::now();
     let style = if opts.msvc { PosStyle::Msvc } else { PosStyle::Java };
     let output_path = opts.output_path().cloned();
@@ -88,6 +108,7 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
     }
     let (program, typed_frames, warnings) = match checked {
         Ok(typed) => {
+            built.keep(typed.class_table);
             verbose.extend(typed.verbose);
             (typed.program, typed.frames, typed.warnings.iter().map(render).collect::<Vec<_>>())
         }
@@ -118,10 +139,16 @@ fn compile_here(opts: &Options) -> Result<CompileOutput, CompileError> {
         let bytes = swfgen::build(&plan).map_err(|e| output.failed(e.to_string()))?;
         swfgen::write_atomically(&path, &bytes).map_err(|e| output.failed(format!("Cannot write {}: {e}", path.display())))?;
         output.written = Some(path);
+        built.keep(generated);
+        built.keep(scripts);
+        built.keep(bytes);
     }
     if opts.verbose {
         output.verbose.push(format!("Time spent : {}", started.elapsed().as_secs_f64()));
     }
+    built.keep(program);
+    built.keep(typed_frames);
+    built.keep(sources);
     Ok(output)
 }
 

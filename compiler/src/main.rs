@@ -42,7 +42,10 @@ fn main() -> ExitCode {
 }
 
 fn run(options: &Options) -> ExitCode {
-    match as2c::compile(options) {
+    let (result, built) = as2c::compile_keeping(options);
+    // The process ends now: its memory goes back whole, without freeing each tree.
+    std::mem::forget(built);
+    match result {
         Ok(output) => {
             for warning in &output.warnings {
                 eprintln!("{warning}");

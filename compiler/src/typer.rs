@@ -60,6 +60,9 @@ pub struct Typed {
     pub warnings: Vec<Diagnostic>,
     /// `-v`: MTASC's `Parsed <file>` and `Typing <class>.<method>` lines, in order.
     pub verbose: Vec<String>,
+    /// The class table the typer built (the std's syntax trees among it), handed on so
+    /// that its owner decides when to free it (see [`crate::Built`]).
+    pub(crate) class_table: Box<dyn std::any::Any + Send>,
 }
 
 /// The first error, and the warnings met before it.
@@ -94,7 +97,13 @@ pub fn type_program_and_frames(
 ) -> Result<Typed, Failure> {
     let mut typer = Typer::new(cp, opts, sources);
     match typer.run(roots, frames) {
-        Ok((program, frames)) => Ok(Typed { program, frames, warnings: typer.warnings, verbose: typer.verbose }),
+        Ok((program, frames)) => Ok(Typed {
+            program,
+            frames,
+            warnings: typer.warnings,
+            verbose: typer.verbose,
+            class_table: Box::new(typer.classes),
+        }),
         Err(error) => Err(Failure { error, warnings: typer.warnings, verbose: typer.verbose }),
     }
 }
@@ -129,7 +138,13 @@ pub fn type_command_line(line: &CommandLine, opts: &TyperOptions, sources: &mut 
         warnings.extend(warning);
     }
     if roots.is_empty() && line.frames.is_empty() {
-        return Ok(Typed { program: TypedProgram::default(), frames: Vec::new(), warnings, verbose: Vec::new() });
+        return Ok(Typed {
+            program: TypedProgram::default(),
+            frames: Vec::new(),
+            warnings,
+            verbose: Vec::new(),
+            class_table: Box::new(()),
+        });
     }
     match type_program_and_frames(&cp, &roots, line.frames, &opts, sources) {
         Ok(mut typed) => {
