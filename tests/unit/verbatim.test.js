@@ -8,37 +8,14 @@
 // unless it is one of the intermediate steps or illustrations named below.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { existsSync, readFileSync, readdirSync } from "node:fs";
+import { readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
-
-const root = new URL("../..", import.meta.url).pathname;
-// The chapter's text is not part of the repository; it sits beside it (../shared/book/),
-// or wherever CH14_BOOK says. Without it these tests are skipped, saying why, except
-// under CI, where the text is always laid beside the clone and its absence is a failure.
-const bookPath = process.env.CH14_BOOK || join(root, "..", "shared", "book", "chapter14-inverse-kinematics.txt");
-const skip = !existsSync(bookPath) && !process.env.CI
-  ? `the chapter's text is not at ${bookPath} (set CH14_BOOK to its path)`
-  : false;
+import { rawListings, regionInBook, root, skip } from "./book-text.js";
 
 const normalize = (lines) => lines.map((l) => l.trim()).filter((l) => l !== "");
 
 function bookListings() {
-  const text = readFileSync(bookPath, "utf8");
-  const listings = [];
-  let current = null;
-  for (const line of text.split("\n")) {
-    if (line.trim().startsWith("```")) {
-      if (current) {
-        listings.push(normalize(current));
-        current = null;
-      } else {
-        current = [];
-      }
-    } else if (current) {
-      current.push(line);
-    }
-  }
-  return listings.filter((l) => l.length > 0);
+  return rawListings().map(normalize);
 }
 
 function bookRegions() {
@@ -58,35 +35,6 @@ function bookRegions() {
     assert.equal(start, -1, `${file}: "book: begin" without "book: end"`);
   }
   return regions;
-}
-
-// Does `region` read as listings[b] from line k onward, continuing into the next
-// listings across page breaks?
-function matchesFrom(region, listings, b, k) {
-  let r = 0;
-  while (r < region.length) {
-    if (b >= listings.length) return false;
-    const listing = listings[b];
-    if (k < listing.length && listing[k] === region[r]) {
-      r++;
-      k++;
-    } else if (k === listing.length - 1 && listing[k] === "}") {
-      k++; // the closing brace a page break repeats, end of the first part
-    } else if (k >= listing.length) {
-      b++;
-      k = 0;
-      if (b < listings.length && listings[b][0] === "}" && region[r] !== "}") k = 1;
-    } else {
-      return false;
-    }
-  }
-  return true;
-}
-
-function regionInBook(region, listings) {
-  for (let b = 0; b < listings.length; b++)
-    for (let k = 0; k < listings[b].length; k++) if (matchesFrom(region, listings, b, k)) return true;
-  return false;
 }
 
 const containsRun = (hay, needle) => {
