@@ -25,9 +25,12 @@
 //   "/", "/index.html", "/web" and "/web/" redirect to the index, /web/index.html; a 404 names it.
 // - GET /test-movie: {"testMovie": true}, so a page knows it can compile (a plain static server of
 //   the same files answers 404 there).
-// - POST /test-movie/<example name> with the class's text as the body: compiled by server/compile.js;
-//   only from the page's own Origin (403), at most 256 KiB (413). The request names an example,
-//   never a file: the server chooses every path. The answer is JSON:
+// - POST /test-movie/<example name> with the class's text as the body, /test-movie/<example>/frame
+//   with its Frame 1 (frame code, compiled onto the example's stage), /test-movie/new-movie/<stage>
+//   with the New movie's frame code (onto the blank document with one of web/new-movie.js's stages):
+//   compiled by server/compile.js; only from the page's own Origin (403), at most 256 KiB (413).
+//   The request names an example or a stage, never a file or a path: the server chooses every
+//   path. The answer is JSON:
 //     200 {ok: true, swf: <base64>, size, compileMs, messages: [warning lines]}
 //     200 {ok: false, messages: [as2c's lines, as MTASC prints them], compileMs}   (the request was
 //         served; the class did not compile)
@@ -48,11 +51,12 @@ import path from "node:path";
 import { fileURLToPath } from "node:url";
 import sirv from "sirv";
 import { findExample } from "../web/examples.js";
+import { NEW_MOVIE, findStageChoice, stageFileOf } from "../web/new-movie.js";
 import { PAGE_PACKAGES } from "./vendor.js";
 import { findTools } from "./cargo-tools.js";
 import { readCommandLine, wholeNumber } from "./command-line.js";
 import { createBundler, servesBundle } from "./bundle.js";
-import { BusyError, DEFAULT_TIMEOUT_MS, compileExample, createCompileQueue } from "./compile.js";
+import { BusyError, DEFAULT_TIMEOUT_MS, createCompileQueue, createCompiler } from "./compile.js";
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const LOOPBACK_HOSTS = ["127.0.0.1", "localhost", "[::1]"];
@@ -116,8 +120,34 @@ function readBody(req, limit) {
   });
 }
 
+const REQUEST_FORMS = "a Test Movie request names an example (POST /test-movie/ch14_07, its Frame 1: /test-movie/ch14_07/frame) " +
+  "or a New movie stage (/test-movie/new-movie/empty), never a file or a path";
+
+// What a request's path asks for: { kind, example, stage? } or { status, error }.
+function jobOf(rest, search) {
+  const parts = rest.split("/");
+  if (search || parts.length > 2 || !parts.every((part) => /^[\w-]+$/.test(part))) return { status: 400, error: REQUEST_FORMS };
+  const [name, view] = parts;
+  if (name === "new-movie") {
+    const stage = view === undefined ? null : findStageChoice(view);
+    if (!stage) return { status: 404, error: `no New movie stage named ${JSON.stringify(view ?? "")}` };
+    return { kind: "frame", example: { name: NEW_MOVIE.name }, stage };
+  }
+  const example = findExample(name);
+  if (!example) return { status: 404, error: `no example named ${JSON.stringify(name)}` };
+  if (view !== undefined && view !== "frame") return { status: 404, error: `${name} has its class (/test-movie/${name}) and its Frame 1 (/test-movie/${name}/frame), no ${JSON.stringify(view)}` };
+  return { kind: view === "frame" ? "frame" : "class", example };
+}
+
+// The New movie's stage file for a stage choice (web/new-movie.js).
+async function stageTextOf(root, stage) {
+  const read = (name) => fs.promises.readFile(path.join(root, "fla_equivalents", `${name}.toml`), "utf8");
+  return stageFileOf(await read(NEW_MOVIE.name), stage.from ? await read(stage.from) : null);
+}
+
 function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, waiting = 4, tempRoot, tools }) {
   const queue = createCompileQueue({ running, waiting });
+  let compiler = null;
   let toolsFound = null;
   const locateTools = () => {
     toolsFound ??= tools ? Promise.resolve(tools) : findTools(root);
@@ -141,14 +171,9 @@ function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, wa
       refuse(res, 403, `Test Movie answers only the page's own origin (http://${req.headers.host}), not ${origin ?? "a request without Origin"}`);
       return;
     }
-    const name = decodeURIComponent(pathname.slice(TEST_MOVIE.length + 1));
-    if (search || !/^[\w-]+$/.test(name)) {
-      refuse(res, 400, "a Test Movie request names an example (POST /test-movie/ch14_07), never a file or a path");
-      return;
-    }
-    const example = findExample(name);
-    if (!example) {
-      refuse(res, 404, `no example named ${JSON.stringify(name)}`);
+    const job = jobOf(pathname.slice(TEST_MOVIE.length + 1), search);
+    if (job.error) {
+      refuse(res, job.status, job.error);
       return;
     }
     const declared = Number(req.headers["content-length"]);
@@ -175,10 +200,11 @@ function createTestMovie({ root, timeoutMs = DEFAULT_TIMEOUT_MS, running = 2, wa
       refuse(res, 503, `Test Movie cannot compile: ${error.message}`);
       return;
     }
+    compiler ??= createCompiler({ tools: toolPaths, repoRoot: root, timeoutMs, tempRoot });
     let result;
     try {
-      result = await queue.schedule(() =>
-        compileExample({ example, source, tools: toolPaths, repoRoot: root, timeoutMs, tempRoot }));
+      result = await queue.schedule(async () =>
+        compiler({ ...job, source, stageText: job.stage ? await stageTextOf(root, job.stage) : undefined }));
     } catch (error) {
       if (error instanceof BusyError) refuse(res, 503, `the compiler is busy (${error.message}); try again`, { "Retry-After": "1" });
       else refuse(res, 500, `Test Movie failed: ${error.message}`);

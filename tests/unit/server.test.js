@@ -39,7 +39,8 @@ function fakeTool(name, body) {
   return file;
 }
 
-const noopStage = fakeTool("fla2swf-ok", "exit 0");
+// Writes a stage where -o says, and nothing else.
+const noopStage = fakeTool("fla2swf-ok", `while [ "$#" -gt 0 ]; do [ "$1" = "-o" ] && printf 'FWS stage' > "$2"; shift; done`);
 // Logs its start and end (in ns), then writes a SWF where -out says.
 const logFile = join(scratch, "runs.log");
 const slowCompiler = fakeTool("as2c-slow", `
@@ -314,6 +315,35 @@ test("a request naming a path or file is refused; the server picks every name", 
   const unknown = await testMovie(server, "ch14_99", BOOK_CH14_07);
   assert.equal(unknown.status, 404);
   assert.match(unknown.json.error, /no example named "ch14_99"/);
+  assert.deepEqual(leftInTemp(), []);
+});
+
+test("Frame 1 and the New movie are asked for by name too; a view or stage nobody has is 404", async () => {
+  const server = await serve({ tools: { fla2swf: noopStage, as2c: slowCompiler } });
+  for (const name of ["ch14_07/frame", "new-movie/empty", "new-movie/arm-and-ball"]) {
+    const res = await testMovie(server, name, "trace(1);");
+    assert.equal(res.status, 200, `${name}: ${res.text}`);
+  }
+  for (const [name, error] of [["ch14_07/class", /ch14_07 has its class .* and its Frame 1 .*, no "class"/],
+    ["new-movie/stage9", /no New movie stage named "stage9"/], ["new-movie", /no New movie stage named ""/],
+    ["ch14_07/frame/x", /never a file or a path/]]) {
+    const res = await testMovie(server, name, "trace(1);");
+    assert.ok([400, 404].includes(res.status), `${name}: got ${res.status}`);
+    assert.match(res.json.error, error);
+  }
+  assert.deepEqual(leftInTemp(), []);
+});
+
+test("each stage is built once, and again only when its stage file changes", async () => {
+  const stageLog = join(scratch, "stages.log");
+  const countingStage = fakeTool("fla2swf-counting", `echo "$1" >> "${stageLog}"
+while [ "$#" -gt 0 ]; do [ "$1" = "-o" ] && printf 'FWS stage' > "$2"; shift; done`);
+  const server = await serve({ tools: { fla2swf: countingStage, as2c: slowCompiler } });
+  await Promise.all([testMovie(server, "ch14_07", BOOK_CH14_07), testMovie(server, "ch14_07/frame", "trace(1);")]);
+  await testMovie(server, "ch14_07", BOOK_CH14_07);
+  await testMovie(server, "new-movie/empty", "trace(1);");
+  await testMovie(server, "new-movie/two-reaching", "trace(1);");
+  assert.deepEqual(readFileSync(stageLog, "utf8").trim().split("\n"), ["ch14_07.toml", "new_movie.toml", "new_movie.toml"]);
   assert.deepEqual(leftInTemp(), []);
 });
 

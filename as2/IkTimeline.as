@@ -1,0 +1,19 @@
+/**
+ * The probe's entry for frame code. Test Movie of a Frame 1 view (and the
+ * frame checks of tests/browser/) compile the frame's text with
+ *
+ *   as2c -swf stage.swf -out movie.swf -version 8 -cp as2 -main IkTimeline.as -timeline frame1.as
+ *
+ * With -main, the classes and IkTimeline.main(this) run before frame 1's own
+ * actions, so the probe is watching when the book's code starts, as it is
+ * when a class's main calls IkProbe.watch(mc). The probe counts frames with a
+ * clip of its own (IkProbe.startFrameCounter), so the onEnterFrame the frame
+ * code gives the timeline stays the frame code's.
+ */
+class IkTimeline
+{
+    static function main(mc:MovieClip):Void
+    {
+        IkProbe.watch(mc);
+    }
+}
