@@ -48,11 +48,16 @@
  *    handed over costs the player a few microseconds, so a page that looks
  *    more often than the movie plays asks this first and takes a snapshot
  *    only when a frame has passed.
+ *
+ * 6. Registers "ikProbeValues", which takes an Array of names and returns
+ *    the timeline's value of each as a Number (NaN for one it does not have):
+ *    the page's Parameters form shows what the playing movie uses.
  */
 class IkProbe
 {
     static var CALLBACK_NAME:String = "ikProbe";
     static var FRAME_CALLBACK_NAME:String = "ikProbeFrame";
+    static var VALUES_CALLBACK_NAME:String = "ikProbeValues";
     static var CLOCK_DEPTH:Number = 1048000;
 
     static var timeline:MovieClip;
@@ -66,6 +71,7 @@ class IkProbe
         startFrameCounter(mc);
         flash.external.ExternalInterface.addCallback(CALLBACK_NAME, null, IkProbe.snapshot);
         flash.external.ExternalInterface.addCallback(FRAME_CALLBACK_NAME, null, IkProbe.frameNumber);
+        flash.external.ExternalInterface.addCallback(VALUES_CALLBACK_NAME, null, IkProbe.values);
     }
 
     // The book's variables a FlashVar may set, with the kinds and bounds of the
@@ -197,6 +203,17 @@ class IkProbe
     static function frameNumber():Number
     {
         return IkProbe.frame;
+    }
+
+    static function values(names:Array):Array
+    {
+        var mc:MovieClip = IkProbe.timeline;
+        var found:Array = new Array();
+        for (var i:Number = 0; i < names.length; i++)
+        {
+            found.push(Number(mc[names[i]]));
+        }
+        return found;
     }
 
     static function snapshot():Array

@@ -18,10 +18,9 @@ import { createHash } from "node:crypto";
 import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
+import { FRAME_FILE } from "../web/frame-code.js";
 
 export const DEFAULT_TIMEOUT_MS = 10_000;
-// The name frame code has in as2c's messages and in the page's editor.
-export const FRAME_FILE = "frame1.as";
 const PROBE_CLASS = "IkProbe";
 const TIMELINE_ENTRY = "IkTimeline";
 // Stages kept in memory: the fifteen examples' and the New movie's few, with room to spare.

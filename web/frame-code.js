@@ -16,6 +16,8 @@
 
 import { classifyLines, markerOf } from "./app/book-lines.js";
 
+// The name frame code has in as2c's messages, the editor's markers and the server's folder.
+export const FRAME_FILE = "frame1.as";
 const INDENT = "    ";
 const CLASS_LINE = /^\s*(?:dynamic\s+)?class\s+(\w+)/;
 const STAGE_INSTANCE = /^\s*var\s+\w+\s*:\s*MovieClip\s*;\s*$/;

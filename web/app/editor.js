@@ -14,23 +14,43 @@ import { readableHighlightStyle } from "./code-colours.js";
 
 const LINE_CLASS = { book: "line-book", from: "line-from", marker: "line-marker" };
 
-function bookLineDecorations(doc) {
+function lineDecorations(doc, kinds) {
   const builder = new RangeSetBuilder();
-  const kinds = classifyLines(doc.toString().split("\n"));
   kinds.forEach((kind, index) => {
-    if (kind) builder.add(doc.line(index + 1).from, doc.line(index + 1).from, Decoration.line({ class: LINE_CLASS[kind] }));
+    if (kind && index < doc.lines) builder.add(doc.line(index + 1).from, doc.line(index + 1).from, Decoration.line({ class: LINE_CLASS[kind] }));
   });
   return builder.finish();
 }
 
-// Recomputed on every change, so a line typed inside the markers is marked as the book's too.
-const bookLines = StateField.define({
-  create: (state) => bookLineDecorations(state.doc),
-  update: (decorations, transaction) => (transaction.docChanged ? bookLineDecorations(transaction.state.doc) : decorations),
+// A class marks the book's lines with comments: recomputed on every change, so a line typed
+// inside the markers is marked as the book's too.
+const markedLines = StateField.define({
+  create: (state) => lineDecorations(state.doc, classifyLines(state.doc.toString().split("\n"))),
+  update: (decorations, transaction) => (transaction.docChanged
+    ? lineDecorations(transaction.state.doc, classifyLines(transaction.state.doc.toString().split("\n"))) : decorations),
   provide: (field) => EditorView.decorations.from(field),
 });
 
-export function createEditor(parent, { doc, original, onChange = () => {}, onTestMovie = () => {} }) {
+// Frame 1 has no markers: its lines' kinds come with it, and follow the lines as they are edited
+// (the book's text put back gets them back whole). An edit kept from before starts with each line
+// that is one of original's lines marked as that line was.
+function keptLines(original, kinds) {
+  const byText = new Map(original.split("\n").map((line, i) => [line, kinds[i]]).filter(([line, kind]) => kind && line.trim()));
+  const kindsOf = (doc) => (doc.toString() === original ? kinds : doc.toString().split("\n").map((line) => byText.get(line) ?? null));
+  return StateField.define({
+    create: (state) => lineDecorations(state.doc, kindsOf(state.doc)),
+    update: (decorations, transaction) => {
+      if (!transaction.docChanged) return decorations;
+      if (transaction.state.doc.toString() === original) return lineDecorations(transaction.state.doc, kinds);
+      return decorations.map(transaction.changes);
+    },
+    provide: (field) => EditorView.decorations.from(field),
+  });
+}
+
+// lineKinds: the kind of each of original's lines ("book", "from" or null) when the text has no
+// markers of its own (Frame 1); label: the editor's accessible name.
+export function createEditor(parent, { doc, original, lineKinds = null, label = "ActionScript source", onChange = () => {}, onTestMovie = () => {} }) {
   const diff = new Compartment();
   const view = new EditorView({
     parent,
@@ -46,13 +66,13 @@ export function createEditor(parent, { doc, original, onChange = () => {}, onTes
         highlightActiveLine(),
         syntaxHighlighting(readableHighlightStyle),
         actionscript2,
-        bookLines,
+        lineKinds ? keptLines(original, lineKinds) : markedLines,
         lintGutter(),
         Prec.highest(keymap.of([{ key: "Mod-Enter", preventDefault: true, run: () => { onTestMovie(); return true; } }])),
         keymap.of([...defaultKeymap, ...historyKeymap]),
         // tabindex as an attribute: the text is already reached by Tab (it is editable), and so
         // checkers see that the scrolling box around it has something to focus.
-        EditorView.contentAttributes.of({ "aria-label": "ActionScript source", tabindex: "0" }),
+        EditorView.contentAttributes.of({ "aria-label": label, tabindex: "0" }),
         EditorView.updateListener.of((update) => { if (update.docChanged) onChange(update.state.doc.toString()); }),
         diff.of([]),
       ],

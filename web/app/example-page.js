@@ -10,11 +10,16 @@ import { createParamsForm, flashvarsFor, searchWith } from "./params.js";
 import { checkQuery, checkValue, shown } from "/web/parameters.js";
 import { DEFAULT_TIMEOUT_MS } from "./stage.js";
 import { createCodePanel } from "./code-panel.js";
+import { VIEW_IDS, exampleViews } from "./example-views.js";
+import { editFromFragment } from "./share.js";
 import { createOutput } from "./output.js";
 import { createTransport, pageClock } from "./transport.js";
 
 // The page's own options in its URL, beside name= and the example's parameters.
-const PAGE_KEYS = ["name", "paused", "timeout"];
+const PAGE_KEYS = ["name", "paused", "timeout", "view"];
+// The code's view shown first: ?view=frame or ?view=class, else the one the reader chose last.
+const DEFAULT_VIEW = "frame";
+const VIEW_KEY = "ch14.view";
 // ?timeout=ms: how long a load (the movie, the class's source) may take before the page says it
 // failed (the tests shorten it).
 const TIMEOUT_OPTION = { name: "timeout", kind: "integer", min: 100, max: 120000, default: DEFAULT_TIMEOUT_MS,
@@ -83,6 +88,30 @@ function readUrl(example) {
     notices: timeout.notice ? [...notices, timeout.notice] : notices };
 }
 
+function storedView() {
+  try { return localStorage.getItem(VIEW_KEY); } catch { return null; }
+}
+
+function storeView(id) {
+  try { localStorage.setItem(VIEW_KEY, id); } catch { /* the choice lives until the page closes */ }
+}
+
+// The view to show first, with a notice when the URL names none of them.
+function firstView(notices) {
+  const asked = query("view");
+  if (asked !== null && !VIEW_IDS.includes(asked)) {
+    notices.push(`view ${JSON.stringify(shown(asked))} is not a view of the code (it has ${VIEW_IDS.join(", ")}): ignored`);
+  }
+  return [asked, storedView(), DEFAULT_VIEW].find((id) => VIEW_IDS.includes(id));
+}
+
+// The values the playing movie uses for the example's parameters, or null when it cannot tell.
+function playingValues(view, params) {
+  const names = params.map((param) => param.name);
+  const found = names.length ? view.movie?.readValues?.(names) : null;
+  return found ? Object.fromEntries(names.map((name, i) => [name, found[i]])) : null;
+}
+
 async function main() {
   const example = findExample(query("name"));
   const app = document.getElementById("app");
@@ -131,6 +160,7 @@ async function main() {
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
+      showPlaying();
     } catch (error) {
       controls.setFrame("not loaded");
       controls.setRetryOnly();
@@ -150,17 +180,47 @@ async function main() {
     await load(true);
   }
 
-  createParamsForm(document.getElementById("params-slot"), example.params, values, url.notices, (next) => {
+  // The form shows what the movie uses, and says so when a value applied was not taken.
+  let applied = null;
+  function showPlaying() {
+    const found = playingValues(view, example.params);
+    form.showPlaying(found);
+    if (!found || !applied) return;
+    form.say(example.params.filter((param) => applied[param.name] !== param.default && found[param.name] !== applied[param.name])
+      .map((param) => `${param.name}: the movie uses ${found[param.name]}, not the ${applied[param.name]} applied (its code sets it after FlashVars arrive)`));
+    applied = null;
+  }
+  const view0 = firstView(url.notices);
+  const form = createParamsForm(document.getElementById("params-slot"), example.params, values, url.notices, (next) => {
     values = next;
-    history.replaceState(null, "", searchWith(example.params, values, location.search));
+    applied = next;
+    history.replaceState(null, "", searchWith(example.params, values, location.search) + location.hash);
     start();
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
   window.teachAlong = { example, views: [view], transport, output };
-  createCodePanel(document.getElementById("source"), example, { onMovie: playTested, onTestStart: () => output.clear(),
-    fetchTimeoutMs: url.sourceTimeoutMs })
+  openCode(example, { selected: view0, fetchTimeoutMs: url.sourceTimeoutMs, onMovie: playTested, onTestStart: () => output.clear() })
     .then((code) => { window.teachAlong.code = code; });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
+}
+
+// The code column: both views of the example's code, and an edit from the link's fragment.
+async function openCode(example, { selected, fetchTimeoutMs, onMovie, onTestStart }) {
+  const container = document.getElementById("source");
+  const url = `as2/${example.className}.as`;
+  container.replaceChildren(el("p", { class: "muted", text: `Loading ${url}…` }));
+  let views;
+  try {
+    views = await exampleViews(example, fetchTimeoutMs);
+  } catch (error) {
+    showFailure(container, `Could not show ${url}`, error.message);
+    return null;
+  }
+  const linked = await editFromFragment(location.hash, VIEW_IDS);
+  const code = await createCodePanel(container, { views, selected, linked: linked?.error ? null : linked, swfName: example.name,
+    tabsLabel: "Views of the code", onMovie, onTestStart, onView: storeView });
+  if (linked?.error) container.prepend(el("p", { class: "link-error", id: "link-error", role: "alert", text: linked.error }));
+  return code;
 }
 
 main();

@@ -1,4 +1,4 @@
-// Test Movie from the page: sends the edited class to the local server (server/server.js), which
+// Test Movie from the page: sends the edited code to the local server (server/server.js), which
 // compiles it as the build does and answers with the SWF or the compiler's messages.
 
 export const TEST_MOVIE_URL = "/test-movie";
@@ -25,12 +25,14 @@ function bytesFromBase64(base64) {
 // → { ok: true, swf: Uint8Array, size, compileMs, messages }
 //   { ok: false, messages: [compiler lines], compileMs }   the class does not compile
 //   { ok: false, error }                                   the request failed (busy, too long, no server …)
-export async function testMovie(exampleName, source, { timeoutMs = 30000 } = {}) {
+// target: what the server compiles the source as: "ch14_07" (the class), "ch14_07/frame" (its
+// Frame 1), "new-movie/<stage>" (the New movie).
+export async function testMovie(target, source, { timeoutMs = 30000 } = {}) {
   const controller = new AbortController();
   const timer = setTimeout(() => controller.abort(), timeoutMs);
   let response;
   try {
-    response = await fetch(`${TEST_MOVIE_URL}/${encodeURIComponent(exampleName)}`, {
+    response = await fetch(`${TEST_MOVIE_URL}/${target.split("/").map(encodeURIComponent).join("/")}`, {
       method: "POST", body: source, headers: { "Content-Type": "text/plain; charset=utf-8" }, signal: controller.signal,
     });
   } catch (error) {

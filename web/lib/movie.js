@@ -24,6 +24,8 @@
 //   movie.readProbe()   snapshot {frame, mouseX, mouseY,
 //                                 segments: [{x, y, rotation}, ...],
 //                                 ball: {x, y, vx, vy} | null}
+//   movie.readValues(names)  the timeline's value of each name, a Number each (NaN for one it
+//                       has not): IkProbe's "ikProbeValues"; null for a movie built without it
 //   movie.readFrame()   the snapshot's frame alone, much cheaper: IkProbe's "ikProbeFrame"
 //                       (a snapshot's frame for a movie built without it)
 //   movie.stepFrame(from)  (needs installManualClock() before loading) advances the
@@ -48,6 +50,7 @@
 export const RUFFLE_URL = "/node_modules/@ruffle-rs/ruffle/ruffle.js";
 export const PROBE_CALLBACK = "ikProbe";
 export const FRAME_CALLBACK = "ikProbeFrame";
+export const VALUES_CALLBACK = "ikProbeValues";
 
 const LOAD_TIMEOUT_MS = 15000;
 // Ruffle runs a frame once the time it was given adds up to one frame, and keeps less than a
@@ -250,6 +253,12 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
     return readProbe().frame;
   }
 
+  function readValues(names) {
+    if (typeof player[VALUES_CALLBACK] !== "function") return null;
+    const values = player[VALUES_CALLBACK](names);
+    return Array.isArray(values) && values.length === names.length ? values : null;
+  }
+
   function requireClock() {
     if (!clock) throw new Error("stepping needs installManualClock() before the movie loads");
     return clock;
@@ -298,5 +307,5 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
     player.remove();
   }
 
-  return { player, url, frameRate, hasProbe, readProbe, readFrame, waitForProbe, stepFrame, stepTime, onTrace, destroy };
+  return { player, url, frameRate, hasProbe, readProbe, readFrame, readValues, waitForProbe, stepFrame, stepTime, onTrace, destroy };
 }
