@@ -21,6 +21,7 @@ export const PAGE_ENTRIES = {
   "/web/app/example-page.js": "web/example.html",
   "/web/app/compare-page.js": "web/compare.html",
   "/web/app/index-page.js": "web/index.html",
+  "/web/app/new-movie-page.js": "web/new.html",
 };
 
 // The import map of an HTML page ({} when it has none).

@@ -36,6 +36,11 @@ test("example.html has an import map", () => {
   assert.ok(mapText, "no <script type=\"importmap\"> in web/example.html");
 });
 
+test("new.html, the other page with the editor, has the same import map", () => {
+  const other = /<script type="importmap">([\s\S]*?)<\/script>/.exec(readFileSync(join(ROOT, "web", "new.html"), "utf8"))?.[1];
+  assert.deepEqual(JSON.parse(other ?? "{}").imports, importMap);
+});
+
 test("every bare module name the editor reaches is mapped to the package's own entry file", () => {
   const seen = new Set();
   const pending = ["web/app/editor.js", "web/app/as2-language.js", "web/app/code-panel.js"].map((file) => join(ROOT, file));

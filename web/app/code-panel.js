@@ -26,7 +26,7 @@ function legendOf(view) {
   const book = countLines(view.lineKinds, "book");
   const carried = countLines(view.lineKinds, "from");
   return [
-    el("span", { class: "swatch book" }), book > 0 ? `${book} lines of the book's listing` : view.noBook,
+    book > 0 ? [el("span", { class: "swatch book" }), `${book} lines of the book's listing`] : view.noBook,
     carried > 0 ? [el("span", { class: "swatch from" }), "carried over from an earlier file"] : null,
   ];
 }
@@ -35,11 +35,12 @@ function legendOf(view) {
 //   book has it), lineKinds (book, from or null a line), editKey (where its edit is kept),
 //   target (what Test Movie compiles it as: "ch14_07", "ch14_07/frame"), href?, noBook }]
 // selected: the view shown first. linked: { view, text } opened from a link (kept only when the
-// reader says so). swfName: the name Download SWF gives the tested movie.
+// reader says so). swfName: the name Download SWF gives the tested movie. resetLabel: the button
+// that puts the code back.
 // onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart()
 // runs as the reader presses Test Movie; onView(id) when the reader picks another view.
 export async function createCodePanel(container, { views, selected = views[0].id, linked = null, swfName, tabsLabel,
-  onMovie, onTestStart = () => {}, onView = () => {} }) {
+  resetLabel = "Book's code", onMovie, onTestStart = () => {}, onView = () => {} }) {
   const canCompile = await testMovieAvailable();
   const byId = Object.fromEntries(views.map((view) => [view.id, view]));
   let current = byId[linked?.view] ?? byId[selected] ?? views[0];
@@ -48,7 +49,7 @@ export async function createCodePanel(container, { views, selected = views[0].id
 
   const testButton = el("button", { type: "button", id: "test-movie", class: "primary", text: "Test Movie",
     title: "Compile this code and play it (Ctrl+Enter, ⌘+Enter on a Mac)", disabled: !canCompile, onclick: () => run() });
-  const bookButton = el("button", { type: "button", id: "book-code", text: "Book's code", title: "Put back the code as committed",
+  const bookButton = el("button", { type: "button", id: "book-code", text: resetLabel, title: "Put back the code as committed",
     onclick: () => { editorOf(current).setText(current.book); showMessages([]); editorOf(current).focus(); } });
   const changesButton = el("button", { type: "button", id: "show-changes", text: "Changes against the book", "aria-pressed": "false",
     onclick: () => {
@@ -78,14 +79,14 @@ export async function createCodePanel(container, { views, selected = views[0].id
     ? createTabs(views.map(({ id, label, title }) => ({ id, label, title })), { label: tabsLabel, panelId, selected: current.id, onSelect: (id) => show(byId[id]) })
     : null;
 
-  container.replaceChildren(
-    tabs?.list ?? null,
+  container.replaceChildren(...[
+    tabs?.list,
     el("div", { class: "source-head" }, el("span", { class: "file" }, fileLink, " ", edited), legend),
     el("div", { class: "editor-bar" }, testButton, bookButton, changesButton, status),
     el("div", { class: "editor-bar share-bar" }, linkButton, swfButton, asButton, shareStatus),
     linkNotice,
     alert,
-    editorSlot);
+    editorSlot].filter(Boolean));
 
   // One editor a view, made when it is first shown: each keeps its own text and undo history.
   const editors = new Map();
