@@ -105,7 +105,7 @@ fn stage_file(name: &str) -> (String, String) {
 }
 
 #[test]
-fn there_is_a_stage_file_for_each_example_of_the_catalogue_and_no_other() {
+fn there_is_a_stage_file_for_each_example_of_the_catalogue_and_the_new_movie_and_no_other() {
     let folder: PathBuf = [env!("CARGO_MANIFEST_DIR"), "..", "fla_equivalents"]
         .iter()
         .collect();
@@ -116,6 +116,7 @@ fn there_is_a_stage_file_for_each_example_of_the_catalogue_and_no_other() {
         .collect();
     found.sort();
     let mut expected: Vec<String> = catalogue().into_iter().map(|(name, _)| name).collect();
+    expected.push(NEW_MOVIE.to_string());
     expected.sort();
     assert_eq!(found, expected);
 }
@@ -242,6 +243,32 @@ fn ch14_08s_ball_reports_40_px_and_sits_inside_the_walls() {
         .unwrap()
         .clone();
     assert!(380.0 - base["y"].as_f64().unwrap() < 120.0 + 20.0);
+}
+
+/// The New movie page's blank document (web/new-movie.js).
+const NEW_MOVIE: &str = "new_movie";
+
+#[test]
+fn the_new_movie_is_a_blank_550_by_400_document_exporting_segment_and_ball() {
+    let (file, text) = stage_file(NEW_MOVIE);
+    let built = build(&file, &text, BuildOptions::default()).unwrap();
+    let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
+    let movie = swf::parse_swf(&buffer).unwrap();
+    assert_eq!(movie.header.version(), 8);
+    assert_eq!(movie.header.stage_size().x_max.get(), 11000);
+    assert_eq!(movie.header.stage_size().y_max.get(), 8000);
+    assert_eq!(movie.header.frame_rate().to_f64(), 24.0);
+    let exported: Vec<String> = movie
+        .tags
+        .iter()
+        .filter_map(|tag| match tag {
+            Tag::ExportAssets(assets) => Some(assets.iter().map(|a| a.name.to_string_lossy(swf::UTF_8)).collect::<Vec<_>>()),
+            _ => None,
+        })
+        .flatten()
+        .collect();
+    assert_eq!(exported, vec!["segment".to_string(), "ball".to_string()]);
+    assert!(!movie.tags.iter().any(|tag| matches!(tag, Tag::PlaceObject(_))));
 }
 
 #[test]
