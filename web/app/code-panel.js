@@ -177,7 +177,8 @@ export async function createCodePanel(container, { views, selected = views[0].id
     if (running) return;
     running = true;
     testButton.disabled = true;
-    const pressed = performance.now();
+    // Date.now: the page's performance.now is the manual clock's (web/lib/clock.js).
+    const pressed = Date.now();
     const view = current;
     const text = editorOf(view).text();
     status.textContent = "Compiling…";
@@ -198,12 +199,13 @@ export async function createCodePanel(container, { views, selected = views[0].id
         return;
       }
       await onMovie(result.swf, { segLength: declaredSegLength(text), view: view.id });
-      const playingMs = Math.round(performance.now() - pressed);
+      const playingAt = Date.now();
+      const playingMs = playingAt - pressed;
       lastSwf = result.swf;
       swfButton.disabled = false;
       status.textContent = `compiled in ${result.compileMs} ms · ${kilobytes(result.size)} SWF · playing ${playingMs} ms after Test Movie`;
       container.dataset.testState = "playing";
-      window.teachAlong.lastTest = { compileMs: result.compileMs, size: result.size, playingMs, view: view.id };
+      window.teachAlong.lastTest = { compileMs: result.compileMs, size: result.size, playingMs, playingAt, view: view.id };
     } catch (error) {
       messageList.replaceChildren(el("li", { class: "error", text: `Test Movie: ${error.message}` }));
       status.textContent = "the tested movie did not start";

@@ -128,6 +128,7 @@ async function main() {
   const output = createOutput(document.getElementById("output-slot"));
   // The movie Test Movie made last (a blob: URL), played instead of swf/<name>.swf from then on.
   let testedUrl = null;
+  let testedSwf = null;
   let testedSegLength = null;
 
   const url = readUrl(example);
@@ -156,7 +157,7 @@ async function main() {
     if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: url.timeoutMs,
-        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, onTrace: (line) => output.append(line) });
+        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, data: testedSwf, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
@@ -176,6 +177,7 @@ async function main() {
     const previous = testedUrl;
     testedSegLength = segLength;
     testedUrl = URL.createObjectURL(new Blob([swf], { type: "application/x-shockwave-flash" }));
+    testedSwf = swf;
     if (previous) URL.revokeObjectURL(previous);
     await load(true);
   }

@@ -55,16 +55,22 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     overlay.draw(example.kind, null, segLength);
   }
 
-  // url: a SWF other than swf/<name>.swf (Test Movie's); onTrace(line): the movie's trace() lines.
-  async function load({ flashvars = {}, timeoutMs, length, url = swfUrl(example.name), onTrace } = {}) {
+  // url: a SWF other than swf/<name>.swf (Test Movie's); data: its bytes; onTrace(line): the movie's
+  // trace() lines. The player on the stage takes the new movie (Ruffle starts a new instance in
+  // it), which is quicker than a new player.
+  async function load({ flashvars = {}, timeoutMs, length, url = swfUrl(example.name), data = null, onTrace } = {}) {
     const generation = ++loadCount;
-    unload();
+    const player = movie?.player ?? null;
+    if (!player) host.replaceChildren();
+    movie = null;
+    probe = null;
+    overlay.draw(example.kind, null, segLength);
     if (length !== undefined) segLength = length;
     stage.dataset.state = "loading";
     stage.dataset.movie = url.startsWith("blob:") ? "tested" : "committed";
     say(`Loading ${movieLabel(url)}…`);
     try {
-      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs, url, onTrace });
+      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs, url, data, player, onTrace });
       if (generation !== loadCount) return null;
       movie = loaded;
       stage.dataset.state = "ready";

@@ -39,6 +39,7 @@ async function main() {
   view.say("Type frame 1's code and press Test Movie.");
   const output = createOutput(document.getElementById("output-slot"));
   let testedUrl = null;
+  let testedSwf = null;
 
   const transport = createTransport([view], {
     onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
@@ -56,7 +57,7 @@ async function main() {
     output.clear();
     transport.play();
     try {
-      await view.load({ url: testedUrl, onTrace: (line) => output.append(line) });
+      await view.load({ url: testedUrl, data: testedSwf, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();
@@ -70,6 +71,7 @@ async function main() {
   async function playTested(swf) {
     const previous = testedUrl;
     testedUrl = URL.createObjectURL(new Blob([swf], { type: "application/x-shockwave-flash" }));
+    testedSwf = swf;
     if (previous) URL.revokeObjectURL(previous);
     await load();
   }

@@ -17,6 +17,10 @@
 //                                     // (e.g. {playerVersion: 9}; the SWF regression runner's)
 //     onTrace: (line) => {},          // optional; set as soon as Ruffle allows, so
 //                                     // frame 1's traces are seen too
+//     data: bytes,                    // optional: the SWF itself (a Uint8Array), not fetched;
+//                                     // url then only names it in messages
+//     player: movie.player,           // optional: a player on the page to load it into (Ruffle
+//                                     // starts a new instance in it; the element is kept)
 //   });
 //   movie.player        the <ruffle-player> element
 //   movie.frameRate     the SWF's frame rate
@@ -144,7 +148,19 @@ export class SwfFileError extends Error {
 
 // The one look at the file before Ruffle fetches it: Ruffle's own failures are less specific.
 // A server that does not answer within timeoutMs is said so (and the request dropped).
-export async function checkSwf(url, { timeoutMs = LOAD_TIMEOUT_MS } = {}) {
+// data: the file's bytes when the page has them (a tested movie): only they are looked at.
+function checkSignature(url, bytes) {
+  const signature = String.fromCharCode(...bytes.slice(0, 3));
+  if (!["FWS", "CWS", "ZWS"].includes(signature)) {
+    throw new SwfFileError(url, `is not a SWF file (${bytes.length} bytes, starts with ${JSON.stringify(signature)})`);
+  }
+}
+
+export async function checkSwf(url, { timeoutMs = LOAD_TIMEOUT_MS, data = null } = {}) {
+  if (data) {
+    checkSignature(url, data);
+    return;
+  }
   const abort = new AbortController();
   const timer = setTimeout(() => abort.abort(), timeoutMs);
   try {
@@ -158,10 +174,7 @@ export async function checkSwf(url, { timeoutMs = LOAD_TIMEOUT_MS } = {}) {
       throw new SwfFileError(url, `could not be fetched (${error.message})`);
     }
     if (!response.ok) throw new SwfFileError(url, `HTTP ${response.status} ${response.statusText}`.trim());
-    const signature = String.fromCharCode(...bytes.slice(0, 3));
-    if (!["FWS", "CWS", "ZWS"].includes(signature)) {
-      throw new SwfFileError(url, `is not a SWF file (${bytes.length} bytes, starts with ${JSON.stringify(signature)})`);
-    }
+    checkSignature(url, bytes);
   } finally {
     clearTimeout(timer);
   }
@@ -204,6 +217,13 @@ export function parseProbe(values) {
   return { frame, mouseX, mouseY, segments, ball };
 }
 
+// A player already on the page, emptied of the movie before's ExternalInterface callbacks (the
+// element keeps them, and they would answer for the new movie before it has registered its own).
+function reusedPlayer(player) {
+  for (const name of [PROBE_CALLBACK, FRAME_CALLBACK, VALUES_CALLBACK]) delete player[name];
+  return player;
+}
+
 export async function loadMovie(container, url, options = {}) {
   await checkSwf(url, options);
   return startMovie(container, url, options);
@@ -212,13 +232,18 @@ export async function loadMovie(container, url, options = {}) {
 // loadMovie after checkSwf: Ruffle fetches the file and starts it.
 export async function startMovie(container, url, options = {}) {
   const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace,
-    timeoutMs = LOAD_TIMEOUT_MS, config = {} } = options;
+    timeoutMs = LOAD_TIMEOUT_MS, config = {}, data = null } = options;
   const RufflePlayer = await loadRuffleScript();
-  const player = RufflePlayer.newest().createPlayer();
-  player.style.width = cssLength(width);
-  player.style.height = cssLength(height);
-  player.style.display = "block";
-  container.appendChild(player);
+  let player;
+  if (options.player?.isConnected) {
+    player = reusedPlayer(options.player);
+  } else {
+    player = RufflePlayer.newest().createPlayer();
+    player.style.width = cssLength(width);
+    player.style.height = cssLength(height);
+    player.style.display = "block";
+    container.appendChild(player);
+  }
 
   const metadataArrived = waitForEvent(
     player,
@@ -226,7 +251,8 @@ export async function startMovie(container, url, options = {}) {
     timeoutMs,
     `loadMovie: Ruffle did not start ${url} within ${timeoutMs} ms`,
   );
-  await startRuffle(() => player.ruffle().load({ url, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer), ...config }));
+  const source = data ? { data, swfFileName: url.split("/").pop() } : { url };
+  await startRuffle(() => player.ruffle().load({ ...source, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer), ...config }));
   // Ruffle keeps a trace observer only once load() has resolved.
   if (onTrace) player.ruffle().traceObserver = (line) => onTrace(String(line));
   await metadataArrived;
@@ -271,7 +297,9 @@ function makeMovie(player, url, clock, frameRate, timeoutMs) {
       if (Date.now() - started > timeoutMs) {
         throw new Error(`loadMovie: ${url} registered no IkProbe callback within ${timeoutMs} ms`);
       }
-      if (clock && !clock.playing) clock.advance(clock.frameMs / 4);
+      // Playing, the clock would wait for the display's next frame and the movie's own frame
+      // time before running frame 1; the movie then starts a frame's time ahead, unseen.
+      if (clock) clock.advance(clock.frameMs / 4);
       await nextTask();
     }
   }
