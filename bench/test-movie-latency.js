@@ -5,8 +5,8 @@
 // `node bench/test-movie-latency.js --help` gives its usage.
 import fs from "node:fs";
 import { chromium } from "@playwright/test";
-import { startServer } from "../web/server.js";
-import { readCommandLine, wholeNumber } from "../web/server/command-line.js";
+import { startServer } from "../server/server.js";
+import { readCommandLine, wholeNumber } from "../server/command-line.js";
 import { findExample } from "../web/examples.js";
 
 const USAGE = "usage: node bench/test-movie-latency.js [--presses N] [--example NAME] [--view frame|class]";
