@@ -10,6 +10,7 @@ import { exportedNames, swfPath } from "./swf-info.js";
 import { LENGTH_TOLERANCE, trackerFor } from "../../model/exercise-checks.js";
 import fs from "node:fs";
 import catalogue from "../../examples.json" with { type: "json" };
+import { blobUrlIn, frame1Swf } from "./frame1-swf.js";
 
 // The stage builder's manifest (build/stage/<name>.json), when it was built:
 // the instances as placed on stage before any code runs.
@@ -48,10 +49,12 @@ const BALL_MOTIONS = ["ball", "basketball", "catch"];
 // A player of 275 x 200: each page pixel is two stage pixels, exactly.
 const HALF_SIZE = 0.5;
 
-// What the tests run: each example with the book's values, and some with
-// FlashVars that IkProbe turns into the example's variables.
+// What the tests run: each example with the book's values, as the class builds it and as its Frame 1
+// (the book's listing as printed, compiled as frame code), and some with FlashVars that IkProbe
+// turns into the example's variables.
 const RUNS = [
   ...Object.keys(EXAMPLES).map((name) => ({ name })),
+  ...Object.keys(EXAMPLES).map((name) => ({ name, frame1: true })),
   { name: "ch14_02", flashvars: { segLength: 80 } },
   { name: "ch14_05", flashvars: { numSegments: 20 } },
   { name: "ch14_07", flashvars: { numSegments: 5 } },
@@ -86,7 +89,8 @@ function pathFrame(example, params, first) {
   return { base: { x: STAGE.width / 2, y: STAGE.height / 2 }, reach: Math.min(length * n, 150) };
 }
 
-function runTitle({ name, flashvars, scale }) {
+function runTitle({ name, flashvars, scale, frame1 }) {
+  if (frame1) return `${name} through Frame 1`;
   const size = scale ? ` at ${STAGE.width * scale} x ${STAGE.height * scale}` : "";
   return (flashvars ? `${name} with ${new URLSearchParams(flashvars)}` : name) + size;
 }
@@ -284,7 +288,13 @@ test.describe("every segment, every frame, against the model", () => {
           `fla_equivalents/${run.name}.toml needs linkage = "segment" on its segment symbol`,
       );
       const scale = run.scale ?? 1;
-      const first = await openInHarness(harness, `/swf/${run.name}.swf`,
+      let url = `/swf/${run.name}.swf`;
+      if (run.frame1) {
+        const movie = await frame1Swf(run.name);
+        test.skip(Boolean(movie.skip), movie.skip);
+        url = await blobUrlIn(harness.page, movie.swf);
+      }
+      const first = await openInHarness(harness, url,
         { flashvars: run.flashvars, width: STAGE.width * scale, height: STAGE.height * scale });
       const counterAtStart = COUNTERS[run.name] && await pixelsOf(harness.page, counterField(run.name, COUNTERS[run.name]));
 

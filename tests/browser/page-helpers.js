@@ -30,8 +30,9 @@ export function watchProblems(page, { allowFailedLoads = false } = {}) {
   return problems;
 }
 
+// The class file's view unless search names one (the page opens on Frame 1 by itself).
 export async function openExample(page, name, search = "") {
-  await page.goto(`/web/example.html?name=${name}${search}`);
+  await page.goto(`/web/example.html?name=${name}${/[?&]view=/.test(search) ? "" : "&view=class"}${search}`);
   await stageState(page, "ready");
   await expect(page.locator("#frame-counter")).toHaveText(/^frame \d+$/);
 }
@@ -55,8 +56,8 @@ export async function frameCount(page, selector = "#frame-counter") {
   return Number(match[1]);
 }
 
-// The editor, by its accessible name.
-export const editorOf = (page) => page.getByLabel("ActionScript source");
+// The editor shown, by its accessible name ("ActionScript source: Frame 1", "…: Class file").
+export const editorOf = (page) => page.getByLabel(/^ActionScript source/).locator("visible=true");
 
 export async function pressTestMovie(page) {
   await page.getByRole("button", { name: "Test Movie" }).click();

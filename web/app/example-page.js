@@ -225,4 +225,7 @@ async function openCode(example, { selected, fetchTimeoutMs, onMovie, onTestStar
   return code;
 }
 
+// A link pasted into the page's own tab changes only the fragment: the page opens it as a new one.
+window.addEventListener("hashchange", () => { if (location.hash) location.reload(); });
+
 main();

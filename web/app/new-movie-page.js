@@ -98,4 +98,7 @@ async function main() {
   }
 }
 
+// A link pasted into the page's own tab changes only the fragment: the page opens it as a new one.
+window.addEventListener("hashchange", () => { if (location.hash) location.reload(); });
+
 main();
