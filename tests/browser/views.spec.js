@@ -257,3 +257,18 @@ test("Frame 1's Test Movie plays the listing onto the example's stage, the probe
   await expect(page.locator("#compiler-messages")).toContainText("frame1.as:1:");
   expect(problems).toEqual([]);
 });
+
+test("a script that never ends is stopped by the player, the stage says so in its words, and the page stays usable", async ({ page }) => {
+  await openPage(page, "name=ch14_01&view=class");
+  await page.evaluate(() => window.teachAlong.code.editor.setText(window.teachAlong.code.editor.text()
+    .replace("IkProbe.watch(mc);", "IkProbe.watch(mc);\n        while (true) {}")));
+  await pressTestMovie(page);
+  await expect(page.locator(".stage-alert")).toHaveText(
+    'The player stopped a script that ran too long: "A script in this movie has taken too long to execute and has been terminated." ' +
+    "No more actions run in this movie: change the code and press Test Movie again.", { timeout: 60_000 });
+  await page.getByRole("button", { name: "Book's code" }).click();
+  await pressTestMovie(page);
+  await testOutcome(page, "playing");
+  await expect(page.locator(".stage-alert")).toBeHidden();
+  await framesAdvance(page);
+});

@@ -12,6 +12,7 @@ import { DEFAULT_TIMEOUT_MS } from "./stage.js";
 import { createCodePanel } from "./code-panel.js";
 import { VIEW_IDS, exampleViews } from "./example-views.js";
 import { editFromFragment } from "./share.js";
+import { TESTED_SCRIPT_SECONDS, sayScriptTimeouts } from "./script-limit.js";
 import { createOutput } from "./output.js";
 import { createTransport, pageClock } from "./transport.js";
 
@@ -124,6 +125,7 @@ async function main() {
   renderHeader(example);
   const view = createMovieView(example, { tableContainer: document.getElementById("segment-table") });
   document.getElementById("stage-slot").replaceChildren(view.stage);
+  sayScriptTimeouts(view);
   renderOverlayToggles(document.getElementById("overlay-toggles"), example, view);
   const output = createOutput(document.getElementById("output-slot"));
   // The movie Test Movie made last (a blob: URL), played instead of swf/<name>.swf from then on.
@@ -157,7 +159,8 @@ async function main() {
     if (playing) transport.play(); else await transport.pause();
     try {
       await view.load({ flashvars: flashvarsFor(example.params, values), timeoutMs: url.timeoutMs,
-        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, data: testedSwf, onTrace: (line) => output.append(line) });
+        length: lengthFor(example, values, testedSegLength), url: testedUrl ?? undefined, data: testedSwf,
+        maxExecutionSeconds: testedSwf ? TESTED_SCRIPT_SECONDS : undefined, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();

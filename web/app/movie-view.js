@@ -26,13 +26,15 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   const host = el("div", { class: "player-host" });
   const canvas = el("canvas", { class: "overlay", "aria-hidden": "true" });
   const message = el("div", { class: "stage-message", hidden: true });
+  // What the player said about the movie playing (a script it stopped), until the next load.
+  const alert = el("div", { class: "stage-alert", role: "alert", hidden: true });
   const layer = capturePointer ? el("div", { class: "pointer-layer", title: "Pointer drives both movies" }) : null;
   const described = `stage-about-${example.name}`;
   const stage = el("div", {
     class: "stage", "data-example": example.name, style: `aspect-ratio:${STAGE.width} / ${STAGE.height}`,
     role: "group", "aria-label": `Movie ${example.name}: ${exampleTitle(example)}`, "aria-describedby": described,
   }, el("p", { class: "visually-hidden", id: described, text: `${example.description} ${HOW_TO_DRIVE[example.target ?? "mouse"]}` }),
-  host, canvas, layer, message);
+  host, canvas, layer, message, alert);
   const overlay = createOverlay(canvas, STAGE);
   const table = tableContainer ? createSegmentTable(tableContainer) : null;
   const listeners = new Set();
@@ -47,6 +49,12 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     message.replaceChildren(text ? el("p", { text }) : "");
   }
 
+  function warn(text) {
+    alert.hidden = !text;
+    alert.textContent = text;
+    stage.dataset.alert = text ? "shown" : "";
+  }
+
   function unload() {
     movie?.destroy?.();
     movie = null;
@@ -58,8 +66,9 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   // url: a SWF other than swf/<name>.swf (Test Movie's); data: its bytes; onTrace(line): the movie's
   // trace() lines. The player on the stage takes the new movie (Ruffle starts a new instance in
   // it), which is quicker than a new player.
-  async function load({ flashvars = {}, timeoutMs, length, url = swfUrl(example.name), data = null, onTrace } = {}) {
+  async function load({ flashvars = {}, timeoutMs, length, url = swfUrl(example.name), data = null, maxExecutionSeconds, onTrace } = {}) {
     const generation = ++loadCount;
+    warn("");
     const player = movie?.player ?? null;
     if (!player) host.replaceChildren();
     movie = null;
@@ -70,7 +79,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
     stage.dataset.movie = url.startsWith("blob:") ? "tested" : "committed";
     say(`Loading ${movieLabel(url)}…`);
     try {
-      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs, url, data, player, onTrace });
+      const loaded = await openMovie(host, example.name, { flashvars, timeoutMs, url, data, player, maxExecutionSeconds, onTrace });
       if (generation !== loadCount) return null;
       movie = loaded;
       stage.dataset.state = "ready";
@@ -107,7 +116,7 @@ export function createMovieView(example, { tableContainer = null, capturePointer
   }
 
   return {
-    example, stage, host, canvas, overlay, load, refresh, unload, say,
+    example, stage, host, canvas, overlay, load, refresh, unload, say, warn,
     // Tells a screen reader the table's reading (after a pause or a step, not while playing).
     announce: () => table?.announce(),
     get movie() { return movie; },

@@ -10,6 +10,7 @@ import { createControls } from "./controls.js";
 import { createMovieView } from "./movie-view.js";
 import { createOutput } from "./output.js";
 import { editFromFragment } from "./share.js";
+import { TESTED_SCRIPT_SECONDS, sayScriptTimeouts } from "./script-limit.js";
 import { createTransport, pageClock } from "./transport.js";
 
 // The stage's overlays: joints only (the document knows nothing of what the code will do).
@@ -37,6 +38,7 @@ async function main() {
   const view = createMovieView(DOCUMENT, { tableContainer: document.getElementById("segment-table") });
   document.getElementById("stage-slot").replaceChildren(view.stage);
   view.say("Type frame 1's code and press Test Movie.");
+  sayScriptTimeouts(view);
   const output = createOutput(document.getElementById("output-slot"));
   let testedUrl = null;
   let testedSwf = null;
@@ -57,7 +59,7 @@ async function main() {
     output.clear();
     transport.play();
     try {
-      await view.load({ url: testedUrl, data: testedSwf, onTrace: (line) => output.append(line) });
+      await view.load({ url: testedUrl, data: testedSwf, maxExecutionSeconds: TESTED_SCRIPT_SECONDS, onTrace: (line) => output.append(line) });
       controls.setEnabled(true);
       controls.setPlaying(transport.playing);
       await transport.refreshAll();

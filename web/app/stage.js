@@ -43,13 +43,13 @@ async function readProbeSafely(movie) {
 
 // url: another SWF than the committed one (a Test Movie's blob: URL); data: its bytes, when the page
 // has them (not fetched again); player: the player to load it into; onTrace(line) gets its trace() lines.
-export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS, url = swfUrl(name), data = null, player = null, onTrace } = {}) {
+export async function openMovie(host, name, { flashvars = {}, timeoutMs = DEFAULT_TIMEOUT_MS, url = swfUrl(name), data = null, player = null, maxExecutionSeconds, onTrace } = {}) {
   // The one look at the file before Ruffle's (movie.js): it says what is wrong with it.
   await checkSwf(url, { timeoutMs, data }).catch((error) => {
     throw error instanceof SwfFileError ? new MovieLoadError(url, error.detail) : error;
   });
   const loading = Promise.resolve()
-    .then(() => startMovie(host, url, { width: "100%", height: "100%", flashvars, renderer: "canvas", timeoutMs, onTrace, data, player }))
+    .then(() => startMovie(host, url, { width: "100%", height: "100%", flashvars, renderer: "canvas", timeoutMs, onTrace, data, player, maxExecutionSeconds }))
     .catch((error) => { throw new MovieLoadError(url, `Ruffle could not load it (${error?.message ?? error})`); });
   // startMovie resolves once the movie's IkProbe has registered; a reading proves it answers.
   const movie = await withTimeout(loading, timeoutMs,

@@ -74,10 +74,24 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     }
   }
 
+  // The real time spent inside the callbacks so far, and when the one running began: performance.now
+  // counts it, so that a script that never ends meets the player's own time limit (Ruffle measures
+  // it with performance.now; with the manual time alone it would wait for ever). The callbacks get
+  // the manual time itself, which is what decides when a frame runs.
+  let spent = 0;
+  let runningSince = null;
+  const manualNow = () => now + spent + (runningSince === null ? 0 : realPerformanceNow() - runningSince);
+
   function runQueued() {
     const due = queue;
     queue = new Map();
-    for (const callback of due.values()) runSafely(callback, now);
+    runningSince = realPerformanceNow();
+    try {
+      for (const callback of due.values()) runSafely(callback, now);
+    } finally {
+      spent += realPerformanceNow() - runningSince;
+      runningSince = null;
+    }
     return due.size;
   }
 
@@ -124,6 +138,7 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
     reset() {
       if (playing) throw new Error("clock.reset needs a paused clock");
       now = 0;
+      spent = 0;
       queue = new Map();
     },
     uninstall() {
@@ -137,7 +152,7 @@ export function installManualClock({ fps = DEFAULT_FPS, maxStepMs = DEFAULT_MAX_
 
   window.requestAnimationFrame = requestAnimationFrame;
   window.cancelAnimationFrame = cancelAnimationFrame;
-  performance.now = () => now;
+  performance.now = manualNow;
   window.__manualClock = clock;
   return clock;
 }

@@ -21,6 +21,8 @@
 //                                     // url then only names it in messages
 //     player: movie.player,           // optional: a player on the page to load it into (Ruffle
 //                                     // starts a new instance in it; the element is kept)
+//     maxExecutionSeconds: 15,        // how long a script may run before the player stops it
+//                                     // (onScriptTimeout(listener) hears of it)
 //   });
 //   movie.player        the <ruffle-player> element
 //   movie.frameRate     the SWF's frame rate
@@ -69,8 +71,10 @@ const STEP_NUDGES = 16;
 
 // Calls Ruffle with no splash screen, overlays or menus: the page must show
 // nothing but the movie, and tests must see every mouse event.
-function playerConfig(renderer) {
+// maxExecutionDuration: the seconds a script may run before the player stops it (Flash's was 15).
+function playerConfig(renderer, maxExecutionDuration = 15) {
   return {
+    maxExecutionDuration,
     allowScriptAccess: true,
     autoplay: "on",
     unmuteOverlay: "hidden",
@@ -82,6 +86,26 @@ function playerConfig(renderer) {
     preferredRenderer: renderer,
     logLevel: "warn",
   };
+}
+
+// Ruffle tells of a script it stopped for running too long only in its log (console.log, "A script
+// in this movie has taken too long to execute and has been terminated."); a page that wants to say
+// so listens here. → a function that stops listening.
+const SCRIPT_TIMEOUT = /A script in this movie has taken too long to execute/;
+const timeoutListeners = new Set();
+let consoleWatched = false;
+export function onScriptTimeout(listener) {
+  if (!consoleWatched) {
+    consoleWatched = true;
+    const log = console.log.bind(console);
+    console.log = (...args) => {
+      log(...args);
+      const said = typeof args[0] === "string" ? /A script in this movie[^%]*/.exec(args[0])?.[0].trim() : null;
+      if (said && SCRIPT_TIMEOUT.test(said)) for (const each of timeoutListeners) each(said);
+    };
+  }
+  timeoutListeners.add(listener);
+  return () => timeoutListeners.delete(listener);
 }
 
 let ruffleScriptLoading = null;
@@ -232,7 +256,7 @@ export async function loadMovie(container, url, options = {}) {
 // loadMovie after checkSwf: Ruffle fetches the file and starts it.
 export async function startMovie(container, url, options = {}) {
   const { width = 550, height = 400, flashvars, renderer = "canvas", waitForProbe = true, onTrace,
-    timeoutMs = LOAD_TIMEOUT_MS, config = {}, data = null } = options;
+    timeoutMs = LOAD_TIMEOUT_MS, config = {}, data = null, maxExecutionSeconds } = options;
   const RufflePlayer = await loadRuffleScript();
   let player;
   if (options.player?.isConnected) {
@@ -252,7 +276,7 @@ export async function startMovie(container, url, options = {}) {
     `loadMovie: Ruffle did not start ${url} within ${timeoutMs} ms`,
   );
   const source = data ? { data, swfFileName: url.split("/").pop() } : { url };
-  await startRuffle(() => player.ruffle().load({ ...source, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer), ...config }));
+  await startRuffle(() => player.ruffle().load({ ...source, parameters: flashvarsToObject(flashvars), ...playerConfig(renderer, maxExecutionSeconds), ...config }));
   // Ruffle keeps a trace observer only once load() has resolved.
   if (onTrace) player.ruffle().traceObserver = (line) => onTrace(String(line));
   await metadataArrived;
