@@ -245,6 +245,24 @@ fn ch14_08s_ball_reports_40_px_and_sits_inside_the_walls() {
     assert!(380.0 - base["y"].as_f64().unwrap() < 120.0 + 20.0);
 }
 
+/// The linkage names a stage exports, in order.
+fn exported_names(movie: &swf::Swf) -> Vec<String> {
+    movie
+        .tags
+        .iter()
+        .filter_map(|tag| match tag {
+            Tag::ExportAssets(assets) => Some(
+                assets
+                    .iter()
+                    .map(|a| a.name.to_string_lossy(swf::UTF_8))
+                    .collect::<Vec<_>>(),
+            ),
+            _ => None,
+        })
+        .flatten()
+        .collect()
+}
+
 /// The New movie page's blank document (web/new-movie.js).
 const NEW_MOVIE: &str = "new_movie";
 
@@ -258,17 +276,12 @@ fn the_new_movie_is_a_blank_550_by_400_document_exporting_segment_and_ball() {
     assert_eq!(movie.header.stage_size().x_max.get(), 11000);
     assert_eq!(movie.header.stage_size().y_max.get(), 8000);
     assert_eq!(movie.header.frame_rate().to_f64(), 24.0);
-    let exported: Vec<String> = movie
+    let exported = exported_names(&movie);
+    assert_eq!(exported, vec!["segment".to_string(), "ball".to_string()]);
+    assert!(!movie
         .tags
         .iter()
-        .filter_map(|tag| match tag {
-            Tag::ExportAssets(assets) => Some(assets.iter().map(|a| a.name.to_string_lossy(swf::UTF_8)).collect::<Vec<_>>()),
-            _ => None,
-        })
-        .flatten()
-        .collect();
-    assert_eq!(exported, vec!["segment".to_string(), "ball".to_string()]);
-    assert!(!movie.tags.iter().any(|tag| matches!(tag, Tag::PlaceObject(_))));
+        .any(|tag| matches!(tag, Tag::PlaceObject(_))));
 }
 
 #[test]
@@ -278,20 +291,7 @@ fn every_movie_exports_the_segment_and_only_the_segment() {
         let built = build(&file, &text, BuildOptions::default()).unwrap();
         let buffer = swf::decompress_swf(&built.swf[..]).unwrap();
         let movie = swf::parse_swf(&buffer).unwrap();
-        let exported: Vec<String> = movie
-            .tags
-            .iter()
-            .filter_map(|tag| match tag {
-                Tag::ExportAssets(assets) => Some(
-                    assets
-                        .iter()
-                        .map(|a| a.name.to_string_lossy(swf::UTF_8))
-                        .collect::<Vec<_>>(),
-                ),
-                _ => None,
-            })
-            .flatten()
-            .collect();
+        let exported = exported_names(&movie);
         assert_eq!(exported, vec!["segment".to_string()], "{name}");
         for tag in &movie.tags {
             if let Tag::PlaceObject(place) = tag {

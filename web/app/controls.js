@@ -1,6 +1,7 @@
 // Transport controls: play/pause, step one frame, restart, and the frame counter.
 
 import { el, setText } from "./dom.js";
+import { createTransport } from "./transport.js";
 
 export function createControls(container, { onToggle, onStep, onRestart }) {
   const toggle = el("button", { type: "button", id: "play-pause", onclick: () => onToggle() });
@@ -42,4 +43,24 @@ export function createControls(container, { onToggle, onStep, onRestart }) {
 
   setPlaying(false);
   return { setPlaying, setFrame, setEnabled, setRetryOnly };
+}
+
+// One movie's transport and its controls, as the example and New movie pages have them.
+// → { transport, controls }
+export function createMovieControls(container, view, { onRestart }) {
+  const transport = createTransport([view], {
+    onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
+    onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
+  });
+  const controls = createControls(container, {
+    // A screen reader hears the table's reading where the reader stopped: on a pause and each step.
+    onToggle: async () => {
+      const playing = await transport.toggle();
+      controls.setPlaying(playing);
+      if (!playing) view.announce();
+    },
+    onStep: async () => { await transport.step(); controls.setPlaying(false); view.announce(); },
+    onRestart,
+  });
+  return { transport, controls };
 }

@@ -2,7 +2,7 @@
 
 import { EXAMPLES, bookSegLength, exampleIndex, exampleTitle, exampleUrl, figureLabel, findExample } from "/web/examples.js";
 import { el, query, showFailure } from "./dom.js";
-import { createControls } from "./controls.js";
+import { createMovieControls } from "./controls.js";
 import { overlaysFor } from "./geometry.js";
 import { STYLE } from "./overlay.js";
 import { createMovieView } from "./movie-view.js";
@@ -14,7 +14,7 @@ import { VIEW_IDS, exampleViews } from "./example-views.js";
 import { editFromFragment } from "./share.js";
 import { TESTED_SCRIPT_SECONDS, sayScriptTimeouts } from "./script-limit.js";
 import { createOutput } from "./output.js";
-import { createTransport, pageClock } from "./transport.js";
+import { pageClock } from "./transport.js";
 
 // The page's own options in its URL, beside name= and the example's parameters.
 const PAGE_KEYS = ["name", "paused", "timeout", "view"];
@@ -135,20 +135,7 @@ async function main() {
 
   const url = readUrl(example);
   let values = url.values;
-  const transport = createTransport([view], {
-    onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
-    onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
-  });
-  const controls = createControls(document.getElementById("controls"), {
-    // A screen reader hears the table's reading where the reader stopped: on a pause and each step.
-    onToggle: async () => {
-      const playing = await transport.toggle();
-      controls.setPlaying(playing);
-      if (!playing) [view].forEach((shown) => shown.announce());
-    },
-    onStep: async () => { await transport.step(); controls.setPlaying(false); [view].forEach((shown) => shown.announce()); },
-    onRestart: () => start(),
-  });
+  const { transport, controls } = createMovieControls(document.getElementById("controls"), view, { onRestart: () => start() });
 
   // Loads the movie (the tested one once there is one); rejects when it does not start, which Test
   // Movie tells the reader.

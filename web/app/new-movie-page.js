@@ -6,12 +6,12 @@ import { FRAME_FILE } from "/web/frame-code.js";
 import { shown } from "/web/parameters.js";
 import { el, query } from "./dom.js";
 import { createCodePanel } from "./code-panel.js";
-import { createControls } from "./controls.js";
+import { createMovieControls } from "./controls.js";
 import { createMovieView } from "./movie-view.js";
 import { createOutput } from "./output.js";
 import { editFromFragment } from "./share.js";
 import { TESTED_SCRIPT_SECONDS, sayScriptTimeouts } from "./script-limit.js";
-import { createTransport, pageClock } from "./transport.js";
+import { pageClock } from "./transport.js";
 
 // The stage's overlays: joints only (the document knows nothing of what the code will do).
 const DOCUMENT = { name: NEW_MOVIE.name, kind: "drag" };
@@ -43,15 +43,8 @@ async function main() {
   let testedUrl = null;
   let testedSwf = null;
 
-  const transport = createTransport([view], {
-    onFrame: ([probe]) => { if (probe) controls.setFrame(`frame ${probe.frame}`); },
-    onStepError: (error) => controls.setFrame(`step failed: ${error.message}`),
-  });
-  const controls = createControls(document.getElementById("controls"), {
-    onToggle: async () => controls.setPlaying(await transport.toggle()),
-    onStep: async () => { await transport.step(); controls.setPlaying(false); },
-    onRestart: () => testedUrl && load().catch(() => {}),
-  });
+  const { transport, controls } = createMovieControls(document.getElementById("controls"), view,
+    { onRestart: () => testedUrl && load().catch(() => {}) });
   controls.setEnabled(false);
 
   async function load() {

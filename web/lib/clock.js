@@ -4,6 +4,8 @@
 // the elapsed time it is given. Replacing requestAnimationFrame and
 // performance.now with a clock we drive ourselves lets a page (or a test)
 // run the movie one frame at a time, and run it at normal speed again.
+// The callbacks get the manual time; performance.now is the manual time plus the real time spent
+// inside the callbacks, so that a script that never ends still meets the player's time limit.
 //
 // API (kept stable; the teach-along page and the tests depend on it):
 //
