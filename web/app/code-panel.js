@@ -38,6 +38,7 @@ function legendOf(view) {
 // reader says so). swfName: the name Download SWF gives the tested movie. resetLabel: the button
 // that puts the code back.
 // onMovie(swfBytes, { segLength }) loads a compiled movie and resolves once it plays; onTestStart()
+// may return a function to call when no new movie comes (the page may hold the movie meanwhile);
 // runs as the reader presses Test Movie; onView(id) when the reader picks another view.
 export async function createCodePanel(container, { views, selected = views[0].id, linked = null, swfName, tabsLabel,
   resetLabel = "Book's code", onMovie, onTestStart = () => {}, onView = () => {} }) {
@@ -184,18 +185,20 @@ export async function createCodePanel(container, { views, selected = views[0].id
     status.textContent = "Compiling…";
     container.dataset.testState = "compiling";
     try {
-      onTestStart();
+      const resume = onTestStart() ?? (() => {});
       const result = await testMovie(view.target, text);
       if (result.error) {
         messageList.replaceChildren(el("li", { class: "error", text: `Test Movie: ${result.error}` }));
         status.textContent = "not compiled";
         container.dataset.testState = "failed";
+        resume();
         return;
       }
       showMessages(result.messages ?? []);
       if (!result.ok) {
         status.textContent = `not compiled (${result.compileMs} ms): the movie before keeps playing`;
         container.dataset.testState = "rejected";
+        resume();
         return;
       }
       await onMovie(result.swf, { segLength: declaredSegLength(text), view: view.id });

@@ -89,6 +89,14 @@ function readUrl(example) {
     notices: timeout.notice ? [...notices, timeout.notice] : notices };
 }
 
+// While Test Movie compiles, the movie playing holds still, so the page's one thread is free for the
+// answer; it plays on if no new movie comes.
+function holdWhileCompiling(transport) {
+  if (!transport.playing) return () => {};
+  pageClock().pause();
+  return () => transport.play();
+}
+
 function storedView() {
   try { return localStorage.getItem(VIEW_KEY); } catch { return null; }
 }
@@ -191,7 +199,8 @@ async function main() {
   });
   // A handle for the browser console and the page's tests: the live views and the transport.
   window.teachAlong = { example, views: [view], transport, output };
-  openCode(example, { selected: view0, fetchTimeoutMs: url.sourceTimeoutMs, onMovie: playTested, onTestStart: () => output.clear() })
+  openCode(example, { selected: view0, fetchTimeoutMs: url.sourceTimeoutMs, onMovie: playTested,
+    onTestStart: () => { output.clear(); return holdWhileCompiling(transport); } })
     .then((code) => { window.teachAlong.code = code; });
   await start(!["1", "true", "yes"].includes(query("paused") ?? ""));
 }
