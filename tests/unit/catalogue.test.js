@@ -6,6 +6,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import { existsSync, readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
+import { NEW_MOVIE } from "../../web/new-movie.js";
 import catalogue from "../../examples.json" with { type: "json" };
 
 const root = new URL("../..", import.meta.url).pathname;
@@ -24,10 +25,14 @@ test("every example has a unique name, its class, its stage file and its movie; 
     assert.equal(/^class = "(\w+)"/m.exec(stage)?.[1], className, `fla_equivalents/${name}.toml: [movie] class`);
     assert.doesNotMatch(stage, /^title\s*=/m, `fla_equivalents/${name}.toml: the catalogue names the example, not its stage file`);
   }
-  const stageFiles = readdirSync(join(root, "fla_equivalents")).filter((file) => file.endsWith(".toml")).map((file) => file.slice(0, -5));
-  assert.deepEqual(stageFiles.sort(), [...names].sort(), "fla_equivalents/*.toml against the catalogue");
-  const classes = readdirSync(join(root, "as2")).filter((file) => file.endsWith(".as") && file !== "IkProbe.as").map((file) => file.slice(0, -3));
-  assert.deepEqual(classes.sort(), examples.map((example) => example.className).sort(), "as2/*.as (but IkProbe) against the catalogue");
+  // The New movie page's blank document is a stage file of no example.
+  const stageFiles = readdirSync(join(root, "fla_equivalents")).filter((file) => file.endsWith(".toml") && file !== `${NEW_MOVIE.name}.toml`)
+    .map((file) => file.slice(0, -5));
+  assert.deepEqual(stageFiles.sort(), [...names].sort(), `fla_equivalents/*.toml (but ${NEW_MOVIE.name}) against the catalogue`);
+  // The probe, and its entry for frame code, are no example's class.
+  const probe = ["IkProbe.as", "IkTimeline.as"];
+  const classes = readdirSync(join(root, "as2")).filter((file) => file.endsWith(".as") && !probe.includes(file)).map((file) => file.slice(0, -3));
+  assert.deepEqual(classes.sort(), examples.map((example) => example.className).sort(), "as2/*.as (but IkProbe, IkTimeline) against the catalogue");
 });
 
 test("the parts come in the catalogue's order, the book's four before the exercises', and every field is one the readers know", () => {
