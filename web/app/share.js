@@ -62,10 +62,15 @@ export async function editFromFragment(hash, views) {
   if (hash.length > MAX_LINK_CHARS) return refuse(`is ${hash.length} characters long, more than the ${MAX_LINK_CHARS} a link may carry`);
   const match = /^([a-z]+)\/([A-Za-z0-9_-]+)$/.exec(hash.slice(PREFIX.length));
   if (!match || !views.includes(match[1])) return refuse(`names no view of this page (it has ${views.join(", ")})`);
+  let bytes;
   try {
-    const bytes = await pipeBytes(fromBase64Url(match[2]), new DecompressionStream("deflate-raw"), MAX_TEXT_BYTES);
-    return { view: match[1], text: new TextDecoder("utf-8", { fatal: true }).decode(bytes) };
+    bytes = await pipeBytes(fromBase64Url(match[2]), new DecompressionStream("deflate-raw"), MAX_TEXT_BYTES);
   } catch (error) {
     return refuse(error instanceof ShareError ? `is too large (${error.message})` : "is damaged (its edit does not decompress)");
+  }
+  try {
+    return { view: match[1], text: new TextDecoder("utf-8", { fatal: true }).decode(bytes) };
+  } catch {
+    return refuse("is damaged (its edit is not UTF-8 text)");
   }
 }
