@@ -96,26 +96,13 @@ test("Copy link carries an edit; opening it loads the edit without touching the 
   expect(await storedEdit(page, "ch14_03.frame1")).toBe(`${frameText("Ch14_03")}trace("shared");\n// more\n`);
   expect(new URL(page.url()).hash).toBe("");
 
-  // Damaged, too large, or not the project's: one line, nothing loaded, the reader's edit shown.
-  const base = "/web/example.html?name=ch14_03&view=frame";
-  // The same link pasted into the page's own tab (only the fragment changes) is opened too.
-  await page.evaluate((hash) => { location.hash = hash; }, new URL(link).hash);
-  await page.waitForFunction(() => document.querySelector("#link-notice") && !document.querySelector("#link-notice").hidden, null, { polling: 50 });
-  expect(await editorText(page)).toBe(`${frameText("Ch14_03")}trace("shared");\n`);
-  await page.getByRole("button", { name: "Keep this edit" }).click();
-  await page.evaluate(() => window.teachAlong.code.editor.setText(`${window.teachAlong.code.editor.text()}// more\n`));
-  for (const [hash, said] of [
-    ["#edit/frame/AAAA", "This link's #… is damaged (its edit does not decompress): nothing was loaded."],
-    ["#section-2", "This link's #… is not an edit of this page: nothing was loaded."],
-    ["#edit/movie/AAAA", "This link's #… names no view of this page (it has frame, class): nothing was loaded."],
-    [`#edit/frame/${"A".repeat(9000)}`, "This link's #… is 9012 characters long, more than the 8000 a link may carry: nothing was loaded."],
-  ]) {
-    await page.goto(base + hash);
-    await page.waitForFunction(() => window.teachAlong?.code, null, { polling: 50 });
-    await expect(page.locator("#link-error")).toHaveText(said);
-    await expect(page.locator("#link-notice")).toBeHidden();
-    expect(await editorText(page)).toBe(`${frameText("Ch14_03")}trace("shared");\n// more\n`);
-  }
+  // A damaged link: one line, nothing loaded, the reader's edit shown (every other kind of fragment
+  // refused is in tests/unit/share.test.js).
+  await page.goto("/web/example.html?name=ch14_03&view=frame#edit/frame/AAAA");
+  await page.waitForFunction(() => window.teachAlong?.code, null, { polling: 50 });
+  await expect(page.locator("#link-error")).toHaveText("This link's #… is damaged (its edit does not decompress): nothing was loaded.");
+  await expect(page.locator("#link-notice")).toBeHidden();
+  expect(await editorText(page)).toBe(`${frameText("Ch14_03")}trace("shared");\n// more\n`);
   // An edit whose link would be too long is not copied, and says why.
   await page.evaluate(() => {
     let text = "";
