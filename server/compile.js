@@ -156,6 +156,10 @@ export function createCompiler({ tools, repoRoot, timeoutMs = DEFAULT_TIMEOUT_MS
       const problem = problemOf("as2c", compiled, timeoutMs);
       if (problem) throw problem;
       const messages = linesOf(compiled.stderr + compiled.stdout);
+      if (kind === "frame" && compiled.code !== 0 && /unknown option -timeline/.test(messages[0] ?? "")) {
+        return { status: "failed", compileMs: elapsed(),
+          error: "this as2c cannot compile frame code (it has no -timeline): build the current one (./ch14 build), or use the Class file" };
+      }
       if (compiled.code !== 0) {
         if (messages.length === 0) messages.push(`as2c stopped with exit code ${compiled.code} and printed nothing`);
         return { status: "rejected", messages, compileMs: elapsed() };

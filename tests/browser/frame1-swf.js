@@ -28,8 +28,8 @@ async function build(name) {
   const result = await compile({ kind: "frame", example, source: text });
   if (result.status === "compiled") return { swf: result.swf };
   const said = result.messages?.join("\n") ?? result.error;
-  if (/unknown option -timeline/.test(said)) {
-    return { skip: "as2c has no -timeline option yet (it answers \"unknown option -timeline\"), so frame code cannot be compiled" };
+  if (/it has no -timeline/.test(said)) {
+    return { skip: `as2c has no -timeline yet, so frame code cannot be compiled: ${said}` };
   }
   throw new Error(`${name}'s Frame 1 did not compile (${result.status}):\n${said}`);
 }
