@@ -42,14 +42,16 @@ function focusedName(page) {
 }
 
 // The example page's controls, in the order Tab reaches them: the header's links, the transport,
-// the overlays, the parameters, the live table, then the code panel.
+// the overlays, the parameters, the live table, then the code panel (the selected view's tab, the
+// file, Test Movie and the rest; Download SWF is disabled until a Test Movie).
 const TAB_ORDER = [
   "Chapter 14 · Inverse Kinematics: Dragging and Reaching", "← reach_with_reach_function", "ch14_08 →",
   "play-pause", "step", "restart",
   "overlay-joints", "overlay-targets", "overlay-circle", "overlay-pointer",
   "Parameters (FlashVars)", "param-numSegments", "param-segLength", "apply-params", "book-params",
   "Segments, live from the movie", "segment-table",
-  "as2/Ch14_07.as", "test-movie", "book-code", "show-changes", "ActionScript source",
+  "tab-class", "as2/Ch14_07.as", "test-movie", "book-code", "show-changes", "copy-link", "download-as",
+  "ActionScript source: Class file",
 ];
 
 test("the example page by keyboard alone: every control in order, Tab and Shift+Tab leave the movie, a focus ring, Ctrl+Enter is Test Movie", async ({ page }) => {
@@ -100,9 +102,9 @@ test("the example page by keyboard alone: every control in order, Tab and Shift+
     await expect(page.locator("#overlay-pointer")).toBeChecked();
   });
   await test.step("Ctrl+Enter in the editor, reached by Tab, runs Test Movie", async () => {
-    await page.locator("#show-changes").focus();
+    await page.locator("#download-as").focus();
     await page.keyboard.press("Tab");
-    expect(await focusedName(page)).toBe("ActionScript source");
+    expect(await focusedName(page)).toBe("ActionScript source: Class file");
     await page.keyboard.press("Control+Enter");
     await testOutcome(page, "playing");
     await expect(page.locator(".stage")).toHaveAttribute("data-movie", "tested");

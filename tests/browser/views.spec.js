@@ -8,7 +8,8 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { frameCodeOf } from "../../web/frame-code.js";
 import {
-  ROOT, distance, editorOf, framesAdvance, pause, pointAt, pressTestMovie, probe, stageState, step, test, testOutcome, watchProblems,
+  ROOT, distance, editorOf, framesAdvance, pause, pointAt, pressTestMovie, probe, seriousAxeFindings, stageState, step, test, testOutcome,
+  watchProblems,
 } from "./page-helpers.js";
 import { frame1Swf } from "./frame1-swf.js";
 
@@ -38,6 +39,7 @@ test("an example opens on Frame 1, the book's listing as printed; the tabs switc
   expect(await editorText(page)).toBe(frameText("Ch14_07"));
   await expect(page.locator("#source .source-head")).toContainText("frame1.as");
   await expect(page.locator("#edited-marker")).toBeHidden();
+  expect(await seriousAxeFindings(page), "axe-core on the Frame 1 view").toEqual([]);
 
   // The keyboard: the selected tab is in the Tab order, the arrow keys move and select.
   await frameTab.focus();
@@ -177,6 +179,7 @@ test("the index links the New movie page: a blank document with segment and ball
   await expect(page.getByText("550 × 400 pixels, 24 frames a second, white")).toBeVisible();
   expect(await editorText(page)).toBe("");
   await expect(page.getByRole("radio", { name: /^nothing on stage/ })).toBeChecked();
+  expect(await seriousAxeFindings(page), "axe-core on the New movie page").toEqual([]);
   await page.getByRole("radio", { name: /as ch14_08/ }).check();
   await expect(page).toHaveURL(/\?stage=arm-and-ball$/);
   await page.goto("/web/new.html?stage=stage9");
