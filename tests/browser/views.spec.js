@@ -232,14 +232,18 @@ test("Frame 1's Test Movie plays the listing onto the example's stage, the probe
   const problems = watchProblems(page);
   await openPage(page, "name=ch14_07&view=frame");
   await page.evaluate(() => window.teachAlong.code.editor.setText(window.teachAlong.code.editor.text()
-    .replace("var segLength:Number = 60;", "var segLength:Number = 40;\ntrace(\"frame 1 ran\");")));
+    .replace("var segLength:Number = 60;", "var segLength:Number = 40;\ntrace(\"frame 1 ran\");")
+    .replace("var numSegments:Number = 2;", "var numSegments:Number = 5;")));
   await pressTestMovie(page);
   await testOutcome(page, "playing");
   await expect(page.locator("#output-lines")).toContainText("frame 1 ran");
   await expect(page.locator("#param-segLength")).toHaveValue("40");
+  await expect(page.locator("#param-numSegments")).toHaveValue("5");
   await framesAdvance(page);
+  // The probe attached the segments the frame code asks for, as it does for a class.
   const reading = await probe(page);
-  expect(Math.abs(distance(reading.segments[0], reading.segments[1]) - 40)).toBeLessThan(0.15);
+  expect(reading.segments).toHaveLength(5);
+  for (let i = 0; i < 4; i++) expect(Math.abs(distance(reading.segments[i], reading.segments[i + 1]) - 40)).toBeLessThan(0.15);
   // A broken line is reported at frame1.as's line, the movie before playing on.
   await page.evaluate(() => window.teachAlong.code.editor.setText("var n:Number = 1 +;\n"));
   await pressTestMovie(page);
