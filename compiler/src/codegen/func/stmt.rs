@@ -64,9 +64,7 @@ impl<'c, 'p> FnGen<'c, 'p> {
 
     fn if_stmt(&mut self, cond: &Expr, then: &Stmt, otherwise: Option<&Stmt>) -> R {
         let else_label = self.asm.new_label();
-        self.expr(cond, true)?;
-        self.op(Action::Not);
-        self.asm.jump_if(else_label);
+        self.jump_unless(cond, else_label)?;
         self.stmt(then)?;
         match otherwise {
             None => self.asm.place(else_label),
@@ -92,18 +90,30 @@ impl<'c, 'p> FnGen<'c, 'p> {
         self.flows.pop().expect("flow opened")
     }
 
+    /// Jumps to `label` when `cond` is false: MTASC's `generate_val; ANot; cjmp`.
+    fn jump_unless(&mut self, cond: &Expr, label: Label) -> R {
+        self.expr(cond, true)?;
+        self.op(Action::Not);
+        self.asm.jump_if(label);
+        Ok(())
+    }
+
+    /// A `while` or `for` loop's last part: the body, the jump back to `back`, and the
+    /// place its `break`s jump to (MTASC's `do_jmp ctx start_pos; generate_breaks`).
+    fn loop_body(&mut self, body: &Stmt, back: Label) -> R {
+        self.stmt(body)?;
+        self.asm.jump(back);
+        let flow = self.close_flow();
+        self.asm.place(flow.break_label);
+        Ok(())
+    }
+
     fn while_stmt(&mut self, cond: &Expr, body: &Stmt) -> R {
         let start = self.asm.new_label();
         let end = self.open_flow(FlowKind::Loop, Some(start));
         self.asm.place(start);
-        self.expr(cond, true)?;
-        self.op(Action::Not);
-        self.asm.jump_if(end);
-        self.stmt(body)?;
-        self.asm.jump(start);
-        self.close_flow();
-        self.asm.place(end);
-        Ok(())
+        self.jump_unless(cond, end)?;
+        self.loop_body(body, start)
     }
 
     fn do_while_stmt(&mut self, body: &Stmt, cond: &Expr) -> R {
@@ -139,15 +149,9 @@ impl<'c, 'p> FnGen<'c, 'p> {
         update.iter().try_for_each(|e| self.expr(e, false))?;
         self.asm.place(test);
         if let Some(cond) = cond {
-            self.expr(cond, true)?;
-            self.op(Action::Not);
-            self.asm.jump_if(end);
+            self.jump_unless(cond, end)?;
         }
-        self.stmt(body)?;
-        self.asm.jump(next);
-        self.close_flow();
-        self.asm.place(end);
-        Ok(())
+        self.loop_body(body, next)
     }
 
     /// Enumerate2 pushes null then every key; each turn pops one into register 0 until null.
