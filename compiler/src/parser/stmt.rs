@@ -48,10 +48,7 @@ impl Parser<'_> {
                 Ok(self.stmt(StmtKind::Continue, pos))
             }
             TokenKind::Keyword(While) => {
-                let start = self.bump();
-                let cond = self.expr()?;
-                let body = self.statement_or_empty()?;
-                let pos = start.union(body.pos);
+                let (cond, body, pos) = self.keyword_expr_statement(Self::statement_or_empty)?;
                 Ok(self.stmt(StmtKind::While { cond, body: Box::new(body) }, pos))
             }
             TokenKind::Keyword(Do) => {
@@ -71,10 +68,7 @@ impl Parser<'_> {
             }
             TokenKind::Keyword(Try) => self.try_statement(),
             TokenKind::Keyword(With) => {
-                let start = self.bump();
-                let object = self.expr()?;
-                let body = self.statement()?;
-                let pos = start.union(body.pos);
+                let (object, body, pos) = self.keyword_expr_statement(Self::statement)?;
                 Ok(self.stmt(StmtKind::With { object, body: Box::new(body) }, pos))
             }
             // Frame code: `function name(...) {...}` declares `name` (timeline.rs).
@@ -92,6 +86,17 @@ impl Parser<'_> {
             }
             _ => Err(self.unexpected()),
         }
+    }
+
+    /// `keyword expression statement`, the start of `if`, `while` and `with` (MTASC's
+    /// `'(Kwd k,p1); v = parse_eval; e = parse_expr_opt` or `parse_expr`): the expression,
+    /// the statement `body` reads, and their position from the keyword through the statement.
+    fn keyword_expr_statement(&mut self, body: fn(&mut Self) -> PResult<Stmt>) -> PResult<(Expr, Stmt, Pos)> {
+        let start = self.bump();
+        let head = self.expr()?;
+        let body = body(self)?;
+        let pos = start.union(body.pos);
+        Ok((head, body, pos))
     }
 
     /// A statement, or a lone `;` standing for an empty one (MTASC's `parse_expr_opt`).
@@ -135,10 +140,7 @@ impl Parser<'_> {
     }
 
     fn if_statement(&mut self) -> PResult<Stmt> {
-        let start = self.bump();
-        let cond = self.expr()?;
-        let then = self.statement_or_empty()?;
-        let mut pos = start.union(then.pos);
+        let (cond, then, mut pos) = self.keyword_expr_statement(Self::statement_or_empty)?;
         while self.eat(&TokenKind::Semicolon).is_some() {}
         let otherwise = if self.eat_keyword(Keyword::Else).is_some() {
             let s = self.statement()?;
