@@ -261,20 +261,12 @@ impl Parser<'_> {
 
     /// Parameters after `(`, through `)`, whose position is returned too.
     pub(super) fn params(&mut self) -> PResult<(Vec<Param>, Pos)> {
-        let mut params = Vec::new();
-        if let Some(close) = self.eat(&TokenKind::ParenClose) {
-            return Ok((params, close));
-        }
-        loop {
-            let (name, name_pos) = self.expect_name()?;
-            let ty = self.type_option()?;
+        self.comma_list(&TokenKind::ParenClose, |p| {
+            let (name, name_pos) = p.expect_name()?;
+            let ty = p.type_option()?;
             let pos = ty.as_ref().map_or(name_pos, |t| name_pos.union(t.pos));
-            params.push(Param { name, ty, pos });
-            if let Some(close) = self.eat(&TokenKind::ParenClose) {
-                return Ok((params, close));
-            }
-            self.expect(&TokenKind::Comma)?;
-        }
+            Ok(Param { name, ty, pos })
+        })
     }
 
     pub(super) fn type_option(&mut self) -> PResult<Option<TypeRef>> {

@@ -424,35 +424,19 @@ impl Parser<'_> {
     /// `{a: 1, b: 2}`: MTASC takes identifiers only as keys, and no trailing comma.
     fn object_literal(&mut self) -> PResult<Expr> {
         let open = self.bump();
-        let mut fields = Vec::new();
-        if let Some(close) = self.eat(&TokenKind::BraceClose) {
-            return Ok(self.node(ExprKind::Object(fields), open.union(close)));
-        }
-        loop {
-            let (key, _) = self.expect_name()?;
-            self.expect(&TokenKind::Colon)?;
-            fields.push((key, self.expr()?));
-            if let Some(close) = self.eat(&TokenKind::BraceClose) {
-                return Ok(self.node(ExprKind::Object(fields), open.union(close)));
-            }
-            self.expect(&TokenKind::Comma)?;
-        }
+        let (fields, close) = self.comma_list(&TokenKind::BraceClose, |p| {
+            let (key, _) = p.expect_name()?;
+            p.expect(&TokenKind::Colon)?;
+            Ok((key, p.expr()?))
+        })?;
+        Ok(self.node(ExprKind::Object(fields), open.union(close)))
     }
 
     /// `[a, b]`: no holes and no trailing comma, as in MTASC.
     fn array_literal(&mut self) -> PResult<Expr> {
         let open = self.bump();
-        let mut items = Vec::new();
-        if let Some(close) = self.eat(&TokenKind::BracketClose) {
-            return Ok(self.node(ExprKind::Array(items), open.union(close)));
-        }
-        loop {
-            items.push(self.expr()?);
-            if let Some(close) = self.eat(&TokenKind::BracketClose) {
-                return Ok(self.node(ExprKind::Array(items), open.union(close)));
-            }
-            self.expect(&TokenKind::Comma)?;
-        }
+        let (items, close) = self.comma_list(&TokenKind::BracketClose, Self::expr)?;
+        Ok(self.node(ExprKind::Array(items), open.union(close)))
     }
 }
 

@@ -184,6 +184,22 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// Items separated by commas, through `close`, whose position is returned: no trailing
+    /// comma. MTASC's `parse_args`, `parse_field_list` and `parse_array` each have this shape.
+    fn comma_list<T>(&mut self, end: &TokenKind, mut item: impl FnMut(&mut Self) -> PResult<T>) -> PResult<(Vec<T>, Pos)> {
+        let mut items = Vec::new();
+        if let Some(close) = self.eat(end) {
+            return Ok((items, close));
+        }
+        loop {
+            items.push(item(self)?);
+            if let Some(close) = self.eat(end) {
+                return Ok((items, close));
+            }
+            self.expect(&TokenKind::Comma)?;
+        }
+    }
+
     fn expect_name(&mut self) -> PResult<(String, Pos)> {
         if matches!(self.peek(), TokenKind::Ident(_)) {
             self.expect_ident()
