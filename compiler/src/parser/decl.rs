@@ -6,23 +6,15 @@ use super::*;
 impl Parser<'_> {
     /// MTASC's `parse_code`: imports and classes, in any order and number.
     pub(super) fn module(&mut self) -> PResult<Module> {
-        let mut imports = Vec::new();
         let mut classes = Vec::new();
-        loop {
-            match self.peek() {
-                TokenKind::Eof => break,
-                TokenKind::Semicolon => {
-                    self.bump();
-                }
-                TokenKind::BracketOpen => self.skip_metadata()?,
-                TokenKind::Sharp => self.skip_include()?,
-                TokenKind::Keyword(Keyword::Import) => imports.push(self.import()?),
-                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic) => {
-                    classes.push(self.class_decl()?)
-                }
-                _ => return Err(self.unexpected()),
+        let imports = self.top_level(|p| match p.peek() {
+            TokenKind::BracketOpen => p.skip_metadata(),
+            _ if p.starts_class() => {
+                classes.push(p.class_decl()?);
+                Ok(())
             }
-        }
+            _ => Err(p.unexpected()),
+        })?;
         let mut classes = classes.into_iter();
         let Some(class) = classes.next() else {
             return Err(Diagnostic::error(Phase::Type, Pos::new(self.file, 0, 0), "Missing class definition"));
@@ -38,28 +30,44 @@ impl Parser<'_> {
 
     /// A frame's script: imports and statements in any order, to the end of the file.
     pub(super) fn frame_code(&mut self, len: usize) -> PResult<FrameCode> {
-        let mut imports = Vec::new();
         let mut stmts = Vec::new();
+        let imports = self.top_level(|p| {
+            if p.starts_class() {
+                return Err(Diagnostic::error(
+                    Phase::Parse,
+                    p.pos(),
+                    "Classes may only be defined in external ActionScript 2.0 class scripts",
+                ));
+            }
+            if !p.starts_statement() {
+                return Err(p.unexpected());
+            }
+            stmts.push(p.statement()?);
+            Ok(())
+        })?;
+        Ok(FrameCode { imports, stmts, pos: Pos::new(self.file, len, len), bad_escapes: std::mem::take(&mut self.bad_escapes) })
+    }
+
+    /// A file's top level, to its end: stray `;`, `#include` and imports, which a class
+    /// file and a frame's script both take, and `item` for anything else; returns the imports.
+    fn top_level(&mut self, mut item: impl FnMut(&mut Self) -> PResult<()>) -> PResult<Vec<Import>> {
+        let mut imports = Vec::new();
         loop {
             match self.peek() {
-                TokenKind::Eof => break,
+                TokenKind::Eof => return Ok(imports),
                 TokenKind::Semicolon => {
                     self.bump();
                 }
                 TokenKind::Sharp => self.skip_include()?,
                 TokenKind::Keyword(Keyword::Import) => imports.push(self.import()?),
-                TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic) => {
-                    return Err(Diagnostic::error(
-                        Phase::Parse,
-                        self.pos(),
-                        "Classes may only be defined in external ActionScript 2.0 class scripts",
-                    ));
-                }
-                _ if self.starts_statement() => stmts.push(self.statement()?),
-                _ => return Err(self.unexpected()),
+                _ => item(self)?,
             }
         }
-        Ok(FrameCode { imports, stmts, pos: Pos::new(self.file, len, len), bad_escapes: std::mem::take(&mut self.bad_escapes) })
+    }
+
+    /// At `class`, `interface`, `intrinsic` or `dynamic`.
+    fn starts_class(&self) -> bool {
+        matches!(self.peek(), TokenKind::Keyword(Keyword::Interface | Keyword::Class | Keyword::Intrinsic | Keyword::Dynamic))
     }
 
     /// `[Inspectable(...)]`-style metadata: MTASC skips every token up to the first `]`.
