@@ -73,11 +73,14 @@ export default defineConfig({
   },
   projects: [
     { name: "chromium", use: { browserName: "chromium" }, testIgnore: DEVICE_SPEC },
-    { name: "phone", use: inChromium("Pixel 7"), testMatch: DEVICE_SPEC },
+    // The device projects retry once and keep a trace of a first failure: in a clean clone's first
+    // `./ch14 test` the phone's tap on Test Movie (after the finger drag) was twice not delivered,
+    // and passed in every later run; the cause is not found yet (tests/README.md).
+    { name: "phone", use: { ...inChromium("Pixel 7"), trace: "retain-on-first-failure" }, testMatch: DEVICE_SPEC, retries: 1 },
     // The tablet at one device pixel a CSS pixel, not its 2: Chromium draws the movies here without a
     // GPU, and the side-by-side page's two players at 1100 x 800 device pixels each did not start
     // within the page's 20 s on a loaded machine (at 1, in 15 s). The phone keeps its 2.625.
-    { name: "tablet", use: { ...inChromium("iPad Mini"), deviceScaleFactor: 1 }, testMatch: DEVICE_SPEC },
+    { name: "tablet", use: { ...inChromium("iPad Mini"), deviceScaleFactor: 1, trace: "retain-on-first-failure" }, testMatch: DEVICE_SPEC, retries: 1 },
   ],
   webServer: {
     command: `node server/server.js --port ${PORT} --swf-dir ${JSON.stringify(swfDir)}`,
