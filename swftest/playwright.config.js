@@ -13,6 +13,8 @@ export default defineConfig({
   ...suite,
   testDir: ".",
   testMatch: "swf-test.spec.js",
+  // The worker slots' browsers, kept across the workers Playwright starts after failed tests.
+  globalSetup: "./browser-pool.js",
   // The test's own deadline (--timeout) is kept by the spec; this bounds a page that stops answering.
   timeout: ((settings.timeoutS ?? 60) + 60) * 1000,
   reporter: [[settings.reporter ?? "list"], ["./summary-reporter.js"]],

@@ -5,7 +5,8 @@
 // What each test.toml key means here, and what the web player cannot do, is in swftest/README.md.
 import fs from "node:fs";
 import path from "node:path";
-import { test as base } from "../tests/browser/helpers.js";
+import { test as base } from "@playwright/test";
+import { connectToSlot } from "./browser-pool.js";
 import { discover } from "./discover.js";
 import { readInput } from "./input.js";
 import { evaluateFilter } from "./test-toml.js";
@@ -33,39 +34,57 @@ class TestFailure extends Error {
 }
 const fail = (kind, message) => { throw new TestFailure(message, kind); };
 
-// The worker's one harness page, with the runner's driver in it, and what it may load: the harness
+// The worker's harness page, with the runner's driver in it, and what it may load: the harness
 // and Ruffle (from --ruffle DIR if given), then only the files of the folder of the test running.
+// The page lives in the slot's browser (browser-pool.js) and outlives the worker: the next worker
+// of the slot, after a failed test, finds it with Ruffle started and plays on in it.
+const HARNESS_PAGE = "/web/test-harness.html";
+const PAGE_ANSWER_MS = 3000;
 const test = base.extend({
   swfPage: [
-    async ({ profile }, use) => {
+    async ({}, use, workerInfo) => {
+      const { baseURL } = workerInfo.project.use;
+      const context = await connectToSlot(workerInfo.parallelIndex);
       const state = { folder: null, token: null, errors: [], page: null, running: false };
-      async function openPage() {
-        const page = await profile.newPage();
-        page.on("console", (message) => { if (message.type() === "error") state.errors.push(message.text()); });
-        page.on("pageerror", (error) => state.errors.push(`page error: ${error.message}`));
-        // On the context, so a window the movie opens is held to it too.
-        await profile.route("**/*", (route) => serve(route, state));
-        page.on("popup", (popup) => popup.close().catch(() => {}));
+      // On the context, so a window the movie opens is held to it too. A worker's routes end with it.
+      await context.route("**/*", (route) => serve(route, state));
+      // The page a worker of this slot left, if it answers (one stopped in a hung movie does not).
+      async function pageLeft() {
+        const page = context.pages().find((p) => new URL(p.url(), baseURL).pathname === HARNESS_PAGE);
+        if (!page) return null;
+        const answer = await Promise.race([
+          page.evaluate(() => typeof window.swfTest?.open === "function").catch(() => false),
+          new Promise((resolve) => setTimeout(() => resolve(false), PAGE_ANSWER_MS)),
+        ]);
+        if (answer) return page;
+        await page.close({ runBeforeUnload: false }).catch(() => {});
+        return null;
+      }
+      async function newPage() {
+        const page = await context.newPage();
         state.running = false;
-        // Nepal's time zone, as Ruffle's runner has it (see page/driver.js).
-        const session = await profile.newCDPSession(page);
-        await session.send("Emulation.setTimezoneOverride", { timezoneId: "Asia/Kathmandu" });
-        await page.goto("/web/test-harness.html");
+        await page.goto(new URL(HARNESS_PAGE, baseURL).href);
         await page.addScriptTag({ type: "module", content: DRIVER });
         await page.waitForFunction(() => window.swfTest, null, { polling: 20 });
-        state.running = true;
-        state.page = page;
+        return page;
       }
-      await openPage();
+      function usePage(page) {
+        page.on("console", (message) => { if (message.type() === "error") state.errors.push(message.text()); });
+        page.on("pageerror", (error) => state.errors.push(`page error: ${error.message}`));
+        page.on("popup", (popup) => popup.close().catch(() => {}));
+        state.page = page;
+        state.running = true;
+      }
+      usePage((await pageLeft()) ?? (await newPage()));
       await use({
         state,
         get page() { return state.page; },
         async replace() {
           await state.page.close().catch(() => {});
-          await openPage();
+          usePage(await newPage());
         },
       });
-      await state.page.close();
+      // The page stays for the slot's next worker; the runner closes the browser at the end.
     },
     { scope: "worker" },
   ],
@@ -138,6 +157,7 @@ function rufflePlayerConfig(options) {
   return config;
 }
 
+// Unique across the workers that share the slot's page (a restarted worker counts from 0 again).
 let tokens = 0;
 
 async function runTest(swfPage, entry, testInfo) {
@@ -188,7 +208,7 @@ async function runTest(swfPage, entry, testInfo) {
   // The test's folder is served while it runs, under a name of its own.
   const { state } = swfPage;
   state.folder = dir;
-  state.token = `t${++tokens}`;
+  state.token = `w${testInfo.workerIndex}t${++tokens}`;
   state.errors.length = 0;
   const page = swfPage.page;
   const viewport = options.player_options.viewport_dimensions;
