@@ -226,6 +226,10 @@ async function runTest(swfPage, entry, testInfo) {
   // iteration whatever the time; here frames come only from time, so a tick_rate that is not the
   // movie's frame time cannot be honoured.
   const frameMs = 1000 / opened.stage.frameRate;
+  if (!(frameMs > 0) && options.tick_rate === null) {
+    note("swf-test", "skipped");
+    test.skip(true, `the movie's frame rate is ${opened.stage.frameRate} (its header's, signed): the web player's clock cannot give a tick of that frame's time, and Ruffle then runs several frames a tick`);
+  }
   const tickMs = options.tick_rate ?? frameMs;
   if (options.num_ticks === null && options.tick_rate !== null && Math.abs(options.tick_rate - frameMs) > 1e-9) {
     note("swf-test", "skipped");

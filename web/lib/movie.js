@@ -283,7 +283,9 @@ export async function startMovie(container, url, options = {}) {
 
   const clock = window.__manualClock || null;
   const frameRate = player.ruffle().metadata?.frameRate || 24;
-  if (clock) clock.setFrameRate(frameRate);
+  // A header's frame rate is a signed 8.8 number, and a movie may give a negative one; Ruffle then
+  // runs frames as fast as it may, and the clock keeps the frame time it had.
+  if (clock && frameRate > 0) clock.setFrameRate(frameRate);
 
   const movie = makeMovie(player, url, clock, frameRate, timeoutMs);
   if (waitForProbe) await movie.waitForProbe();
