@@ -45,7 +45,7 @@ const test = base.extend({
     async ({}, use, workerInfo) => {
       const { baseURL } = workerInfo.project.use;
       const context = await connectToSlot(workerInfo.parallelIndex);
-      const state = { folder: null, token: null, errors: [], page: null, running: false };
+      const state = { folder: null, folderName: null, errors: [], page: null, running: false };
       // On the context, so a window the movie opens is held to it too. A worker's routes end with it.
       await context.route("**/*", (route) => serve(route, state));
       // The page a worker of this slot left, if it answers (one stopped in a hung movie does not).
@@ -100,7 +100,7 @@ function serve(route, state) {
   }
   if (ruffleDir && pathname.startsWith(RUFFLE_PATH)) return serveFile(route, ruffleDir, pathname.slice(RUFFLE_PATH.length));
   if (pathname.startsWith(RUFFLE_PATH) || (!state.running && HARNESS_FILES.test(pathname))) return route.continue();
-  const prefix = `/swf-test/${state.token}/`;
+  const prefix = `/swf-test/${state.folderName}/`;
   if (state.folder && pathname.startsWith(prefix)) return serveFile(route, state.folder, pathname.slice(prefix.length));
   return route.fulfill({ status: 404, contentType: "text/plain", body: "not in the test's folder" });
 }
@@ -157,9 +157,6 @@ function rufflePlayerConfig(options) {
   return config;
 }
 
-// Unique across the workers that share the slot's page (a restarted worker counts from 0 again).
-let tokens = 0;
-
 async function runTest(swfPage, entry, testInfo) {
   const note = (type, description) => testInfo.annotations.push({ type, description });
   if (entry.problem) fail("error", entry.problem);
@@ -205,15 +202,16 @@ async function runTest(swfPage, entry, testInfo) {
   const expected = fs.existsSync(outputFile) ? fs.readFileSync(outputFile, "utf8").replace(/\r\n/g, "\n") : null;
   if (expected === null && !record) fail("error", `no ${options.output_path} to compare with (--record writes it from this Ruffle)`);
 
-  // The test's folder is served while it runs, under a name of its own.
+  // The test's folder is served while it runs, under its name (so the movie's URL, which it may
+  // trace, is the same in every run).
   const { state } = swfPage;
   state.folder = dir;
-  state.token = `w${testInfo.workerIndex}t${++tokens}`;
+  state.folderName = entry.subtest ? entry.title.slice(0, -(entry.subtest.length + 1)) : entry.title;
   state.errors.length = 0;
   const page = swfPage.page;
   const viewport = options.player_options.viewport_dimensions;
   const opened = await page.evaluate((o) => window.swfTest.open(o), {
-    url: `/swf-test/${state.token}/test.swf`,
+    url: `/swf-test/${state.folderName.split("/").map(encodeURIComponent).join("/")}/test.swf`,
     width: viewport ? Number(viewport.width) : undefined,
     height: viewport ? Number(viewport.height) : undefined,
     config: { ...rufflePlayerConfig(options), preferredRenderer: renderer },
