@@ -10,7 +10,7 @@
 #   BEFORE=path     an earlier as2c, timed in the same run: "before" column and after/before
 #   MTASC=path      MTASC, timed in the same run: "mtasc" column and as2c/MTASC
 #                   (default: `mtasc` if it is on the PATH)
-#   AS2C_THREADS=n  threads as2c uses (default: one a core)
+#   AS2C_THREADS=n  threads as2c uses (default: one a core, one for each 8 classes at most)
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"

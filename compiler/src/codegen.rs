@@ -49,7 +49,7 @@ pub struct CodegenOptions {
     pub trace: TraceMode,
     pub group: bool,
     /// Threads generating classes side by side (the output is the same for any number).
-    pub threads: usize,
+    pub threads: crate::parallel::Threads,
 }
 
 impl CodegenOptions {
@@ -58,7 +58,7 @@ impl CodegenOptions {
             version,
             trace: opts.trace.clone(),
             group: opts.group,
-            threads: crate::parallel::default_threads(),
+            threads: crate::parallel::Threads::from_env(),
         }
     }
 }

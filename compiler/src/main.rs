@@ -9,7 +9,36 @@ use as2c::options::{usage, Options};
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// mimalloc's defaults suit a program that runs for hours; `as2c` runs for milliseconds.
+/// Its first arena is 1 GiB, whose 2 MiB of page descriptors it zeroes (a huge page of
+/// their own, before any object is placed); at 32 MiB, its smallest, they take a few KiB
+/// beside the first objects (more arenas follow as a large job needs them). And it hands
+/// freed memory back to the system a second later or at exit, which only costs a process
+/// about to end. The options must be set before the first allocation, which the Rust
+/// runtime makes before `main`: hence a constructor.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".init_array"]
+static CONFIGURE_ALLOCATOR: extern "C" fn() = {
+    // `mi_option_t` values of mimalloc 3's mimalloc.h.
+    const PURGE_DELAY: i32 = 15;
+    const ARENA_RESERVE: i32 = 23;
+    extern "C" {
+        fn mi_option_set(option: i32, value: std::ffi::c_long);
+    }
+    extern "C" fn configure() {
+        // SAFETY: sets two entries of mimalloc's option table, before any other thread exists.
+        unsafe {
+            mi_option_set(ARENA_RESERVE, 32 << 10); // KiB
+            mi_option_set(PURGE_DELAY, -1); // never
+        }
+    }
+    configure
+};
+
 fn main() -> ExitCode {
+    // The compile runs right here rather than on a thread of its own (see stack.rs).
+    as2c::stack::deepen_main_thread();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let options = match Options::parse(&args) {
         Ok(options) => options,

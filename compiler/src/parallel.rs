@@ -7,19 +7,46 @@ use std::sync::Mutex;
 
 use crate::stack;
 
-/// Worker threads to use: `AS2C_THREADS` when set to a positive number, else one a core.
-pub fn default_threads() -> usize {
-    std::env::var("AS2C_THREADS")
-        .ok()
-        .and_then(|n| n.parse().ok())
-        .filter(|&n| n > 0)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+/// Items a worker thread must have to be worth starting: a thread (its deep stack, a heap
+/// of the allocator's own) costs about as much as generating a few classes.
+const ITEMS_PER_THREAD: usize = 8;
+
+/// How many threads to spread work over.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Threads {
+    /// This many, at most one an item (`AS2C_THREADS`, tests).
+    Exactly(usize),
+    /// One a core, and no more than one for each [`ITEMS_PER_THREAD`] items.
+    PerCore,
+}
+
+impl Threads {
+    /// `AS2C_THREADS` when set to a positive number, else one a core.
+    pub fn from_env() -> Threads {
+        match std::env::var("AS2C_THREADS").ok().and_then(|n| n.parse().ok()) {
+            Some(n) if n > 0 => Threads::Exactly(n),
+            _ => Threads::PerCore,
+        }
+    }
+
+    /// The threads to use for `items` pieces of work (the cores are asked only when the
+    /// work is worth more than one).
+    fn for_items(self, items: usize) -> usize {
+        match self {
+            Threads::Exactly(n) => n.min(items),
+            Threads::PerCore if items < 2 * ITEMS_PER_THREAD => 1,
+            Threads::PerCore => {
+                let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+                cores.min(items / ITEMS_PER_THREAD)
+            }
+        }
+    }
 }
 
 /// `items.iter().map(work).collect()`, on up to `threads` threads. Each thread takes the
 /// next unclaimed item; every result lands at its item's index.
-pub fn map_in_order<T: Sync, R: Send>(items: &[T], threads: usize, work: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let threads = threads.min(items.len());
+pub fn map_in_order<T: Sync, R: Send>(items: &[T], threads: Threads, work: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = threads.for_items(items.len());
     if threads <= 1 {
         return items.iter().map(work).collect();
     }
@@ -54,7 +81,16 @@ mod tests {
         let work = |&n: &u64| (0..(n % 7) * 1000).fold(n, |a, b| a.wrapping_mul(31).wrapping_add(b));
         let expected: Vec<u64> = items.iter().map(work).collect();
         for threads in [1, 2, 3, 8] {
-            assert_eq!(map_in_order(&items, threads, work), expected, "{threads} threads");
+            assert_eq!(map_in_order(&items, Threads::Exactly(threads), work), expected, "{threads} threads");
         }
+    }
+
+    #[test]
+    fn a_few_items_take_one_thread_unless_more_are_asked_for() {
+        assert_eq!(Threads::PerCore.for_items(0), 1);
+        assert_eq!(Threads::PerCore.for_items(2 * ITEMS_PER_THREAD - 1), 1);
+        assert!(Threads::PerCore.for_items(2 * ITEMS_PER_THREAD) <= 2);
+        assert_eq!(Threads::Exactly(4).for_items(2), 2);
+        assert_eq!(Threads::Exactly(4).for_items(100), 4);
     }
 }

@@ -153,6 +153,20 @@ fn type_error_leaves_an_existing_output_untouched() {
     assert_eq!(fs::read(&out).unwrap(), b"previous contents");
 }
 
+/// The compiler runs on the main thread, whose stack may grow past the default 8 MiB
+/// (stack.rs): a debug build needs 8 to 16 MiB to type and generate this sum's 2 500
+/// nested additions.
+#[test]
+fn a_long_expression_compiles_on_the_main_threads_grown_stack() {
+    let dir = TempDir::new("long");
+    let sum = " + 1".repeat(2500);
+    dir.write("Main.as", &format!("class Main {{\n    static function main(mc:MovieClip):Void {{\n        var n:Number = 1{sum};\n        trace(n);\n    }}\n}}\n"));
+    let out = dir.join("out.swf");
+    let run = as2c(&["-header", "100:100:12", "-main", "-cp", &dir.s(""), "-swf", &out.to_string_lossy(), "Main.as"]);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    assert!(out.exists());
+}
+
 #[test]
 fn msvc_style_positions() {
     let dir = TempDir::new("msvc");

@@ -825,7 +825,7 @@ fn the_generated_corpus_goes_through_code_generation_one_block_a_class() {
 fn generate(cp: &ClassPath, classes: &[GenClass], threads: usize) -> as2c::codegen::Generated {
     let mut sources = SourceMap::default();
     let typed = type_program(cp, &roots(classes), &opts(), &mut sources).unwrap_or_else(|f| panic!("{}", sources.render(&f.error, PosStyle::Java)));
-    let cg = as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), group: false, threads };
+    let cg = as2c::codegen::CodegenOptions { version: 8, trace: as2c::options::TraceMode::default(), group: false, threads: as2c::parallel::Threads::Exactly(threads) };
     as2c::codegen::generate(&typed.program, &sources, &cg).unwrap_or_else(|e| panic!("{}", sources.render(&e, PosStyle::Java)))
 }
 

@@ -262,7 +262,7 @@ impl<'a> Visitor<'a> for Names<'_> {
 }
 
 pub(super) fn options() -> CodegenOptions {
-    CodegenOptions { version: 8, trace: TraceMode::Action, group: false, threads: 1 }
+    CodegenOptions { version: 8, trace: TraceMode::Action, group: false, threads: crate::parallel::Threads::Exactly(1) }
 }
 
 pub(super) fn sources() -> SourceMap {
