@@ -20,6 +20,7 @@ pub mod swfgen;
 pub mod options;
 pub mod stack;
 pub mod parallel;
+pub mod allocator;
 pub mod timeline;
 
 use std::path::PathBuf;

@@ -5,9 +5,10 @@ use std::process::ExitCode;
 use as2c::options::{usage, Options};
 
 // The compiler allocates many small, short-lived values (tokens, tree nodes, action
-// items): mimalloc serves them in a fraction of the system allocator's time.
+// items): mimalloc serves them in a fraction of the system allocator's time, after a
+// first huge page handed out in order (allocator.rs).
 #[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static ALLOCATOR: as2c::allocator::ShortRun = as2c::allocator::ShortRun::new();
 
 /// mimalloc's defaults suit a program that runs for hours; `as2c` runs for milliseconds.
 /// Its first arena is 1 GiB, whose 2 MiB of page descriptors it zeroes (a huge page of
