@@ -5,23 +5,24 @@ use std::process::ExitCode;
 use as2c::options::{usage, Options};
 
 // The compiler allocates many small, short-lived values (tokens, tree nodes, action
-// items): mimalloc serves them in a fraction of the system allocator's time, after a
-// first huge page handed out in order (allocator.rs).
+// items): mimalloc serves them in a fraction of the system allocator's time, once the
+// first 4 MiB, handed out in order, are used up (allocator.rs).
 #[global_allocator]
 static ALLOCATOR: as2c::allocator::ShortRun = as2c::allocator::ShortRun::new();
 
-/// mimalloc's defaults suit a program that runs for hours; `as2c` runs for milliseconds.
-/// Its first arena is 1 GiB, whose 2 MiB of page descriptors it zeroes (a huge page of
-/// their own, before any object is placed); at 32 MiB, its smallest, they take a few KiB
-/// beside the first objects (more arenas follow as a large job needs them). And it hands
-/// freed memory back to the system a second later or at exit, which only costs a process
-/// about to end. The options must be set before the first allocation, which the Rust
-/// runtime makes before `main`: hence a constructor.
+/// mimalloc's defaults suit a program that runs for hours; `as2c` runs for milliseconds,
+/// and a compile that outgrows its first 4 MiB takes the rest from mimalloc. Its first
+/// arena is 1 GiB, whose 2 MiB of page descriptors it zeroes (a huge page of their own,
+/// before any object is placed); at 32 MiB, its smallest, they take a few KiB beside the
+/// first objects (more arenas follow as a large job needs them). And it hands freed memory
+/// back to the system a second later or at exit, which only costs a process about to end.
+/// The options must be set before mimalloc's first allocation, which may come before
+/// `main`: hence a constructor.
 #[cfg(target_os = "linux")]
 #[used]
 #[link_section = ".init_array"]
 static CONFIGURE_ALLOCATOR: extern "C" fn() = {
-    // `mi_option_t` values of mimalloc 3's mimalloc.h.
+    // `mi_option_t` values of mimalloc 3's mimalloc.h (libmimalloc-sys 0.1.49).
     const PURGE_DELAY: i32 = 15;
     const ARENA_RESERVE: i32 = 23;
     extern "C" {
