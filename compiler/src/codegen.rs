@@ -159,7 +159,8 @@ fn group_block(classes: &[&TypedClass], sources: &SourceMap, opts: &CodegenOptio
 fn finish_block(ctx: &BlockCtx, asm: &Assembler) -> Result<Vec<u8>, Diagnostic> {
     let body = asm.finish(true).map_err(|_| ctx.too_large())?;
     // The body ends with End, which the limit does not count.
-    if !ctx.opts.group && body.len() - 1 >= CLASS_SIZE_LIMIT {
+    let counted = body.len() - 1;
+    if !ctx.opts.group && counted >= CLASS_SIZE_LIMIT {
         return Err(ctx.too_large());
     }
     let mut bytes = ctx.pool.action_bytes();

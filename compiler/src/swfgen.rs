@@ -333,7 +333,7 @@ fn write_updated_timeline(out: &mut Vec<u8>, plan: &SwfPlan, tags: &[RawTag], ve
 /// A FileAttributes tag whose ActionScript 3 flag is set.
 fn is_actionscript3(tag: &RawTag) -> bool {
     tag.code == Some(TagCode::FileAttributes)
-        && tag.body.first().is_some_and(|&flags| FileAttributes::from_bits_truncate(flags.into()).contains(FileAttributes::IS_ACTION_SCRIPT_3))
+        && tag.body.first().is_some_and(|&flags| FileAttributes::from_bits_truncate(flags).contains(FileAttributes::IS_ACTION_SCRIPT_3))
 }
 
 /// The `-timeline` script of `frame`, if any.
