@@ -219,5 +219,6 @@ export async function openCompareWithSources(page) {
   await page.goto("/web/compare.html");
   await stagesReady(page, 2);
   for (const summary of await page.locator(".compare-column details:has(.compare-source) > summary").all()) await summary.click();
-  await expect(page.locator(".compare-source pre.source-lines")).toHaveCount(2);
+  // Each column's Frame 1 and class file.
+  await expect(page.locator(".compare-source pre.source-lines")).toHaveCount(4);
 }

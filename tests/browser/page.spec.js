@@ -457,6 +457,24 @@ test("without the highlighter the comparison page shows the code plain, book lin
   await expect(panel.locator(".line-book code").first()).toContainText("function onEnterFrame():Void");
 });
 
+test("the comparison page shows each example's Frame 1 as the book prints it, beside its class file", async ({ page }) => {
+  const problems = watchProblems(page);
+  await page.goto("/web/compare.html?a=ch14_01&b=ch14_09");
+  const column = page.locator("#column-a");
+  const frame = column.locator('details[data-view="frame"]');
+  await expect(frame.locator("summary")).toHaveText("Frame 1");
+  await frame.locator("summary").click();
+  const listing = frame.locator("pre.source-lines");
+  await expect(listing).toHaveAttribute("aria-label", "frame1.as (Frame 1 of Ch14_01)");
+  await expect(frame.locator(".line-book")).toHaveCount(bookLineCount("Ch14_01"));
+  // The class's book lines one level less indented (the book's own), and no wrapper around them.
+  const lines = await listing.locator("code").evaluateAll((codes) => codes.map((code) => code.textContent));
+  expect(lines).toContain("function onEnterFrame():Void");
+  expect(lines.filter((line) => /\bclass\b|static function main/.test(line))).toEqual([]);
+  await expect(column.locator('details[data-view="class"] summary')).toHaveText("Ch14_01.as");
+  expect(problems).toEqual([]);
+});
+
 test("an unknown example name says which names exist", async ({ page }) => {
   await page.goto("/web/example.html?name=ch14_99");
   await expect(page.locator(".failure")).toContainText('No example named "ch14_99"');

@@ -40,7 +40,7 @@ function column(example, side) {
     el("p", { class: "meta" }, el("span", { class: "tag", text: example.name }), ` ${example.figure ? figureLabel(example) : "no figure"} · `, frame),
     view.stage, tip,
     el("details", { class: "panel", open: true }, el("summary", { text: "Segments" }), tableSlot),
-    sourcePanel(example));
+    ...sourcePanels(example));
   view.onProbe((probe) => {
     frame.textContent = `frame ${probe.frame}`;
     tip.textContent = tipReadout(probe, bookSegLength(example));
@@ -48,17 +48,20 @@ function column(example, side) {
   return { view, node };
 }
 
-// The class's source, fetched and highlighted the first time the reader opens it.
-function sourcePanel(example) {
-  const body = el("div", { class: "compare-source" });
-  const panel = el("details", { class: "panel" }, el("summary", { text: `${example.className}.as` }), body);
-  panel.addEventListener("toggle", () => {
-    if (panel.open && !body.dataset.loaded) {
-      body.dataset.loaded = "yes";
-      showSource(body, example.className);
-    }
+// The code of an example, fetched and highlighted the first time the reader opens it: Frame 1,
+// the listing as the book prints it, and the class file the build compiles.
+function sourcePanels(example) {
+  return [["frame", "Frame 1"], ["class", `${example.className}.as`]].map(([view, label]) => {
+    const body = el("div", { class: "compare-source" });
+    const panel = el("details", { class: "panel", "data-view": view }, el("summary", { text: label }), body);
+    panel.addEventListener("toggle", () => {
+      if (panel.open && !body.dataset.loaded) {
+        body.dataset.loaded = "yes";
+        showSource(body, example.className, view);
+      }
+    });
+    return panel;
   });
-  return panel;
 }
 
 function renderToggles(container, views) {

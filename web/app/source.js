@@ -1,9 +1,11 @@
-// The code panel: fetches as2/<Class>.as, highlights it as ActionScript and marks the book's lines.
+// The code panel: fetches as2/<Class>.as, highlights it as ActionScript and marks the book's lines;
+// as the class file, or as Frame 1, the listing as the book prints it (web/frame-code.js).
 
 import { el, fetchWithin, showFailure } from "./dom.js";
 import { loadHighlighter } from "./hljs.js";
 import { classifyLines, countLines } from "./book-lines.js";
 import { splitHighlightedLines } from "./highlight-lines.js";
+import { FRAME_FILE, frameCodeOf } from "/web/frame-code.js";
 
 export function sourceUrl(className) {
   return `/as2/${className}.as`;
@@ -42,25 +44,29 @@ function scrollToFirstMarked(container) {
   container.scrollTop = Math.max(0, first.offsetTop - (head?.offsetHeight ?? 0) - 3 * lineHeight);
 }
 
-export async function showSource(container, className) {
+// view: "class" (the file as as2/ has it) or "frame" (its Frame 1).
+export async function showSource(container, className, view = "class") {
   const url = sourceUrl(className);
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
   try {
     // Without the highlighter the code is still worth showing, plain.
     const [text, hljs] = await Promise.all([fetchSource(url), loadHighlighter().catch(() => null)]);
-    const normalized = text.replace(/\r\n?/g, "\n").replace(/\n$/, "");
+    const classText = text.replace(/\r\n?/g, "\n");
+    const frame = view === "frame" ? frameCodeOf(classText, `${className}.as`) : null;
+    const normalized = (frame ? frame.text : classText).replace(/\n$/, "");
     const value = hljs ? hljs.highlight(normalized, { language: "actionscript" }).value : escapeHtml(normalized);
-    const classes = classifyLines(normalized.split("\n"));
+    const classes = frame ? frame.kinds : classifyLines(normalized.split("\n"));
+    const name = frame ? `${FRAME_FILE} (Frame 1 of ${className})` : `${className}.as`;
     const bookLines = countLines(classes, "book");
     const carried = countLines(classes, "from");
     const note = bookLines > 0 ? `${bookLines} lines of the book's listing` : "no book listing marked in this file";
     container.replaceChildren(
       el("div", { class: "source-head" },
-        el("a", { href: url, text: url.slice(1) }),
+        frame ? "Frame 1, from " : null, el("a", { href: url, text: url.slice(1) }),
         el("span", { class: "legend" },
           el("span", { class: "swatch book" }), note,
           carried > 0 ? [el("span", { class: "swatch from" }), "carried over from an earlier file"] : null)),
-      renderLines(splitHighlightedLines(value), classes, `${className}.as`),
+      renderLines(splitHighlightedLines(value), classes, name),
     );
     container.dataset.bookLines = String(bookLines);
     scrollToFirstMarked(container);
