@@ -52,12 +52,12 @@ export default async function launchBrowserPool(config) {
 // Playwright's connection waits for every page to answer, and a worker Playwright ended inside a
 // movie that hung leaves a page that never does: when the connection does not come, the slot's
 // pages are closed through the DevTools HTTP endpoint (which needs no answer from them).
-export async function connectToSlot(parallelIndex) {
+export async function connectToSlot(parallelIndex, { timeoutMs = CONNECT_TIMEOUT_MS } = {}) {
   const ports = JSON.parse(process.env.SWFTEST_BROWSERS || "[]");
   const port = ports[parallelIndex];
   if (!port) throw new Error(`swf-test: no browser for worker slot ${parallelIndex} (swftest/playwright.config.js's globalSetup launches them)`);
   const endpoint = `http://127.0.0.1:${port}`;
-  const connect = async () => (await chromium.connectOverCDP(endpoint, { timeout: CONNECT_TIMEOUT_MS })).contexts()[0];
+  const connect = async () => (await chromium.connectOverCDP(endpoint, { timeout: timeoutMs })).contexts()[0];
   try {
     return await connect();
   } catch {
