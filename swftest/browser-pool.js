@@ -27,10 +27,9 @@ async function devToolsPort(profileDir) {
   }
 }
 
-export default async function launchBrowserPool(config) {
-  const { launchOptions = {}, viewport, deviceScaleFactor } = config.projects[0].use;
-  const launched = await Promise.all(Array.from({ length: config.workers }, async () => {
-    const profileDir = fs.mkdtempSync(path.join(os.tmpdir(), "ch14-swf-test-"));
+async function launchSlot(launchOptions, viewport, deviceScaleFactor) {
+  const profileDir = fs.mkdtempSync(path.join(os.tmpdir(), "ch14-swf-test-"));
+  try {
     const context = await chromium.launchPersistentContext(profileDir, {
       ...launchOptions,
       // Chromium binds the DevTools port to 127.0.0.1.
@@ -38,14 +37,33 @@ export default async function launchBrowserPool(config) {
       viewport, deviceScaleFactor, timezoneId: "Asia/Kathmandu",
     });
     return { context, profileDir, port: await devToolsPort(profileDir) };
-  }));
+  } catch (error) {
+    fs.rmSync(profileDir, { recursive: true, force: true });
+    throw error;
+  }
+}
+
+async function closeSlots(slots) {
+  for (const { context, profileDir } of slots) {
+    await context.close().catch(() => {});
+    fs.rmSync(profileDir, { recursive: true, force: true });
+  }
+}
+
+export default async function launchBrowserPool(config) {
+  const { launchOptions = {}, viewport, deviceScaleFactor } = config.projects[0].use;
+  const settled = await Promise.allSettled(Array.from({ length: config.workers }, () => launchSlot(launchOptions, viewport, deviceScaleFactor)));
+  const launched = settled.filter((s) => s.status === "fulfilled").map((s) => s.value);
+  const failed = settled.find((s) => s.status === "rejected");
+  if (failed) {
+    await closeSlots(launched);
+    // One line, as every other failure of the runner: no stack of this file.
+    const error = new Error(`swf-test: Chromium did not start: ${String(failed.reason?.message ?? failed.reason).split("\n")[0]}`);
+    error.stack = error.message;
+    throw error;
+  }
   process.env.SWFTEST_BROWSERS = JSON.stringify(launched.map((slot) => slot.port));
-  return async () => {
-    for (const { context, profileDir } of launched) {
-      await context.close().catch(() => {});
-      fs.rmSync(profileDir, { recursive: true, force: true });
-    }
-  };
+  return () => closeSlots(launched);
 }
 
 // The browser of a worker's slot, connected from the worker (its one context: the persistent one).
