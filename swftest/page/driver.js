@@ -23,7 +23,7 @@ let test = null;
 
 // Ruffle's runner is built with core's `deterministic` feature (core/src/locale.rs): the date is
 // always 2001-02-03 04:05:06 in Nepal (UTC+5:45, no summer time). The page's time zone is set to
-// Nepal's by the spec; here the date the movie reads (chrono's Utc::now, which is `new Date()` in the
+// Nepal's by browser-pool.js; here the date the movie reads (chrono's Utc::now, which is `new Date()` in the
 // browser) is that moment. The runner's own waits keep the real time.
 const RealDate = Date;
 const realNow = RealDate.now;
