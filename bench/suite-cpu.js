@@ -12,7 +12,8 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { readCommandLine, wholeNumber } from "../server/command-line.js";
+import { wholeNumber } from "../server/command-line.js";
+import { benchCommandLine } from "./command-line.js";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const SAMPLE_MS = 250;
@@ -21,23 +22,9 @@ const ZYGOTE = "Chromium zygote";
 
 const USAGE = "usage: node bench/suite-cpu.js [--runs N] [-- <playwright test arguments>]";
 
-function usage(problem) {
-  console.error(`bench/suite-cpu.js: ${problem}\n${USAGE}`);
-  process.exit(2);
-}
-
-let options;
-try {
-  options = readCommandLine(process.argv.slice(2), { runs: { type: "string", default: "1" }, help: { type: "boolean", short: "h" } }, { allowPositionals: true });
-} catch (error) {
-  usage(error.message);
-}
-if (options.values.help) {
-  console.log(USAGE);
-  process.exit(0);
-}
-const runs = wholeNumber(options.values.runs);
-if (!(runs >= 1 && runs <= 20)) usage(`--runs must be a whole number from 1 to 20, not ${JSON.stringify(options.values.runs)}`);
+const { values, positionals, usage } = benchCommandLine("bench/suite-cpu.js", USAGE, { runs: { type: "string", default: "1" } }, { allowPositionals: true });
+const runs = wholeNumber(values.runs);
+if (!(runs >= 1 && runs <= 20)) usage(`--runs must be a whole number from 1 to 20, not ${JSON.stringify(values.runs)}`);
 if (os.platform() !== "linux" || !fs.existsSync("/proc/stat")) usage("it reads /proc, so it runs on Linux only");
 
 // The kind of a process, from its command line.
@@ -116,7 +103,7 @@ function runOnce(playwrightArgs) {
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 const results = [];
 for (let run = 1; run <= runs; run++) {
-  const result = await runOnce(options.positionals);
+  const result = await runOnce(positionals);
   results.push(result);
   console.log(`run ${run}: ${result.wall.toFixed(1)} s wall, ${result.busy.toFixed(1)} s of machine CPU (${(result.busy / result.wall).toFixed(2)} cores busy); ${result.summary || "no test summary"}`);
   if (result.code !== 0) {

@@ -9,29 +9,15 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { readCommandLine, wholeNumber } from "../server/command-line.js";
+import { wholeNumber } from "../server/command-line.js";
+import { benchCommandLine } from "./command-line.js";
 
 const ROOT = fileURLToPath(new URL("..", import.meta.url));
 const SOURCE = path.join(ROOT, "build/swf-test/conformance/arithmetic.swf8");
 const USAGE = "usage: node bench/swf-test-speed.js [--tests N] [--fail-every K] [--runs R]   (WORKERS=1 unless set)";
 
-function usage(problem) {
-  console.error(`bench/swf-test-speed.js: ${problem}\n${USAGE}`);
-  process.exit(2);
-}
-
-let values;
-try {
-  ({ values } = readCommandLine(process.argv.slice(2), {
-    tests: { type: "string", default: "60" }, "fail-every": { type: "string", default: "10" },
-    runs: { type: "string", default: "3" }, help: { type: "boolean", short: "h" } }));
-} catch (error) {
-  usage(error.message);
-}
-if (values.help) {
-  console.log(USAGE);
-  process.exit(0);
-}
+const { values, usage } = benchCommandLine("bench/swf-test-speed.js", USAGE, {
+  tests: { type: "string", default: "60" }, "fail-every": { type: "string", default: "10" }, runs: { type: "string", default: "3" } });
 const [tests, failEvery, runs] = ["tests", "fail-every", "runs"].map((name) => {
   const n = wholeNumber(values[name]);
   if (!(n >= 1 && n <= 10_000)) usage(`--${name} must be a whole number from 1 to 10000, not ${JSON.stringify(values[name])}`);

@@ -6,33 +6,19 @@
 import fs from "node:fs";
 import { chromium } from "@playwright/test";
 import { startServer } from "../server/server.js";
-import { readCommandLine, wholeNumber } from "../server/command-line.js";
+import { wholeNumber } from "../server/command-line.js";
+import { benchCommandLine } from "./command-line.js";
 import { findExample } from "../web/examples.js";
 
 const USAGE = "usage: node bench/test-movie-latency.js [--presses N] [--example NAME] [--view frame|class]";
 
-function usage(problem) {
-  console.error(`bench/test-movie-latency.js: ${problem}\n${USAGE}`);
-  process.exit(2);
-}
-
-let options;
-try {
-  options = readCommandLine(process.argv.slice(2), {
-    presses: { type: "string", default: "20" }, example: { type: "string", default: "ch14_07" },
-    view: { type: "string", default: "class" }, help: { type: "boolean", short: "h" } });
-} catch (error) {
-  usage(error.message);
-}
-if (options.values.help) {
-  console.log(USAGE);
-  process.exit(0);
-}
-const presses = wholeNumber(options.values.presses);
-if (!(presses >= 1 && presses <= 200)) usage(`--presses must be a whole number from 1 to 200, not ${JSON.stringify(options.values.presses)}`);
-const example = findExample(options.values.example);
-if (!example) usage(`no example named ${JSON.stringify(options.values.example)}`);
-if (!["frame", "class"].includes(options.values.view)) usage(`--view is frame or class, not ${JSON.stringify(options.values.view)}`);
+const { values, usage } = benchCommandLine("bench/test-movie-latency.js", USAGE, {
+  presses: { type: "string", default: "20" }, example: { type: "string", default: "ch14_07" }, view: { type: "string", default: "class" } });
+const presses = wholeNumber(values.presses);
+if (!(presses >= 1 && presses <= 200)) usage(`--presses must be a whole number from 1 to 200, not ${JSON.stringify(values.presses)}`);
+const example = findExample(values.example);
+if (!example) usage(`no example named ${JSON.stringify(values.example)}`);
+if (!["frame", "class"].includes(values.view)) usage(`--view is frame or class, not ${JSON.stringify(values.view)}`);
 
 const quantile = (sorted, q) => sorted[Math.min(sorted.length - 1, Math.round(q * (sorted.length - 1)))];
 
@@ -41,7 +27,7 @@ const executablePath = fs.existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" 
 const browser = await chromium.launch({ executablePath, args: ["--no-sandbox", "--disable-gpu"] });
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  await page.goto(`${server.url}web/example.html?name=${example.name}&view=${options.values.view}${process.env.BENCH_PAUSED ? "&paused=1" : ""}`);
+  await page.goto(`${server.url}web/example.html?name=${example.name}&view=${values.view}${process.env.BENCH_PAUSED ? "&paused=1" : ""}`);
   await page.waitForFunction(() => document.querySelector(".stage")?.dataset.state === "ready" && window.teachAlong?.code, null, { polling: 50, timeout: 60_000 });
   // The key's own event time, in ms since the epoch as Date.now() counts them (the page's
   // performance.now is its manual clock's; the event's timeStamp is not).
@@ -66,7 +52,7 @@ try {
   const ms = rows.map((row) => row.ms).sort((a, b) => a - b);
   const compile = rows.map((row) => row.compileMs).sort((a, b) => a - b);
   const f = (value) => value.toFixed(0);
-  console.log(`${example.name} (${options.values.view} view), ${rows.length} presses of Ctrl+Enter after one to warm up:`);
+  console.log(`${example.name} (${values.view} view), ${rows.length} presses of Ctrl+Enter after one to warm up:`);
   console.log(`  key press to the new movie playing: median ${f(quantile(ms, 0.5))} ms ` +
     `(quartiles ${f(quantile(ms, 0.25))}–${f(quantile(ms, 0.75))}, ${f(ms[0])}–${f(ms.at(-1))})`);
   console.log(`  of which the server's compile: median ${f(quantile(compile, 0.5))} ms (${f(compile[0])}–${f(compile.at(-1))})`);
