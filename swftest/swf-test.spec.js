@@ -39,7 +39,6 @@ const fail = (kind, message) => { throw new TestFailure(message, kind); };
 // The page lives in the slot's browser (browser-pool.js) and outlives the worker: the next worker
 // of the slot, after a failed test, finds it with Ruffle started and plays on in it.
 const HARNESS_PAGE = "/web/test-harness.html";
-const PAGE_ANSWER_MS = 3000;
 const test = base.extend({
   swfPage: [
     async ({}, use, workerInfo) => {
@@ -48,16 +47,13 @@ const test = base.extend({
       const state = { folder: null, folderName: null, errors: [], page: null, running: false };
       // On the context, so a window the movie opens is held to it too. A worker's routes end with it.
       await context.route("**/*", (route) => serve(route, state));
-      // The page a worker of this slot left, if it answers (one stopped in a hung movie does not).
+      // The harness page a worker of this slot left, with the driver in it (connectToSlot has
+      // closed any page that did not answer).
       async function pageLeft() {
         const page = context.pages().find((p) => new URL(p.url(), baseURL).pathname === HARNESS_PAGE);
-        if (!page) return null;
-        const answer = await Promise.race([
-          page.evaluate(() => typeof window.swfTest?.open === "function").catch(() => false),
-          new Promise((resolve) => setTimeout(() => resolve(false), PAGE_ANSWER_MS)),
-        ]);
-        if (answer) return page;
-        await page.close({ runBeforeUnload: false }).catch(() => {});
+        const ready = await page?.evaluate(() => typeof window.swfTest?.open === "function").catch(() => false);
+        if (ready) return page;
+        await page?.close().catch(() => {});
         return null;
       }
       async function newPage() {
