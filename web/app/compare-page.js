@@ -57,7 +57,7 @@ function sourcePanels(example) {
     panel.addEventListener("toggle", () => {
       if (panel.open && !body.dataset.loaded) {
         body.dataset.loaded = "yes";
-        showSource(body, example.className, view);
+        showSource(body, example, view);
       }
     });
     return panel;

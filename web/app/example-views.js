@@ -3,9 +3,19 @@
 
 import { classifyLines } from "./book-lines.js";
 import { FRAME_FILE, frameCodeOf } from "/web/frame-code.js";
-import { fetchSource, sourceUrl } from "./source.js";
+import { fetchWithin } from "./dom.js";
 
 export const VIEW_IDS = ["frame", "class"];
+
+export function sourceUrl(className) {
+  return `/as2/${className}.as`;
+}
+
+async function fetchSource(url, timeoutMs) {
+  const response = await fetchWithin(url, timeoutMs);
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
+  return response.text();
+}
 
 // The first line worth showing in a class: a few lines above its first book or carried line.
 function firstMarkedLine(kinds) {

@@ -1,21 +1,11 @@
-// The code panel: fetches as2/<Class>.as, highlights it as ActionScript and marks the book's lines;
-// as the class file, or as Frame 1, the listing as the book prints it (web/frame-code.js).
+// The code panel: one view of an example's code (example-views.js: the class file, or Frame 1, the
+// listing as the book prints it), highlighted as ActionScript, the book's lines marked.
 
-import { el, fetchWithin, showFailure } from "./dom.js";
+import { el, showFailure } from "./dom.js";
 import { loadHighlighter } from "./hljs.js";
-import { classifyLines, countLines } from "./book-lines.js";
+import { countLines } from "./book-lines.js";
 import { splitHighlightedLines } from "./highlight-lines.js";
-import { FRAME_FILE, frameCodeOf } from "/web/frame-code.js";
-
-export function sourceUrl(className) {
-  return `/as2/${className}.as`;
-}
-
-export async function fetchSource(url, timeoutMs) {
-  const response = await fetchWithin(url, timeoutMs);
-  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`.trim());
-  return response.text();
-}
+import { exampleViews, sourceUrl } from "./example-views.js";
 
 function escapeHtml(text) {
   return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
@@ -44,22 +34,22 @@ function scrollToFirstMarked(container) {
   container.scrollTop = Math.max(0, first.offsetTop - (head?.offsetHeight ?? 0) - 3 * lineHeight);
 }
 
-// view: "class" (the file as as2/ has it) or "frame" (its Frame 1).
-export async function showSource(container, className, view = "class") {
-  const url = sourceUrl(className);
+// viewId: "class" (the file as as2/ has it) or "frame" (its Frame 1).
+export async function showSource(container, example, viewId = "class") {
+  const url = sourceUrl(example.className);
   container.replaceChildren(el("p", { class: "muted", text: `Loading ${url.slice(1)}…` }));
   try {
     // Without the highlighter the code is still worth showing, plain.
-    const [text, hljs] = await Promise.all([fetchSource(url), loadHighlighter().catch(() => null)]);
-    const classText = text.replace(/\r\n?/g, "\n");
-    const frame = view === "frame" ? frameCodeOf(classText, `${className}.as`) : null;
-    const normalized = (frame ? frame.text : classText).replace(/\n$/, "");
+    const [views, hljs] = await Promise.all([exampleViews(example), loadHighlighter().catch(() => null)]);
+    const view = views.find((each) => each.id === viewId);
+    const frame = view.id === "frame";
+    const normalized = view.book.replace(/\n$/, "");
     const value = hljs ? hljs.highlight(normalized, { language: "actionscript" }).value : escapeHtml(normalized);
-    const classes = frame ? frame.kinds : classifyLines(normalized.split("\n"));
-    const name = frame ? `${FRAME_FILE} (Frame 1 of ${className})` : `${className}.as`;
+    const classes = view.lineKinds;
+    const name = frame ? `${view.fileName} (Frame 1 of ${example.className})` : view.fileName;
     const bookLines = countLines(classes, "book");
     const carried = countLines(classes, "from");
-    const note = bookLines > 0 ? `${bookLines} lines of the book's listing` : "no book listing marked in this file";
+    const note = bookLines > 0 ? `${bookLines} lines of the book's listing` : view.noBook;
     container.replaceChildren(
       el("div", { class: "source-head" },
         frame ? "Frame 1, from " : null, el("a", { href: url, text: url.slice(1) }),
